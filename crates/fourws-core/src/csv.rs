@@ -1,0 +1,29 @@
+//! CSV text of samples, shared by the CLI and the page's export so both print the same bytes.
+//!
+//! Header: the channel names, comma-separated. Values: Rust's shortest round-trip form
+//! (`{:?}`), so every f64 reads back bit-exactly; an infinite radius prints `inf`.
+
+use crate::channels::{Sample, CHANNELS};
+use core::fmt::{self, Write};
+
+/// Writes the header line (with `\n`).
+pub fn write_header<W: Write>(w: &mut W) -> fmt::Result {
+    for (i, c) in CHANNELS.iter().enumerate() {
+        if i > 0 {
+            w.write_char(',')?;
+        }
+        w.write_str(c.name)?;
+    }
+    w.write_char('\n')
+}
+
+/// Writes one sample as a line (with `\n`).
+pub fn write_row<W: Write>(w: &mut W, s: &Sample) -> fmt::Result {
+    for (i, x) in s.iter().enumerate() {
+        if i > 0 {
+            w.write_char(',')?;
+        }
+        write!(w, "{x:?}")?;
+    }
+    w.write_char('\n')
+}

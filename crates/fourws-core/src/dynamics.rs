@@ -1,0 +1,239 @@
+//! The equations of motion: MODEL.md §3.1–§3.9, with the §9 standstill regime.
+//!
+//! Kinematics (1)–(3); sprung-mass acceleration (11)–(13); slip angles and tyre forces
+//! (20)–(22); aerodynamics (23); normal loads (34)–(37) with the §4.7 sign fix; wheels
+//! (24)–(28) with pure rolling (32)–(33), (D3), (D4); engine (29)–(31); surge (D1), lateral
+//! (38), yaw (39)/(D2), roll (41), pitch (42). All five balances are built as affine forms in
+//! the unknowns (see [`crate::affine`]) and solved as one 5×5 system (§3.9): no iteration.
+
+use crate::affine::Aff;
+use crate::aero;
+use crate::engine;
+use crate::error::Error;
+use crate::inputs::{Inputs, Longitudinal};
+use crate::linsolve::solve5;
+use crate::math::{atan, atan2, cos, hypot, sin, sin_cos};
+use crate::params::Params;
+use crate::standstill;
+use crate::state::N_STATES;
+use crate::tyre;
+
+/// Wheel order used in every per-wheel array: front right, front left, rear right, rear left.
+pub const WHEELS: [&str; 4] = ["fr", "fl", "rr", "rl"];
+
+/// Everything the model computes besides the state derivative, at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Outputs {
+    /// Forward acceleration of O, `u̇ − r v` (2), m/s².
+    pub ax_m_s2: f64,
+    /// Lateral acceleration of O, `v̇ + r u` (2), positive right, m/s².
+    pub ay_m_s2: f64,
+    /// Sideslip angle β = atan2(v, u), rad.
+    pub sideslip_rad: f64,
+    /// Front road-wheel angle δf, rad.
+    pub steer_front_rad: f64,
+    /// Rear road-wheel angle δr = Kl·δf, rad.
+    pub steer_rear_rad: f64,
+    /// Rear/front ratio Kl in force, –.
+    pub kl: f64,
+    /// Slip angles α_i (21), rad, order fR fL rR rL.
+    pub slip_rad: [f64; 4],
+    /// Lateral tyre forces F_i (22), wheel axes, positive to the wheel's right, N.
+    pub lateral_force_n: [f64; 4],
+    /// Tangential tyre forces Ft_i (D4), wheel axes, positive forward (traction), N.
+    pub tangential_force_n: [f64; 4],
+    /// Normal loads Fz_i (34)–(37), N.
+    pub normal_force_n: [f64; 4],
+    /// Wheel spins ω_i = V_i/R (32)–(33), rad/s.
+    pub wheel_spin_rad_s: [f64; 4],
+    /// Drive torque T per rear wheel, N·m (negative: retarding).
+    pub drive_torque_nm: f64,
+    /// Instantaneous turning radius √(u²+v²)/r, signed like r (positive right turn), m; ±∞ when r = 0.
+    pub radius_m: f64,
+    /// Weight of the paper model against the standstill regime, 0–1 (1 above the blend speed).
+    pub dynamic_weight: f64,
+    /// Accelerations (u̇, v̇, ṙ, ṗ, q̇) in m/s² and rad/s².
+    pub accelerations: [f64; 5],
+}
+
+/// The result of one derivative evaluation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Evaluation {
+    /// `ds/dt` for `s = (X, Y, ψ, u, v, r, φ, p, θ, q)`.
+    pub derivative: [f64; N_STATES],
+    /// Forces, loads, accelerations and angles at this instant.
+    pub outputs: Outputs,
+}
+
+/// Evaluates the model at time `t_s` (used only to label errors), state vector `s` and inputs.
+pub fn evaluate(p: &Params, t_s: f64, s: &[f64; N_STATES], inputs: &Inputs) -> Result<Evaluation, Error> {
+    let [_, _, psi, u, v, r, phi, p_roll, theta, q] = *s;
+    let mu = p.mass_unsprung_kg;
+    let ms = p.mass_sprung_kg;
+    let m = mu + ms;
+    let l = p.wheelbase_m();
+    let g = p.gravity_m_s2;
+    let h = p.h_m;
+    let d = p.track_m;
+    let rw = p.wheel_radius_m;
+
+    let (sphi, cphi) = sin_cos(phi);
+    let (sth, cth) = sin_cos(theta);
+
+    let kl = inputs.rear_steer.kl(p, u);
+    let delta_f = inputs.steer_front_rad;
+    let delta_r = kl * delta_f;
+    let (sdf, cdf) = sin_cos(delta_f);
+    let (sdr, cdr) = sin_cos(delta_r);
+
+    // Wheel geometry (20): fR, fL, rR, rL.
+    let xw = [p.a_m, p.a_m, -p.b_m, -p.b_m];
+    let yw = [0.5 * d, -0.5 * d, 0.5 * d, -0.5 * d];
+    let sigma = [-1.0, -1.0, 1.0, 1.0];
+    let lambda = [1.0, -1.0, 1.0, -1.0];
+    let sd = [sdf, sdf, sdr, sdr];
+    let cd = [cdf, cdf, cdr, cdr];
+    let delta = [delta_f, delta_f, delta_r, delta_r];
+
+    let w_dyn = standstill::dynamic_weight(p, u);
+
+    let mut ui = [0.0; 4];
+    let mut vi = [0.0; 4];
+    let mut slip = [0.0; 4];
+    let mut f_lat = [0.0; 4];
+    let mut spin = [0.0; 4];
+    let mut v_floor = [0.0; 4];
+    for i in 0..4 {
+        ui[i] = u - r * yw[i];
+        vi[i] = v + r * xw[i];
+        slip[i] = atan(vi[i] / ui[i].max(p.u_floor_m_s)) - delta[i];
+        let (c1, c3) = if i < 2 {
+            (p.c1_front_n_per_rad, p.c3_front_n_per_rad3)
+        } else {
+            (p.c1_rear_n_per_rad, p.c3_rear_n_per_rad3)
+        };
+        f_lat[i] = w_dyn * tyre::lateral_force_n(p.tyre_model, c1, c3, slip[i]);
+        let speed = hypot(ui[i], vi[i]);
+        spin[i] = speed / rw;
+        v_floor[i] = speed.max(p.u_floor_m_s);
+    }
+
+    // Longitudinal mode: which unknown z0 is, and the drive/brake torques (§2, §9).
+    let (udot, drive, xi, brake_nm) = match inputs.longitudinal {
+        Longitudinal::Hold => (Aff::constant(0.0), Aff::unknown(0), 1.0, 0.0),
+        Longitudinal::Track { target_m_s } => {
+            let a = ((target_m_s - u) / p.track_tau_s).clamp(-p.track_decel_max_m_s2, p.track_accel_max_m_s2);
+            (Aff::constant(a), Aff::unknown(0), 1.0, 0.0)
+        }
+        Longitudinal::Throttle { throttle } => {
+            let omega_rear = 0.5 * (spin[2] + spin[3]);
+            let t = engine::drive_torque_nm(p, throttle, omega_rear);
+            (Aff::unknown(0), Aff::constant(t), if throttle > 0.0 { 1.0 } else { 0.0 }, 0.0)
+        }
+        Longitudinal::Brake { torque_nm } => (Aff::unknown(0), Aff::constant(0.0), 0.0, torque_nm),
+    };
+    let vdot = Aff::unknown(1);
+    let rdot = Aff::unknown(2);
+    let pdot = Aff::unknown(3);
+    let qdot = Aff::unknown(4);
+
+    // Sprung-mass acceleration (11)–(13).
+    let ai0 = h * (sth * cphi * (p_roll * p_roll + q * q) + 2.0 * cth * sphi * p_roll * q)
+        - 2.0 * h * r * cphi * p_roll
+        - r * v;
+    let aj0 = -h * sphi * p_roll * p_roll - 2.0 * h * r * (cth * cphi * q - sth * sphi * p_roll) + r * u;
+    let ak0 = h * (cth * cphi * (p_roll * p_roll + q * q) - 2.0 * sth * sphi * p_roll * q);
+    let ai = udot - (h * cth * cphi) * qdot + (h * sth * sphi) * pdot + ai0;
+    let aj = vdot + (h * cphi) * pdot + aj0;
+    let ak = (h * cth * sphi) * pdot + (h * sth * cphi) * qdot + ak0;
+
+    // Normal loads (34)–(37), Π·Ai front/rear per §4.7.
+    let ax = udot - r * v;
+    let ayl = vdot + (ms / m * h) * pdot + (r * u - g * ms * h * sphi / (m * d));
+    let big_lambda = m * p.hcg_m / (2.0 * l);
+    let big_pi = ms * p.hsg_m / (2.0 * l);
+    let gamma_f = p.krsf * m * p.hcg_m / (2.0 * d);
+    let gamma_r = (1.0 - p.krsf) * m * p.hcg_m / (2.0 * d);
+    let fz_static = [m * g * p.b_m / (2.0 * l), m * g * p.b_m / (2.0 * l), m * g * p.a_m / (2.0 * l), m * g * p.a_m / (2.0 * l)];
+    let gamma = [gamma_f, gamma_f, gamma_r, gamma_r];
+
+    // Wheels (24)–(28), (D3), (D4); aero (23).
+    let (fxa, fya) = aero::forces_n(p, u, v);
+    let i_rear = p.i_wheel_front_kgm2 + xi * p.i_driveline_kgm2;
+    let inertia = [p.i_wheel_front_kgm2, p.i_wheel_front_kgm2, i_rear, i_rear];
+    let brake = [
+        p.brake_front_share * brake_nm,
+        p.brake_front_share * brake_nm,
+        (1.0 - p.brake_front_share) * brake_nm,
+        (1.0 - p.brake_front_share) * brake_nm,
+    ];
+
+    let mut fz = [Aff::constant(0.0); 4];
+    let mut ft = [Aff::constant(0.0); 4];
+    let mut g1 = mu * ax + ms * ai + fxa;
+    let mut g2 = mu * (vdot + r * u) + ms * aj + fya;
+    let mut g3 = p.iz_kgm2 * rdot - p.ixz_sprung_kgm2 * pdot;
+    for i in 0..4 {
+        fz[i] = (sigma[i] * big_lambda) * ax + (sigma[i] * big_pi) * ai - (lambda[i] * gamma[i]) * ayl + fz_static[i];
+        let omega_dot = (1.0 / (rw * v_floor[i])) * (ui[i] * (udot - yw[i] * rdot) + vi[i] * (vdot + xw[i] * rdot));
+        let resist = standstill::friction_factor(p, ui[i]) * (p.rr_offset_m * fz[i] + brake[i]);
+        let torque = if i >= 2 { drive } else { Aff::constant(0.0) };
+        ft[i] = (1.0 / rw) * (torque - resist - inertia[i] * omega_dot);
+        g1 = g1 + f_lat[i] * sd[i] - cd[i] * ft[i];
+        g2 = g2 - f_lat[i] * cd[i] - sd[i] * ft[i];
+        g3 = g3 - f_lat[i] * (xw[i] * cd[i] + yw[i] * sd[i]) - (xw[i] * sd[i] - yw[i] * cd[i]) * ft[i];
+    }
+    // Roll (41) and pitch (42), with the §9 damping (0 in the paper preset).
+    let g4 = p.ix_sprung_kgm2 * pdot - p.ixz_sprung_kgm2 * rdot + (ms * h * sphi) * ak + (ms * h * cth * cphi) * aj
+        + (-ms * g * h * sphi + p.k_roll_nm_per_rad * phi + p.c_roll_nms_per_rad * p_roll);
+    let g5 = p.iy_sprung_kgm2 * qdot + (ms * h * sth * cphi) * ak - (ms * h * cth * cphi) * ai
+        + (-ms * g * h * sth * cphi + p.k_pitch_nm_per_rad * theta + p.c_pitch_nms_per_rad * q);
+
+    let rows = [g1, g2, g3, g4, g5];
+    let mut a = [[0.0; 5]; 5];
+    let mut z = [0.0; 5];
+    for k in 0..5 {
+        a[k] = rows[k].c;
+        z[k] = -rows[k].k;
+    }
+    if !solve5(&mut a, &mut z) {
+        return Err(Error::Singular { t_s });
+    }
+
+    let u_dot = udot.eval(&z);
+    let mut v_dot = z[1];
+    let mut r_dot = z[2];
+    if w_dyn < 1.0 {
+        let (v_kin, r_kin) = standstill::kinematic_velocities(p, u, delta_f, delta_r);
+        let relax = 1.0 / p.kinematic_relax_s;
+        v_dot = w_dyn * v_dot + (1.0 - w_dyn) * (v_kin - v) * relax;
+        r_dot = w_dyn * r_dot + (1.0 - w_dyn) * (r_kin - r) * relax;
+    }
+
+    let (spsi, cpsi) = (sin(psi), cos(psi));
+    let derivative = [u * cpsi - v * spsi, u * spsi + v * cpsi, r, u_dot, v_dot, r_dot, p_roll, z[3], q, z[4]];
+
+    let speed = hypot(u, v);
+    let radius_m = if r != 0.0 { speed / r } else { f64::INFINITY };
+    let mut outputs = Outputs {
+        ax_m_s2: u_dot - r * v,
+        ay_m_s2: v_dot + r * u,
+        sideslip_rad: atan2(v, u),
+        steer_front_rad: delta_f,
+        steer_rear_rad: delta_r,
+        kl,
+        slip_rad: slip,
+        lateral_force_n: f_lat,
+        wheel_spin_rad_s: spin,
+        drive_torque_nm: drive.eval(&z),
+        radius_m,
+        dynamic_weight: w_dyn,
+        accelerations: [u_dot, v_dot, r_dot, z[3], z[4]],
+        ..Outputs::default()
+    };
+    for i in 0..4 {
+        outputs.normal_force_n[i] = fz[i].eval(&z);
+        outputs.tangential_force_n[i] = ft[i].eval(&z);
+    }
+    Ok(Evaluation { derivative, outputs })
+}

@@ -1,0 +1,117 @@
+//! Errors: every one names what was wrong and what is allowed, so the CLI and the page can
+//! show it as it is.
+
+use core::fmt;
+
+/// Everything that can go wrong in the core.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Error {
+    /// A numeric parameter is non-finite or outside its range.
+    ParamOutOfRange {
+        /// Field name.
+        name: &'static str,
+        /// Offending value.
+        value: f64,
+        /// Smallest allowed.
+        min: f64,
+        /// Largest allowed.
+        max: f64,
+    },
+    /// A parameter breaks a condition that involves another field.
+    ParamConstraint {
+        /// Field name.
+        name: &'static str,
+        /// Offending value.
+        value: f64,
+        /// The condition, in words.
+        rule: &'static str,
+        /// The bound it was compared with.
+        limit: f64,
+    },
+    /// A non-numeric option has a value outside its list.
+    BadOption {
+        /// Option name.
+        name: &'static str,
+        /// The allowed values, comma-separated.
+        allowed: &'static str,
+    },
+    /// No parameter of that name.
+    UnknownParameter,
+    /// A driver input or scenario setting is non-finite or out of range.
+    InputOutOfRange {
+        /// Input name.
+        name: &'static str,
+        /// Offending value.
+        value: f64,
+        /// Smallest allowed.
+        min: f64,
+        /// Largest allowed.
+        max: f64,
+    },
+    /// A table (steering or Kl schedule) is malformed.
+    BadTable {
+        /// Which table.
+        name: &'static str,
+        /// What is wrong with it.
+        reason: &'static str,
+    },
+    /// The state became non-finite: the run stops here rather than emit NaN.
+    NonFinite {
+        /// Simulated time at which it happened, s.
+        t_s: f64,
+        /// Name of the first non-finite state.
+        state: &'static str,
+    },
+    /// The 5×5 acceleration system was singular (parameters far outside any vehicle).
+    Singular {
+        /// Simulated time, s.
+        t_s: f64,
+    },
+    /// The adaptive integrator could not meet its tolerance with a step above its floor.
+    StepTooSmall {
+        /// Simulated time, s.
+        t_s: f64,
+    },
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Error::ParamOutOfRange { name, value, min, max } => {
+                write!(f, "parameter {name} = {value} is outside its allowed range [{min}, {max}]")
+            }
+            Error::ParamConstraint { name, value, rule, limit } => {
+                write!(f, "parameter {name} = {value} {rule} (= {limit})")
+            }
+            Error::BadOption { name, allowed } => write!(f, "option {name} must be one of: {allowed}"),
+            Error::UnknownParameter => write!(f, "unknown parameter"),
+            Error::InputOutOfRange { name, value, min, max } => {
+                write!(f, "input {name} = {value} is outside its allowed range [{min}, {max}]")
+            }
+            Error::BadTable { name, reason } => write!(f, "table {name}: {reason}"),
+            Error::NonFinite { t_s, state } => write!(
+                f,
+                "the state became non-finite ({state}) at t = {t_s} s: the run was stopped; \
+                 reduce the step or bring the inputs back into the model's range"
+            ),
+            Error::Singular { t_s } => {
+                write!(f, "the acceleration system became singular at t = {t_s} s (check the masses and inertias)")
+            }
+            Error::StepTooSmall { t_s } => {
+                write!(f, "the adaptive step fell below its floor at t = {t_s} s (loosen rtol/atol)")
+            }
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for Error {}
+
+/// Checks that `value` is finite and in `[min, max]`.
+pub(crate) fn check_input(name: &'static str, value: f64, min: f64, max: f64) -> Result<(), Error> {
+    if value.is_finite() && value >= min && value <= max {
+        Ok(())
+    } else {
+        Err(Error::InputOutOfRange { name, value, min, max })
+    }
+}

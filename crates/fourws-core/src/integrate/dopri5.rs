@@ -1,0 +1,224 @@
+//! Dormand–Prince 5(4) with local error control (Hairer, Nørsett & Wanner, *Solving ODEs I*,
+//! §II.4–II.5): FSAL stages, the standard step-size controller, steps clipped to land exactly
+//! on the caller's target time and on every kink the system reports.
+
+use super::System;
+use crate::error::Error;
+use crate::math::pow;
+
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+// Error coefficients: 5th-order weights minus the embedded 4th-order ones.
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+
+/// Counters of an adaptive run.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Dopri5Stats {
+    /// Accepted steps.
+    pub accepted: u64,
+    /// Rejected steps.
+    pub rejected: u64,
+    /// Derivative evaluations.
+    pub evaluations: u64,
+}
+
+/// Adaptive Dormand–Prince 5(4).
+#[derive(Debug, Clone, Copy)]
+pub struct Dopri5<const N: usize> {
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance.
+    pub atol: f64,
+    /// Largest step, s.
+    pub h_max: f64,
+    /// Smallest step before giving up, s.
+    pub h_min: f64,
+    h: f64,
+    k1: [f64; N],
+    k1_valid: bool,
+    stats: Dopri5Stats,
+}
+
+impl<const N: usize> Dopri5<N> {
+    /// A fresh integrator with tolerances `rtol`, `atol` (the first step is chosen automatically).
+    pub fn new(rtol: f64, atol: f64) -> Self {
+        Dopri5 { rtol, atol, h_max: 0.1, h_min: 1e-12, h: 0.0, k1: [0.0; N], k1_valid: false, stats: Dopri5Stats::default() }
+    }
+
+    /// Counters so far.
+    pub fn stats(&self) -> Dopri5Stats {
+        self.stats
+    }
+
+    /// Forgets the stored first stage (call after changing the state or inputs from outside).
+    pub fn invalidate(&mut self) {
+        self.k1_valid = false;
+    }
+
+    fn initial_step<S: System<N>>(&mut self, sys: &mut S, t: f64, y: &[f64; N]) -> Result<f64, Error> {
+        // Hairer's starting-step heuristic (II.4), order 5.
+        let sc = |i: usize, y: &[f64; N]| self.atol + self.rtol * y[i].abs();
+        let (mut d0, mut d1) = (0.0, 0.0);
+        for i in 0..N {
+            d0 += (y[i] / sc(i, y)).powi(2);
+            d1 += (self.k1[i] / sc(i, y)).powi(2);
+        }
+        let (d0, d1) = (libm::sqrt(d0 / N as f64), libm::sqrt(d1 / N as f64));
+        let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        let mut y1 = [0.0; N];
+        for i in 0..N {
+            y1[i] = y[i] + h0 * self.k1[i];
+        }
+        let mut f1 = [0.0; N];
+        sys.derivative(t + h0, &y1, &mut f1)?;
+        self.stats.evaluations += 1;
+        let mut d2 = 0.0;
+        for i in 0..N {
+            d2 += ((f1[i] - self.k1[i]) / sc(i, y)).powi(2);
+        }
+        let d2 = libm::sqrt(d2 / N as f64) / h0;
+        let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { pow(0.01 / d1.max(d2), 0.2) };
+        Ok((100.0 * h0).min(h1).min(self.h_max))
+    }
+
+    /// Takes one accepted step from `t` towards `t_end` (never past it, nor past a kink).
+    /// Returns the new time. Rejected trial steps are retried internally.
+    pub fn step<S: System<N>>(&mut self, sys: &mut S, t: f64, y: &mut [f64; N], t_end: f64) -> Result<f64, Error> {
+        if !self.k1_valid {
+            sys.derivative(t, y, &mut self.k1)?;
+            self.stats.evaluations += 1;
+            self.k1_valid = true;
+            if self.h <= 0.0 {
+                self.h = self.initial_step(sys, t, y)?;
+            }
+        }
+        let mut limit = t_end;
+        let mut at_kink = false;
+        if let Some(k) = sys.next_kink_after(t) {
+            if k <= limit {
+                limit = k;
+                at_kink = true;
+            }
+        }
+        loop {
+            let mut h = self.h.min(self.h_max);
+            let mut last = false;
+            // Stretch by up to 1 % rather than leave a sliver before the limit.
+            if t + 1.01 * h >= limit {
+                h = limit - t;
+                last = true;
+            }
+            if h < self.h_min {
+                if last && h > 0.0 {
+                    // A sliver left by rounding: finish it.
+                } else {
+                    return Err(Error::StepTooSmall { t_s: t });
+                }
+            }
+            let k1 = self.k1;
+            let mut k2 = [0.0; N];
+            let mut k3 = [0.0; N];
+            let mut k4 = [0.0; N];
+            let mut k5 = [0.0; N];
+            let mut k6 = [0.0; N];
+            let mut k7 = [0.0; N];
+            let mut yt = [0.0; N];
+            for i in 0..N {
+                yt[i] = y[i] + h * A21 * k1[i];
+            }
+            sys.derivative(t + C2 * h, &yt, &mut k2)?;
+            for i in 0..N {
+                yt[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+            }
+            sys.derivative(t + C3 * h, &yt, &mut k3)?;
+            for i in 0..N {
+                yt[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+            }
+            sys.derivative(t + C4 * h, &yt, &mut k4)?;
+            for i in 0..N {
+                yt[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+            }
+            sys.derivative(t + C5 * h, &yt, &mut k5)?;
+            for i in 0..N {
+                yt[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+            }
+            // The last stages sit at t + h; when that is a kink, evaluate them a rounding step
+            // before it, so this step sees only its own smooth piece of a piecewise input.
+            let t_new = if last { limit } else { t + h };
+            let t_eval = if last && at_kink { t_new.next_down() } else { t_new };
+            sys.derivative(t_eval, &yt, &mut k6)?;
+            let mut y_new = [0.0; N];
+            for i in 0..N {
+                y_new[i] = y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+            }
+            sys.derivative(t_eval, &y_new, &mut k7)?;
+            self.stats.evaluations += 6;
+            let mut err = 0.0;
+            for i in 0..N {
+                let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+                let sc = self.atol + self.rtol * y[i].abs().max(y_new[i].abs());
+                err += (e / sc) * (e / sc);
+            }
+            let err = libm::sqrt(err / N as f64);
+            if !err.is_finite() {
+                self.stats.rejected += 1;
+                self.h = h * 0.2;
+                if self.h < self.h_min {
+                    return Err(Error::NonFinite { t_s: t, state: "adaptive step" });
+                }
+                continue;
+            }
+            let factor = if err == 0.0 { 5.0 } else { (0.9 * pow(err, -0.2)).clamp(0.2, 5.0) };
+            if err <= 1.0 {
+                self.stats.accepted += 1;
+                *y = y_new;
+                self.k1 = k7;
+                // At a kink the right-hand side changes: the FSAL stage belongs to the old piece.
+                if last && at_kink {
+                    self.k1_valid = false;
+                }
+                if !last || factor < 1.0 {
+                    self.h = h * factor.min(if last { 1.0 } else { 5.0 });
+                }
+                return Ok(t_new);
+            }
+            self.stats.rejected += 1;
+            self.h = h * factor.min(1.0);
+        }
+    }
+
+    /// Integrates from `t` to `t_end` exactly, in as many adaptive steps as needed.
+    pub fn advance_to<S: System<N>>(&mut self, sys: &mut S, t: &mut f64, y: &mut [f64; N], t_end: f64) -> Result<(), Error> {
+        while *t < t_end {
+            *t = self.step(sys, *t, y, t_end)?;
+        }
+        Ok(())
+    }
+}

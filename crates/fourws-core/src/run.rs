@@ -1,0 +1,202 @@
+//! Advancing the model: single steps for real-time callers, whole runs for scenarios.
+//!
+//! [`step`] / [`step_with`] take one RK4 step (MODEL.md §7: inputs at the stage times) and
+//! return the outputs at the state the step started from — the first stage's evaluation, so a
+//! sampled stream costs no extra evaluation. [`run`] integrates a scenario with RK4 or
+//! Dormand–Prince and hands each kept sample to a callback. Every step checks the state: a
+//! non-finite value ends the run with [`Error::NonFinite`] naming the time.
+
+use crate::channels::{self, Sample};
+use crate::dynamics::{evaluate, Outputs};
+use crate::error::{check_input, Error};
+use crate::integrate::{Dopri5, Method, Rk4, System};
+use crate::params::Params;
+use crate::scenario::Drive;
+use crate::state::{State, N_STATES};
+
+/// Largest fixed step accepted, s.
+pub const DT_MAX_S: f64 = 0.05;
+/// Smallest fixed step accepted, s.
+pub const DT_MIN_S: f64 = 1.0e-6;
+/// Longest run accepted, s.
+pub const DURATION_MAX_S: f64 = 1.0e5;
+
+/// The model as an ODE system for the integrators.
+pub struct VehicleSystem<'a, D: Drive> {
+    /// Parameters (read-only).
+    pub params: &'a Params,
+    /// Inputs over time.
+    pub drive: &'a D,
+}
+
+impl<D: Drive> System<N_STATES> for VehicleSystem<'_, D> {
+    fn derivative(&mut self, t: f64, y: &[f64; N_STATES], dy: &mut [f64; N_STATES]) -> Result<(), Error> {
+        *dy = evaluate(self.params, t, y, &self.drive.inputs_at(t))?.derivative;
+        Ok(())
+    }
+    fn next_kink_after(&self, t: f64) -> Option<f64> {
+        self.drive.next_kink_after(t)
+    }
+}
+
+/// Outputs at the current state (one derivative evaluation).
+pub fn outputs_at<D: Drive>(params: &Params, state: &State, drive: &D) -> Result<Outputs, Error> {
+    Ok(evaluate(params, state.t_s, &state.vector(), &drive.inputs_at(state.t_s))?.outputs)
+}
+
+/// One RK4 step of `dt_s` with inputs held constant; returns the outputs at the starting state.
+pub fn step(params: &Params, state: &mut State, inputs: &crate::Inputs, dt_s: f64) -> Result<Outputs, Error> {
+    step_with(params, state, inputs, dt_s)
+}
+
+/// One RK4 step of `dt_s` with inputs from `drive` at the stage times; returns the outputs at
+/// the starting state. On error the state is left unchanged.
+pub fn step_with<D: Drive>(params: &Params, state: &mut State, drive: &D, dt_s: f64) -> Result<Outputs, Error> {
+    let t = state.t_s;
+    let mut y = state.vector();
+    let first = evaluate(params, t, &y, &drive.inputs_at(t))?;
+    let mut sys = VehicleSystem { params, drive };
+    Rk4::default().step_from(&mut sys, t, &mut y, dt_s, &first.derivative)?;
+    let next = State::from_vector(t + dt_s, &y);
+    if let Some(name) = next.first_non_finite() {
+        return Err(Error::NonFinite { t_s: t + dt_s, state: name });
+    }
+    *state = next;
+    Ok(first.outputs)
+}
+
+/// How to run a scenario.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunConfig {
+    /// Simulated duration, s (0 – 1e5).
+    pub duration_s: f64,
+    /// Fixed step (RK4) or output interval (Dormand–Prince), s (1e-6 – 0.05).
+    pub dt_s: f64,
+    /// Integrator.
+    pub method: Method,
+    /// Keep every n-th sample, starting with t = 0 (≥ 1).
+    pub every: usize,
+}
+
+impl Default for RunConfig {
+    fn default() -> Self {
+        RunConfig { duration_s: 10.0, dt_s: 1.0e-3, method: Method::Rk4, every: 1 }
+    }
+}
+
+impl RunConfig {
+    /// Checks the settings.
+    pub fn validate(&self) -> Result<(), Error> {
+        check_input("duration_s", self.duration_s, 0.0, DURATION_MAX_S)?;
+        check_input("dt_s", self.dt_s, DT_MIN_S, DT_MAX_S)?;
+        if self.every == 0 {
+            return Err(Error::InputOutOfRange { name: "every", value: 0.0, min: 1.0, max: f64::INFINITY });
+        }
+        if self.duration_s / self.dt_s > 1.0e9 {
+            return Err(Error::InputOutOfRange {
+                name: "duration_s / dt_s",
+                value: self.duration_s / self.dt_s,
+                min: 0.0,
+                max: 1.0e9,
+            });
+        }
+        if let Method::Dopri5 { rtol, atol } = self.method {
+            check_input("rtol", rtol, 1.0e-14, 1.0)?;
+            check_input("atol", atol, 1.0e-14, 1.0)?;
+        }
+        Ok(())
+    }
+
+    /// Number of fixed steps (the duration rounded to whole steps).
+    pub fn steps(&self) -> u64 {
+        libm::round(self.duration_s / self.dt_s) as u64
+    }
+}
+
+/// What a run did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunSummary {
+    /// State at the end.
+    pub final_state: State,
+    /// Output intervals advanced.
+    pub steps: u64,
+    /// Derivative evaluations.
+    pub evaluations: u64,
+    /// Adaptive steps accepted (Dormand–Prince only).
+    pub accepted: u64,
+    /// Adaptive steps rejected (Dormand–Prince only).
+    pub rejected: u64,
+}
+
+/// Runs `drive` from `initial` for `cfg.duration_s`, calling `emit` with every kept sample
+/// (t = 0 first). Validates parameters, inputs at t = 0 and the settings first.
+pub fn run<D: Drive, F: FnMut(&Sample)>(
+    params: &Params,
+    initial: &State,
+    drive: &D,
+    cfg: &RunConfig,
+    mut emit: F,
+) -> Result<RunSummary, Error> {
+    params.validate()?;
+    cfg.validate()?;
+    drive.inputs_at(initial.t_s).validate()?;
+    if let Some(name) = initial.first_non_finite() {
+        return Err(Error::NonFinite { t_s: initial.t_s, state: name });
+    }
+    let n = cfg.steps();
+    let t_start = initial.t_s;
+    let mut state = *initial;
+    let mut evaluations = 0u64;
+    match cfg.method {
+        Method::Rk4 => {
+            for i in 0..n {
+                let before = state;
+                let out = step_with(params, &mut state, drive, cfg.dt_s)?;
+                evaluations += 4;
+                if i % cfg.every as u64 == 0 {
+                    emit(&channels::sample(&before, &out));
+                }
+                // Fixed output grid: t = t0 + i·dt exactly, never an accumulated sum.
+                state.t_s = t_start + (i + 1) as f64 * cfg.dt_s;
+            }
+            if n % cfg.every as u64 == 0 {
+                let out = outputs_at(params, &state, drive)?;
+                evaluations += 1;
+                emit(&channels::sample(&state, &out));
+            }
+            Ok(RunSummary { final_state: state, steps: n, evaluations, accepted: 0, rejected: 0 })
+        }
+        Method::Dopri5 { rtol, atol } => {
+            let mut dp = Dopri5::<N_STATES>::new(rtol, atol);
+            dp.h_max = cfg.dt_s.max(1.0e-3) * 100.0;
+            let mut sys = VehicleSystem { params, drive };
+            let mut y = state.vector();
+            let mut t = t_start;
+            for i in 0..=n {
+                if i > 0 {
+                    let target = t_start + i as f64 * cfg.dt_s;
+                    dp.advance_to(&mut sys, &mut t, &mut y, target)?;
+                    t = target;
+                    let s = State::from_vector(t, &y);
+                    if let Some(name) = s.first_non_finite() {
+                        return Err(Error::NonFinite { t_s: t, state: name });
+                    }
+                }
+                if i % cfg.every as u64 == 0 {
+                    let s = State::from_vector(t, &y);
+                    let out = outputs_at(params, &s, drive)?;
+                    evaluations += 1;
+                    emit(&channels::sample(&s, &out));
+                }
+            }
+            let st = dp.stats();
+            Ok(RunSummary {
+                final_state: State::from_vector(t, &y),
+                steps: n,
+                evaluations: evaluations + st.evaluations,
+                accepted: st.accepted,
+                rejected: st.rejected,
+            })
+        }
+    }
+}

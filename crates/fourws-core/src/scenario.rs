@@ -1,0 +1,305 @@
+//! Steering scenarios, MODEL.md §6, defined once for the tests, the CLI, the benchmarks and
+//! the page's presets. Angles in degrees here (scenario parameters); δf(t) comes out in rad.
+//!
+//! * `ramp` (Fig. 7): 0 until t0, linear to A over t_r, then A.
+//! * `saw` (Fig. 16): one period P of a symmetric triangle 0 → +A → −A → 0 from t0.
+//! * `halfsaw` (Fig. 20): the first half of `saw`: 0 → +A in P/4, back to 0 at t0 + P/2.
+//! * `step`: 0 until t0, then A. `sine`: A·sin(2πf(t − t0)) from t0. `constant`: A always.
+//!   `none`: 0. `table`: piecewise-linear (t, δf) points, clamped at the ends.
+//!
+//! Every scenario reports its kinks so adaptive integration can restart on them (§7).
+
+use crate::error::{check_input, Error};
+use crate::inputs::{interpolate, Inputs, STEER_MAX_RAD};
+use crate::math::{sin, PI};
+
+/// Capacity of a steering table.
+pub const TABLE_CAPACITY: usize = 64;
+/// Largest |A| accepted, degrees (the road-wheel limit).
+pub const AMPLITUDE_MAX_DEG: f64 = STEER_MAX_RAD * 180.0 / PI;
+
+/// The shape of δf(t).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ScenarioKind {
+    /// δf ≡ 0.
+    None,
+    /// δf ≡ A.
+    Constant,
+    /// The paper's ramp ("linear angular turning displacement").
+    Ramp,
+    /// The paper's saw: one triangle period.
+    Saw,
+    /// The paper's half-saw: the first half of the saw.
+    HalfSaw,
+    /// A step to A at t0.
+    Step,
+    /// A sine of amplitude A and frequency f from t0.
+    Sine,
+    /// A piecewise-linear table of (t, δf).
+    Table,
+}
+
+impl ScenarioKind {
+    /// Every kind, in the order the CLI and the page list them.
+    pub const ALL: [ScenarioKind; 8] = [
+        ScenarioKind::Ramp,
+        ScenarioKind::Saw,
+        ScenarioKind::HalfSaw,
+        ScenarioKind::Step,
+        ScenarioKind::Sine,
+        ScenarioKind::Constant,
+        ScenarioKind::None,
+        ScenarioKind::Table,
+    ];
+
+    /// Lower-case name.
+    pub fn name(self) -> &'static str {
+        match self {
+            ScenarioKind::None => "none",
+            ScenarioKind::Constant => "constant",
+            ScenarioKind::Ramp => "ramp",
+            ScenarioKind::Saw => "saw",
+            ScenarioKind::HalfSaw => "halfsaw",
+            ScenarioKind::Step => "step",
+            ScenarioKind::Sine => "sine",
+            ScenarioKind::Table => "table",
+        }
+    }
+
+    /// Parses a name.
+    pub fn from_name(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.name() == s)
+    }
+
+    /// One line for listings.
+    pub fn describe(self) -> &'static str {
+        match self {
+            ScenarioKind::None => "no steering",
+            ScenarioKind::Constant => "constant steer A from t = 0",
+            ScenarioKind::Ramp => "0 until t0, then linear to A over the ramp time (paper Fig. 7)",
+            ScenarioKind::Saw => "one triangle period 0 → +A → −A → 0 from t0 (paper Fig. 16)",
+            ScenarioKind::HalfSaw => "0 → +A → 0 over half a period from t0 (paper Fig. 20)",
+            ScenarioKind::Step => "0 until t0, then A",
+            ScenarioKind::Sine => "A·sin(2πf(t − t0)) from t0",
+            ScenarioKind::Table => "piecewise-linear (t, δf) table",
+        }
+    }
+}
+
+/// A piecewise-linear steering table: (t s, δf degrees), times strictly increasing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SteerTable {
+    len: usize,
+    t_s: [f64; TABLE_CAPACITY],
+    steer_deg: [f64; TABLE_CAPACITY],
+}
+
+impl SteerTable {
+    /// Builds a table from 1 to 64 points (t ≥ 0 strictly increasing, |δf| within the steer limit).
+    pub fn new(points: &[(f64, f64)]) -> Result<SteerTable, Error> {
+        if points.is_empty() || points.len() > TABLE_CAPACITY {
+            return Err(Error::BadTable { name: "steer table", reason: "needs 1 to 64 (t, steer_deg) points" });
+        }
+        let mut t = SteerTable { len: points.len(), t_s: [0.0; TABLE_CAPACITY], steer_deg: [0.0; TABLE_CAPACITY] };
+        for (i, &(ti, di)) in points.iter().enumerate() {
+            check_input("steer table t_s", ti, 0.0, 1.0e6)?;
+            check_input("steer table steer_deg", di, -AMPLITUDE_MAX_DEG, AMPLITUDE_MAX_DEG)?;
+            if i > 0 && ti <= t.t_s[i - 1] {
+                return Err(Error::BadTable { name: "steer table", reason: "times must increase strictly" });
+            }
+            t.t_s[i] = ti;
+            t.steer_deg[i] = di;
+        }
+        Ok(t)
+    }
+
+    /// The points as (t s, δf degrees).
+    pub fn points(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
+        (0..self.len).map(|i| (self.t_s[i], self.steer_deg[i]))
+    }
+
+    fn at_deg(&self, t: f64) -> f64 {
+        interpolate(&self.t_s[..self.len], &self.steer_deg[..self.len], t)
+    }
+
+    fn next_kink_after(&self, t: f64) -> Option<f64> {
+        self.t_s[..self.len].iter().copied().find(|&k| k > t)
+    }
+}
+
+/// A steering scenario: a shape and its settings (MODEL.md §6 defaults).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scenario {
+    /// Shape.
+    pub kind: ScenarioKind,
+    /// Amplitude A, degrees (front road-wheel angle). Default 2.
+    pub amplitude_deg: f64,
+    /// Start time t0, s. Default 0.5.
+    pub t0_s: f64,
+    /// Ramp time t_r (`ramp`), s. Default 1.
+    pub ramp_s: f64,
+    /// Period P (`saw`, `halfsaw`), s. Default 2.
+    pub period_s: f64,
+    /// Frequency f (`sine`), Hz. Default 0.5.
+    pub frequency_hz: f64,
+    /// The table (`table` only).
+    pub table: Option<SteerTable>,
+}
+
+impl Scenario {
+    /// The shape `kind` with the MODEL.md §6 defaults.
+    pub fn new(kind: ScenarioKind) -> Scenario {
+        Scenario { kind, amplitude_deg: 2.0, t0_s: 0.5, ramp_s: 1.0, period_s: 2.0, frequency_hz: 0.5, table: None }
+    }
+
+    /// The same scenario with amplitude `a_deg`.
+    pub fn with_amplitude_deg(mut self, a_deg: f64) -> Scenario {
+        self.amplitude_deg = a_deg;
+        self
+    }
+
+    /// A table scenario.
+    pub fn from_table(table: SteerTable) -> Scenario {
+        Scenario { table: Some(table), ..Scenario::new(ScenarioKind::Table) }
+    }
+
+    /// Checks every setting against its range.
+    pub fn validate(&self) -> Result<(), Error> {
+        check_input("amplitude_deg", self.amplitude_deg, -AMPLITUDE_MAX_DEG, AMPLITUDE_MAX_DEG)?;
+        check_input("t0_s", self.t0_s, 0.0, 1.0e6)?;
+        check_input("ramp_s", self.ramp_s, 1.0e-3, 1.0e6)?;
+        check_input("period_s", self.period_s, 1.0e-3, 1.0e6)?;
+        check_input("frequency_hz", self.frequency_hz, 1.0e-3, 100.0)?;
+        if self.kind == ScenarioKind::Table && self.table.is_none() {
+            return Err(Error::BadTable { name: "steer table", reason: "the table scenario needs a table" });
+        }
+        Ok(())
+    }
+
+    /// Front road-wheel angle δf(t), degrees. Right-continuous at jumps.
+    pub fn steer_deg(&self, t: f64) -> f64 {
+        let a = self.amplitude_deg;
+        let s = t - self.t0_s;
+        match self.kind {
+            ScenarioKind::None => 0.0,
+            ScenarioKind::Constant => a,
+            ScenarioKind::Ramp => {
+                if s <= 0.0 {
+                    0.0
+                } else if s < self.ramp_s {
+                    a * s / self.ramp_s
+                } else {
+                    a
+                }
+            }
+            ScenarioKind::Saw | ScenarioKind::HalfSaw => {
+                let end = if self.kind == ScenarioKind::Saw { 1.0 } else { 0.5 };
+                let x = s / self.period_s;
+                if x <= 0.0 || x >= end {
+                    0.0
+                } else {
+                    a * triangle(x)
+                }
+            }
+            ScenarioKind::Step => {
+                if s >= 0.0 {
+                    a
+                } else {
+                    0.0
+                }
+            }
+            ScenarioKind::Sine => {
+                if s <= 0.0 {
+                    0.0
+                } else {
+                    a * sin(2.0 * PI * self.frequency_hz * s)
+                }
+            }
+            ScenarioKind::Table => self.table.as_ref().map_or(0.0, |tb| tb.at_deg(t)),
+        }
+    }
+
+    /// δf(t), rad.
+    pub fn steer_rad(&self, t: f64) -> f64 {
+        self.steer_deg(t) * (PI / 180.0)
+    }
+
+    /// The first kink of δf strictly after `t`.
+    pub fn next_kink_after(&self, t: f64) -> Option<f64> {
+        let t0 = self.t0_s;
+        let p = self.period_s;
+        let first_after = |ks: &[f64]| ks.iter().copied().find(|&k| k > t);
+        match self.kind {
+            ScenarioKind::None | ScenarioKind::Constant => None,
+            ScenarioKind::Ramp => first_after(&[t0, t0 + self.ramp_s]),
+            ScenarioKind::Saw => first_after(&[t0, t0 + 0.25 * p, t0 + 0.75 * p, t0 + p]),
+            ScenarioKind::HalfSaw => first_after(&[t0, t0 + 0.25 * p, t0 + 0.5 * p]),
+            ScenarioKind::Step | ScenarioKind::Sine => first_after(&[t0]),
+            ScenarioKind::Table => self.table.as_ref().and_then(|tb| tb.next_kink_after(t)),
+        }
+    }
+
+    /// Time after which δf stays constant (end of the manoeuvre), s; `None` if it never does.
+    pub fn settles_at(&self) -> Option<f64> {
+        let t0 = self.t0_s;
+        match self.kind {
+            ScenarioKind::None | ScenarioKind::Constant => Some(0.0),
+            ScenarioKind::Ramp => Some(t0 + self.ramp_s),
+            ScenarioKind::Saw => Some(t0 + self.period_s),
+            ScenarioKind::HalfSaw => Some(t0 + 0.5 * self.period_s),
+            ScenarioKind::Step => Some(t0),
+            ScenarioKind::Sine => None,
+            ScenarioKind::Table => self.table.as_ref().and_then(|tb| tb.points().last().map(|(t, _)| t)),
+        }
+    }
+
+    /// The driver: this steering with the rest of `base` (rear-steer law, longitudinal mode).
+    pub fn drive(&self, base: Inputs) -> ScenarioDrive {
+        ScenarioDrive { scenario: *self, base }
+    }
+}
+
+/// `tri(s)`: 4s (s < ¼), 2 − 4s (¼ ≤ s < ¾), 4s − 4 (s ≥ ¾).
+fn triangle(s: f64) -> f64 {
+    if s < 0.25 {
+        4.0 * s
+    } else if s < 0.75 {
+        2.0 - 4.0 * s
+    } else {
+        4.0 * s - 4.0
+    }
+}
+
+/// Inputs over time: something the integrators can sample at their stage times.
+pub trait Drive {
+    /// The inputs at time `t_s`.
+    fn inputs_at(&self, t_s: f64) -> Inputs;
+    /// The first kink of the inputs strictly after `t_s`.
+    fn next_kink_after(&self, _t_s: f64) -> Option<f64> {
+        None
+    }
+}
+
+impl Drive for Inputs {
+    fn inputs_at(&self, _t_s: f64) -> Inputs {
+        *self
+    }
+}
+
+/// A scenario's steering combined with fixed rear-steer and longitudinal inputs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ScenarioDrive {
+    /// The steering scenario.
+    pub scenario: Scenario,
+    /// Everything but the front steer.
+    pub base: Inputs,
+}
+
+impl Drive for ScenarioDrive {
+    fn inputs_at(&self, t_s: f64) -> Inputs {
+        Inputs { steer_front_rad: self.scenario.steer_rad(t_s), ..self.base }
+    }
+    fn next_kink_after(&self, t_s: f64) -> Option<f64> {
+        self.scenario.next_kink_after(t_s)
+    }
+}

@@ -1,0 +1,89 @@
+//! The ten-component state of MODEL.md §2 plus simulated time.
+
+/// Number of integrated states.
+pub const N_STATES: usize = 10;
+
+/// Names of the integrated states, in vector order.
+pub const STATE_NAMES: [&str; N_STATES] =
+    ["x_m", "y_m", "psi_rad", "u_m_s", "v_m_s", "r_rad_s", "phi_rad", "p_rad_s", "theta_rad", "q_rad_s"];
+
+/// Vehicle state. Mutable; parameters live apart in [`crate::Params`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
+pub struct State {
+    /// Simulated time, s.
+    pub t_s: f64,
+    /// Ground X of O (along the initial heading), m.
+    pub x_m: f64,
+    /// Ground Y of O (to the right of the initial heading), m.
+    pub y_m: f64,
+    /// Yaw angle ψ, positive clockwise seen from above (right turn), rad.
+    pub psi_rad: f64,
+    /// Forward velocity u of O in body axes, m/s. Typ. 0–60.
+    pub u_m_s: f64,
+    /// Lateral velocity v of O in body axes (positive right), m/s. Typ. ±2.
+    pub v_m_s: f64,
+    /// Yaw rate r (positive right turn), rad/s. Typ. ±1.
+    pub r_rad_s: f64,
+    /// Roll angle φ of the sprung mass (positive right side down), rad. Typ. ±0.1.
+    pub phi_rad: f64,
+    /// Roll rate p, rad/s.
+    pub p_rad_s: f64,
+    /// Pitch angle θ of the sprung mass (positive nose up), rad. Typ. ±0.05.
+    pub theta_rad: f64,
+    /// Pitch rate q, rad/s.
+    pub q_rad_s: f64,
+}
+
+impl State {
+    /// At rest at the origin, heading along X, moving forward at `speed_m_s` (MODEL.md §2).
+    pub fn straight(speed_m_s: f64) -> State {
+        State::from_vector(0.0, &[0.0, 0.0, 0.0, speed_m_s, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+    }
+
+    /// The integrated states as a vector `(X, Y, ψ, u, v, r, φ, p, θ, q)`.
+    pub fn vector(&self) -> [f64; N_STATES] {
+        [
+            self.x_m,
+            self.y_m,
+            self.psi_rad,
+            self.u_m_s,
+            self.v_m_s,
+            self.r_rad_s,
+            self.phi_rad,
+            self.p_rad_s,
+            self.theta_rad,
+            self.q_rad_s,
+        ]
+    }
+
+    /// Builds a state from time and the vector `(X, Y, ψ, u, v, r, φ, p, θ, q)`.
+    pub fn from_vector(t_s: f64, s: &[f64; N_STATES]) -> State {
+        State {
+            t_s,
+            x_m: s[0],
+            y_m: s[1],
+            psi_rad: s[2],
+            u_m_s: s[3],
+            v_m_s: s[4],
+            r_rad_s: s[5],
+            phi_rad: s[6],
+            p_rad_s: s[7],
+            theta_rad: s[8],
+            q_rad_s: s[9],
+        }
+    }
+
+    /// The name of the first non-finite state, if any.
+    pub fn first_non_finite(&self) -> Option<&'static str> {
+        if !self.t_s.is_finite() {
+            return Some("t_s");
+        }
+        self.vector().iter().position(|x| !x.is_finite()).map(|i| STATE_NAMES[i])
+    }
+
+    /// Speed of O over the ground, m/s.
+    pub fn speed_m_s(&self) -> f64 {
+        crate::math::hypot(self.u_m_s, self.v_m_s)
+    }
+}
