@@ -12,7 +12,7 @@ use crate::engine;
 use crate::error::Error;
 use crate::inputs::{Inputs, Longitudinal};
 use crate::linsolve::solve5;
-use crate::math::{atan, atan2, cos, hypot, sin, sin_cos};
+use crate::math::{atan2, cos, hypot, sin, sin_cos};
 use crate::params::Params;
 use crate::standstill;
 use crate::state::N_STATES;
@@ -106,7 +106,7 @@ pub fn evaluate(p: &Params, t_s: f64, s: &[f64; N_STATES], inputs: &Inputs) -> R
     for i in 0..4 {
         ui[i] = u - r * yw[i];
         vi[i] = v + r * xw[i];
-        slip[i] = atan(vi[i] / ui[i].max(p.u_floor_m_s)) - delta[i];
+        slip[i] = standstill::slip_angle_rad(p, ui[i], vi[i], delta[i]);
         let (c1, c3) = if i < 2 {
             (p.c1_front_n_per_rad, p.c3_front_n_per_rad3)
         } else {

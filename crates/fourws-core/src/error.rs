@@ -67,6 +67,11 @@ pub enum Error {
         /// Simulated time, s.
         t_s: f64,
     },
+    /// The steady-state solver found no physical steady turn.
+    NoSteadyState {
+        /// Why the result was rejected.
+        reason: &'static str,
+    },
     /// The adaptive integrator could not meet its tolerance with a step above its floor.
     StepTooSmall {
         /// Simulated time, s.
@@ -97,6 +102,7 @@ impl fmt::Display for Error {
             Error::Singular { t_s } => {
                 write!(f, "the acceleration system became singular at t = {t_s} s (check the masses and inertias)")
             }
+            Error::NoSteadyState { reason } => write!(f, "no steady turn found: {reason}"),
             Error::StepTooSmall { t_s } => {
                 write!(f, "the adaptive step fell below its floor at t = {t_s} s (loosen rtol/atol)")
             }

@@ -14,9 +14,17 @@
 //!   with the kinematic single-track values (no slip at either axle)
 //!   `r_kin = u (tan δf − tan δr)/L`, `v_kin = u (b tan δf + a tan δr)/L`.
 //!
+//! * **Slip angle below the floor speed** (see [`slip_angle_rad`]): where a wheel's forward
+//!   speed u_i is below `u_floor`, (21) with `max(u_i, u_floor)` would report a slip of about
+//!   `−(1 − u_i/u_floor)·δ_i` for a wheel that rolls without slip, and the blended tyre forces
+//!   would then fight the kinematic relations (a car at full lock with part throttle crept at
+//!   0.3 m/s for ever). Below the floor the slip is measured from the rolling direction:
+//!   `α_i = atan(v_i/u_floor) − atan(u_i·tan δ_i/u_floor)`, which is 0 for rolling without slip,
+//!   meets (21) at `u_i = u_floor` and is (21) itself above it.
+//!
 //! w and sat are C¹ in the state, so no state or derivative jumps at the band edges.
 
-use crate::math::{smoothstep, tan};
+use crate::math::{atan, smoothstep, tan};
 use crate::params::Params;
 
 /// Weight of the dynamic (paper) model at forward speed `u_m_s`: 0 at rest, 1 from the blend speed up.
@@ -44,4 +52,19 @@ pub fn kinematic_velocities(p: &Params, u_m_s: f64, steer_front_rad: f64, steer_
     let (tf, tr) = (tan(steer_front_rad), tan(steer_rear_rad));
     let l = p.wheelbase_m();
     (u_m_s * (p.b_m * tf + p.a_m * tr) / l, u_m_s * (tf - tr) / l)
+}
+
+/// Slip angle α_i of a wheel with forward speed `u_i`, lateral speed `v_i` and steer `delta_i`
+/// (body axes), rad: (21) `atan(v_i/u_i) − δ_i` exactly when `u_i ≥ u_floor`; below the floor
+/// `atan(v_i/u_floor) − atan(u_i·tan δ_i/u_floor)`, zero when the wheel rolls along its plane
+/// (`v_i = u_i·tan δ_i`) and continuous at `u_i = u_floor`. (Fix: the plain floor of MODEL.md
+/// §7, `atan(v_i/max(u_i, u_floor)) − δ_i`, gives a wheel rolling without slip below the floor a
+/// slip of up to −δ_i.)
+#[inline]
+pub fn slip_angle_rad(p: &Params, u_i: f64, v_i: f64, delta_i: f64) -> f64 {
+    if u_i >= p.u_floor_m_s {
+        atan(v_i / u_i) - delta_i
+    } else {
+        atan(v_i / p.u_floor_m_s) - atan(u_i * tan(delta_i) / p.u_floor_m_s)
+    }
 }

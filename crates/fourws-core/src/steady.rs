@@ -81,6 +81,15 @@ pub fn steady_state(p: &Params, u_m_s: f64, steer_front_rad: f64, kl: f64) -> Re
         }
         res = residual(&x)?;
     }
+    let worst = res.iter().fold(0.0f64, |m, r| m.max(r.abs()));
+    if !(worst <= 1.0e-9) {
+        return Err(Error::NoSteadyState { reason: "Newton's method did not converge (the turn may be past the tyre's peak)" });
+    }
+    // Newton can land on roots no car can be in (past the cubic tyre's peak, or with the
+    // body tipped over): accept only a turn with the body upright and the car moving forward.
+    if x[2].abs() > 0.5 || x[3].abs() > 0.5 || x[0].abs() >= u_m_s {
+        return Err(Error::NoSteadyState { reason: "the only equilibrium found is not physical (|roll| or |pitch| > 0.5 rad, or |v| ≥ u)" });
+    }
     let s = [0.0, 0.0, 0.0, u_m_s, x[0], x[1], x[2], 0.0, x[3], 0.0];
     let ev = evaluate(p, 0.0, &s, &inputs)?;
     let (_, r_lin) = bicycle::linear_steady(p, u_m_s, steer_front_rad, kl);
@@ -95,7 +104,7 @@ pub fn steady_state(p: &Params, u_m_s: f64, steer_front_rad: f64, kl: f64) -> Re
         radius_m: ev.outputs.radius_m,
         drive_torque_nm: ev.outputs.drive_torque_nm,
         iterations,
-        residual: res.iter().fold(0.0f64, |m, r| m.max(r.abs())),
+        residual: worst,
         linear_r_rad_s: r_lin,
     })
 }

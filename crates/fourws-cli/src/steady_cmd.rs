@@ -1,0 +1,364 @@
+//! `fourws steady`: the steady turn of the full model at constant speed and steer, from
+//! `fourws_core::steady::steady_state` (Newton's method on v̇ = ṙ = ṗ = q̇ = 0 in hold mode),
+//! with the linear bicycle model's yaw rate beside it.
+
+use crate::args::{self, Flag};
+use crate::core_errors::input_error;
+use crate::failure::{usage, Failure};
+use crate::numfmt::{range, sig};
+use crate::simulate::DEFAULT_SPEED_M_S;
+use crate::vehicle::{self, Vehicle};
+use crate::{help, output, tables};
+use fourws_core::inputs::{KL_MAX, SPEED_MAX_M_S};
+use fourws_core::scenario::AMPLITUDE_MAX_DEG;
+use fourws_core::steady::{steady_state, SteadyState};
+use fourws_core::RearSteer;
+use serde::Serialize;
+
+/// Largest final residual accepted as converged (m/s², rad/s²).
+const RESIDUAL_MAX: f64 = 1.0e-8;
+/// Largest |roll| and |pitch| of a steady turn taken as a car's (0.5 rad ≈ 29°), rad.
+const PLAUSIBLE_ANGLE_RAD: f64 = 0.5;
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Format {
+    Text,
+    Json,
+}
+
+/// The options of `fourws steady`.
+pub fn flags() -> Vec<Flag> {
+    let mut f = vec![
+        Flag::new("Turn", "--speed", "U", "forward speed u, held constant, m/s (at least standstill_blend_m_s: the paper model's regime)")
+            .allowed(format!("a number in {} (lower bound: standstill_blend_m_s, 2 in both presets)", range(2.0, SPEED_MAX_M_S)))
+            .default(sig(DEFAULT_SPEED_M_S, 6)),
+        Flag::new("Turn", "--amplitude-deg", "A", "front road-wheel angle δf, degrees (positive steers right)")
+            .allowed(format!("a number in {}", range(-AMPLITUDE_MAX_DEG, AMPLITUDE_MAX_DEG)))
+            .default("2"),
+        Flag::new("Turn", "--kl", "K", "rear/front steer ratio Kl, δr = Kl·δf")
+            .allowed(format!("a number in {}", range(-KL_MAX, KL_MAX)))
+            .default("0"),
+        Flag::new("Turn", "--kl-schedule", "SPEC", "Kl from a schedule evaluated at --speed: zero_sideslip (MODEL.md §8 d) or a CSV file of speed_m_s,kl lines")
+            .allowed("zero_sideslip or a CSV file"),
+    ];
+    f.extend(vehicle::flags());
+    f.push(
+        Flag::new("Output", "--format", "FMT", "text = a report for people; json = one object with every number in full precision (radius null when straight)")
+            .allowed("one of text, json")
+            .default("text"),
+    );
+    f
+}
+
+/// `fourws steady ARGS`.
+pub fn command(argv: &[String]) -> Result<(), Failure> {
+    let args = args::parse("steady", argv, flags())?;
+    if args.help {
+        return output::print(&help::command_help("steady", args.flags()));
+    }
+    let vehicle = vehicle::build(&args)?;
+    let p = &vehicle.params;
+    let speed = args.number("--speed")?.unwrap_or(DEFAULT_SPEED_M_S);
+    if !(p.standstill_blend_m_s..=SPEED_MAX_M_S).contains(&speed) {
+        return Err(usage(format!(
+            "--speed {} is outside the allowed range {}: a steady turn needs the paper model's regime, at least standstill_blend_m_s",
+            args.text("--speed").unwrap_or(""),
+            range(p.standstill_blend_m_s, SPEED_MAX_M_S)
+        )));
+    }
+    let amplitude = args
+        .number_in("--amplitude-deg", -AMPLITUDE_MAX_DEG, AMPLITUDE_MAX_DEG)?
+        .unwrap_or(2.0);
+    let (kl, kl_source) = match (
+        args.number_in("--kl", -KL_MAX, KL_MAX)?,
+        args.text("--kl-schedule"),
+    ) {
+        (Some(_), Some(_)) => {
+            return Err(usage(
+                "--kl and --kl-schedule cannot be combined: give a constant ratio or a schedule",
+            ));
+        }
+        (Some(k), None) => (k, "constant".to_string()),
+        (None, Some("zero_sideslip")) => (
+            RearSteer::ZeroSideslip.kl(p, speed),
+            "zero_sideslip".to_string(),
+        ),
+        (None, Some(path)) => (
+            RearSteer::Table(tables::kl_table(path)?).kl(p, speed),
+            path.to_string(),
+        ),
+        (None, None) => (0.0, "constant".to_string()),
+    };
+    let format = args
+        .choice(
+            "--format",
+            &[("text", Format::Text), ("json", Format::Json)],
+        )?
+        .unwrap_or(Format::Text);
+    let steer = amplitude.to_radians();
+    let st = steady_state(p, speed, steer, kl).map_err(|e| input_error(&args, e))?;
+    let values = [
+        st.v_m_s,
+        st.r_rad_s,
+        st.phi_rad,
+        st.theta_rad,
+        st.drive_torque_nm,
+        st.residual,
+    ];
+    if st.residual > RESIDUAL_MAX || values.iter().any(|x| !x.is_finite()) {
+        return Err(Failure::Run(format!(
+            "no steady turn found: Newton's method ended after {} iterations with residual {} (> {}); the inputs may be beyond the tyre peak — try --tyre saturate or a smaller --amplitude-deg",
+            st.iterations,
+            sig(st.residual, 3),
+            sig(RESIDUAL_MAX, 1)
+        )));
+    }
+    // Newton may also converge to a root no car can be in (far beyond the tyre peak): say so.
+    if st.phi_rad.abs() > PLAUSIBLE_ANGLE_RAD
+        || st.theta_rad.abs() > PLAUSIBLE_ANGLE_RAD
+        || st.v_m_s.abs() > st.u_m_s
+    {
+        return Err(Failure::Run(format!(
+            "no plausible steady turn found: Newton's method converged to roll {}°, pitch {}°, v = {} m/s at u = {} m/s; the inputs are beyond what the model can hold in a steady turn — try a smaller --amplitude-deg",
+            sig(st.phi_rad.to_degrees(), 3),
+            sig(st.theta_rad.to_degrees(), 3),
+            sig(st.v_m_s, 3),
+            sig(st.u_m_s, 3)
+        )));
+    }
+    let report = Report {
+        st,
+        amplitude,
+        kl,
+        kl_source,
+        vehicle: &vehicle,
+    };
+    match format {
+        Format::Text => output::print(&report.text()),
+        Format::Json => {
+            let text = serde_json::to_string_pretty(&report.json())
+                .map_err(|e| Failure::Run(format!("cannot serialise the result: {e}")))?;
+            output::print(&format!("{text}\n"))
+        }
+    }
+}
+
+struct Report<'a> {
+    st: SteadyState,
+    amplitude: f64,
+    kl: f64,
+    kl_source: String,
+    vehicle: &'a Vehicle,
+}
+
+impl Report<'_> {
+    fn g(&self) -> f64 {
+        self.vehicle.params.gravity_m_s2
+    }
+
+    fn linear_difference(&self) -> f64 {
+        (self.st.r_rad_s - self.st.linear_r_rad_s) / self.st.linear_r_rad_s
+    }
+
+    fn text(&self) -> String {
+        let st = &self.st;
+        let p = &self.vehicle.params;
+        let kl_text = if self.kl_source == "constant" {
+            sig(self.kl, 6)
+        } else {
+            format!(
+                "{} (from {} at this speed)",
+                sig(self.kl, 6),
+                self.kl_source
+            )
+        };
+        let radius = if st.radius_m.is_finite() {
+            format!("{} m", sig(st.radius_m, 6))
+        } else {
+            "∞ (straight)".into()
+        };
+        let mut s = String::new();
+        s.push_str(&help::wrap(&format!(
+            "Steady turn at {} m/s, front steer {}° ({} rad), Kl {}, rear steer {}°; hold mode; preset {}{}, tyre {}, aero {}",
+            sig(st.u_m_s, 6),
+            sig(self.amplitude, 6),
+            sig(self.amplitude.to_radians(), 6),
+            kl_text,
+            sig(self.kl * self.amplitude, 6),
+            self.vehicle.preset.name(),
+            self.vehicle.params_file.as_ref().map(|f| format!(" + {f}")).unwrap_or_default(),
+            p.tyre_model.name(),
+            p.aero_model.name(),
+        ), 0, 2));
+        let rows = [
+            (
+                "yaw rate r",
+                format!("{} rad/s", sig(st.r_rad_s, 6)),
+                format!("{} deg/s", sig(st.r_rad_s.to_degrees(), 6)),
+            ),
+            ("turning radius R*", radius, "√(u²+v²)/r".to_string()),
+            (
+                "lateral acceleration ay",
+                format!("{} m/s²", sig(st.ay_m_s2, 6)),
+                format!(
+                    "{} g (g = {} m/s²)",
+                    sig(st.ay_m_s2 / self.g(), 6),
+                    sig(self.g(), 6)
+                ),
+            ),
+            (
+                "sideslip β",
+                format!("{} rad", sig(st.sideslip_rad, 6)),
+                format!("{} deg", sig(st.sideslip_rad.to_degrees(), 6)),
+            ),
+            (
+                "lateral velocity v",
+                format!("{} m/s", sig(st.v_m_s, 6)),
+                String::new(),
+            ),
+            (
+                "roll φ",
+                format!("{} rad", sig(st.phi_rad, 6)),
+                format!("{} deg", sig(st.phi_rad.to_degrees(), 6)),
+            ),
+            (
+                "pitch θ",
+                format!("{} rad", sig(st.theta_rad, 6)),
+                format!("{} deg", sig(st.theta_rad.to_degrees(), 6)),
+            ),
+            (
+                "drive torque T",
+                format!("{} N·m", sig(st.drive_torque_nm, 6)),
+                "per rear wheel, holds u".to_string(),
+            ),
+        ];
+        for (name, a, b) in rows {
+            s.push_str(format!("  {name:<24} {a:<18} {b}").trim_end());
+            s.push('\n');
+        }
+        s.push_str(&help::wrap(
+            &format!(
+                "Found by Newton's method on v̇ = ṙ = ṗ = q̇ = 0 over (v, r, φ, θ), hold mode (u fixed, p = q = 0), started from the extended linear limit of MODEL.md §8 (c2): {} iterations, largest residual {}.",
+                st.iterations,
+                sig(st.residual, 3)
+            ),
+            0,
+            2,
+        ));
+        let d = self.linear_difference();
+        let cmp = if d.is_finite() {
+            format!(
+                "; the full model is {}% {} it",
+                sig(d.abs() * 100.0, 3),
+                if d < 0.0 { "below" } else { "above" }
+            )
+        } else {
+            String::new()
+        };
+        s.push_str(&help::wrap(
+            &format!(
+                "Linear bicycle model (MODEL.md §8 c1) at the same inputs: r = {} rad/s{}.",
+                sig(st.linear_r_rad_s, 6),
+                cmp
+            ),
+            0,
+            2,
+        ));
+        s
+    }
+
+    fn json(&self) -> SteadyJson<'_> {
+        let st = &self.st;
+        let p = &self.vehicle.params;
+        SteadyJson {
+            inputs: SteadyInputs {
+                speed_m_s: st.u_m_s,
+                amplitude_deg: self.amplitude,
+                steer_front_rad: self.amplitude.to_radians(),
+                kl: self.kl,
+                kl_source: &self.kl_source,
+                mode: "hold",
+                preset: self.vehicle.preset.name(),
+                params_file: self.vehicle.params_file.as_deref(),
+                tyre_model: p.tyre_model.name(),
+                aero_model: p.aero_model.name(),
+                engine_model: p.engine_model.name(),
+            },
+            yaw_rate_rad_s: st.r_rad_s,
+            yaw_rate_deg_s: st.r_rad_s.to_degrees(),
+            radius_m: st.radius_m,
+            ay_m_s2: st.ay_m_s2,
+            ay_g: st.ay_m_s2 / self.g(),
+            sideslip_rad: st.sideslip_rad,
+            sideslip_deg: st.sideslip_rad.to_degrees(),
+            v_m_s: st.v_m_s,
+            roll_rad: st.phi_rad,
+            roll_deg: st.phi_rad.to_degrees(),
+            pitch_rad: st.theta_rad,
+            pitch_deg: st.theta_rad.to_degrees(),
+            drive_torque_nm: st.drive_torque_nm,
+            solver: Solver {
+                method: "newton",
+                equations: "v̇ = ṙ = ṗ = q̇ = 0 over (v, r, φ, θ), hold mode, p = q = 0",
+                start: "extended linear limit, MODEL.md §8 (c2)",
+                iterations: st.iterations,
+                residual: st.residual,
+            },
+            linear_bicycle: Linear {
+                yaw_rate_rad_s: st.linear_r_rad_s,
+                relative_difference: self.linear_difference(),
+            },
+        }
+    }
+}
+
+/// `fourws steady --format json`. Non-finite values (the radius when straight) print as null.
+#[derive(Serialize)]
+struct SteadyJson<'a> {
+    inputs: SteadyInputs<'a>,
+    yaw_rate_rad_s: f64,
+    yaw_rate_deg_s: f64,
+    radius_m: f64,
+    ay_m_s2: f64,
+    ay_g: f64,
+    sideslip_rad: f64,
+    sideslip_deg: f64,
+    v_m_s: f64,
+    roll_rad: f64,
+    roll_deg: f64,
+    pitch_rad: f64,
+    pitch_deg: f64,
+    drive_torque_nm: f64,
+    solver: Solver,
+    linear_bicycle: Linear,
+}
+
+#[derive(Serialize)]
+struct SteadyInputs<'a> {
+    speed_m_s: f64,
+    amplitude_deg: f64,
+    steer_front_rad: f64,
+    kl: f64,
+    kl_source: &'a str,
+    mode: &'static str,
+    preset: &'static str,
+    params_file: Option<&'a str>,
+    tyre_model: &'static str,
+    aero_model: &'static str,
+    engine_model: &'static str,
+}
+
+#[derive(Serialize)]
+struct Solver {
+    method: &'static str,
+    equations: &'static str,
+    start: &'static str,
+    iterations: u32,
+    residual: f64,
+}
+
+#[derive(Serialize)]
+struct Linear {
+    yaw_rate_rad_s: f64,
+    relative_difference: f64,
+}

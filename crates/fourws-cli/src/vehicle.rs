@@ -1,0 +1,295 @@
+//! The vehicle a command runs: `--preset` as the base, then `--params FILE.json`, then each
+//! `--set NAME=VALUE`, then `--tyre`, `--aero`, `--engine`; checked by `Params::validate`.
+//!
+//! A parameter file is a JSON object of `Params` fields, exactly what `fourws params` prints;
+//! keys it leaves out keep the preset's values, unknown keys are rejected with their line.
+
+use crate::args::{Flag, Parsed};
+use crate::failure::{usage, Failure};
+use fourws_core::params::{spec_of, OPTION_SPECS};
+use fourws_core::{AeroModel, EngineModel, Params, Preset, TyreModel};
+use serde_json::Value;
+
+/// Help section of these options.
+pub const GROUP: &str = "Vehicle";
+
+/// The parameters and where they came from.
+#[derive(Debug, Clone)]
+pub struct Vehicle {
+    /// The checked parameter set.
+    pub params: Params,
+    /// The base preset.
+    pub preset: Preset,
+    /// The `--params` file, if any.
+    pub params_file: Option<String>,
+}
+
+/// Names of every preset, comma-separated.
+fn preset_names() -> String {
+    Preset::ALL.map(Preset::name).join(", ")
+}
+
+/// The vehicle options shared by `simulate`, `steady` and `params`.
+pub fn flags() -> Vec<Flag> {
+    vec![
+        Flag::new(GROUP, "--preset", "NAME", "base parameter set: paper = Table 1 of the paper, no suspension damping; damped = the same car with roll and pitch damping at ζ ≈ 0.3 (MODEL.md §9)")
+            .allowed(format!("one of {}", preset_names()))
+            .default("paper"),
+        Flag::new(GROUP, "--params", "FILE.json", "parameters from a JSON object as `fourws params` prints it; keys left out keep the preset's value, unknown keys are an error")
+            .allowed("a JSON file"),
+        Flag::new(GROUP, "--set", "NAME=VALUE", "set one parameter (any field `fourws params` prints, e.g. --set mass_sprung_kg=1300); repeatable, applied after --params")
+            .allowed("NAME=VALUE with NAME a parameter field")
+            .repeatable(),
+        Flag::new(GROUP, "--tyre", "LAW", "lateral tyre law: paper = cubic −(C1·α − C3·α³), which loses force past its 33° peak; saturate = the cubic held at its peak")
+            .allowed(choices(&TYRES))
+            .default("the preset's (paper)"),
+        Flag::new(GROUP, "--aero", "LAW", "drag law: quadratic = ½ρ·Cx·Ax·u|u|; paper_linear = ½ρ·Cx·Ax·u as eq. (23) prints it")
+            .allowed(choices(&AEROS))
+            .default("the preset's (quadratic)"),
+        Flag::new(GROUP, "--engine", "LAW", "engine torque law for --mode throttle: constant = throttle × engine_torque_nm; curve = the power curve of eqs. (30)–(31)")
+            .allowed(choices(&ENGINES))
+            .default("the preset's (constant)"),
+    ]
+}
+
+const TYRES: [(&str, TyreModel); 2] = [
+    ("paper", TyreModel::Paper),
+    ("saturate", TyreModel::Saturate),
+];
+const AEROS: [(&str, AeroModel); 2] = [
+    ("quadratic", AeroModel::Quadratic),
+    ("paper_linear", AeroModel::PaperLinear),
+];
+const ENGINES: [(&str, EngineModel); 2] = [
+    ("constant", EngineModel::Constant),
+    ("curve", EngineModel::Curve),
+];
+
+fn choices<T>(options: &[(&str, T)]) -> String {
+    format!(
+        "one of {}",
+        options
+            .iter()
+            .map(|(n, _)| *n)
+            .collect::<Vec<_>>()
+            .join(", ")
+    )
+}
+
+/// Builds the vehicle from the parsed options.
+pub fn build(args: &Parsed) -> Result<Vehicle, Failure> {
+    let presets: Vec<(&str, Preset)> = Preset::ALL.iter().map(|p| (p.name(), *p)).collect();
+    let preset = args.choice("--preset", &presets)?.unwrap_or(Preset::Paper);
+    let mut params = preset.params();
+    let params_file = args.text("--params").map(str::to_string);
+    if let Some(path) = &params_file {
+        params = read_params_file(path, params)?;
+    }
+    for assignment in args.all("--set") {
+        apply_set(&mut params, assignment)?;
+    }
+    if let Some(t) = args.choice("--tyre", &TYRES)? {
+        params.tyre_model = t;
+    }
+    if let Some(a) = args.choice("--aero", &AEROS)? {
+        params.aero_model = a;
+    }
+    if let Some(e) = args.choice("--engine", &ENGINES)? {
+        params.engine_model = e;
+    }
+    params.validate().map_err(|e| usage(e.to_string()))?;
+    Ok(Vehicle {
+        params,
+        preset,
+        params_file,
+    })
+}
+
+/// `--set NAME=VALUE`.
+fn apply_set(params: &mut Params, assignment: &str) -> Result<(), Failure> {
+    let err = |m: String| usage(format!("--set {assignment}: {m}"));
+    let Some((name, value)) = assignment.split_once('=') else {
+        return Err(err(
+            "expected NAME=VALUE, e.g. --set mass_sprung_kg=1300".into()
+        ));
+    };
+    let (name, value) = (name.trim(), value.trim());
+    if let Some(spec) = spec_of(name) {
+        let x = match value.parse::<f64>() {
+            Ok(x) if x.is_finite() => x,
+            _ => {
+                return Err(err(format!(
+                    "{value} is not a finite number (allowed: {} {})",
+                    crate::numfmt::range(spec.min, spec.max),
+                    spec.unit
+                )))
+            }
+        };
+        params.set(name, x).map_err(|e| err(e.to_string()))?;
+    } else if OPTION_SPECS.iter().any(|(n, _)| *n == name) {
+        params
+            .set_option(name, value)
+            .map_err(|e| err(e.to_string()))?;
+    } else {
+        return Err(err(format!(
+            "unknown parameter \"{name}\"{} (fourws params --format text lists them)",
+            suggest(name)
+        )));
+    }
+    params.validate().map_err(|e| err(e.to_string()))
+}
+
+/// `; did you mean "x"?` for a near miss of a parameter name.
+fn suggest(name: &str) -> String {
+    let names: Vec<&str> = fourws_core::PARAM_SPECS
+        .iter()
+        .map(|s| s.name)
+        .chain(OPTION_SPECS.iter().map(|(n, _)| *n))
+        .collect();
+    let prefixed = names
+        .iter()
+        .copied()
+        .find(|n| name.len() >= 3 && n.starts_with(name));
+    let limit = (name.chars().count() / 4).clamp(1, 3);
+    let close = names
+        .iter()
+        .map(|n| (crate::args::edit_distance(name, n), *n))
+        .filter(|(d, _)| *d <= limit)
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, n)| n);
+    prefixed
+        .or(close)
+        .map(|n| format!("; did you mean \"{n}\"?"))
+        .unwrap_or_default()
+}
+
+/// Reads a parameter file over `base`. Every problem names the file, the field and its line.
+pub fn read_params_file(path: &str, base: Params) -> Result<Params, Failure> {
+    let err = |m: String| usage(format!("--params {path}: {m}"));
+    let text = std::fs::read_to_string(path).map_err(|e| err(crate::tables::io_reason(&e)))?;
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text); // byte-order mark of some editors
+    let value: Value = serde_json::from_str(text).map_err(|e| err(json_reason(&e)))?;
+    let Value::Object(file) = value else {
+        return Err(err(format!(
+            "expected a JSON object of parameters (as `fourws params` prints), found {}",
+            describe(&value)
+        )));
+    };
+    let Ok(Value::Object(mut merged)) = serde_json::to_value(base) else {
+        return Err(Failure::Run(
+            "internal error: the parameters do not serialise to a JSON object".into(),
+        ));
+    };
+    let mut entries: Vec<(Vec<usize>, &String, &Value)> = file
+        .iter()
+        .map(|(k, v)| (key_lines(text, k), k, v))
+        .collect();
+    entries.sort_by_key(|(lines, _, _)| lines.first().copied().unwrap_or(usize::MAX));
+    for (lines, key, value) in entries {
+        let at = lines
+            .first()
+            .map(|l| format!(" at line {l}"))
+            .unwrap_or_default();
+        if lines.len() > 1 {
+            let list: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+            return Err(err(format!(
+                "field \"{key}\" is given twice (lines {})",
+                list.join(", ")
+            )));
+        }
+        if !merged.contains_key(key.as_str()) {
+            return Err(err(format!(
+                "unknown field \"{key}\"{at}{} (`fourws params` prints every field)",
+                suggest(key)
+            )));
+        }
+        check_field(key, value).map_err(|m| err(format!("{m}{at}")))?;
+        merged.insert(key.clone(), value.clone());
+    }
+    let params: Params =
+        serde_json::from_value(Value::Object(merged)).map_err(|e| err(json_reason(&e)))?;
+    params.validate().map_err(|e| err(e.to_string()))?;
+    Ok(params)
+}
+
+/// Type and range of one field, with a message naming it.
+fn check_field(key: &str, value: &Value) -> Result<(), String> {
+    if let Some(spec) = spec_of(key) {
+        let Some(x) = value.as_f64() else {
+            return Err(format!(
+                "field \"{key}\" must be a number ({} {}), found {}",
+                crate::numfmt::range(spec.min, spec.max),
+                spec.unit,
+                describe(value)
+            ));
+        };
+        let mut probe = Params::default();
+        return probe.set(key, x).map_err(|e| e.to_string());
+    }
+    if let Some((_, allowed)) = OPTION_SPECS.iter().find(|(n, _)| *n == key) {
+        let ok = value.as_str().is_some_and(|s| allowed.contains(&s));
+        if !ok {
+            return Err(format!(
+                "field \"{key}\" is {}, not one of: {}",
+                describe(value),
+                allowed.join(", ")
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Lines (1-based) where `"key"` appears as an object key.
+fn key_lines(text: &str, key: &str) -> Vec<usize> {
+    let Ok(quoted) = serde_json::to_string(key) else {
+        return Vec::new();
+    };
+    let mut lines = Vec::new();
+    let mut from = 0;
+    while let Some(pos) = text[from..].find(&quoted) {
+        let start = from + pos;
+        let after = start + quoted.len();
+        if text[after..].trim_start().starts_with(':') {
+            lines.push(text[..start].matches('\n').count() + 1);
+        }
+        from = after;
+    }
+    lines
+}
+
+/// A short description of a JSON value for messages.
+fn describe(v: &Value) -> String {
+    match v {
+        Value::Null => "null".into(),
+        Value::Bool(b) => b.to_string(),
+        Value::Number(n) => n.to_string(),
+        Value::String(s) => format!("\"{s}\""),
+        Value::Array(_) => "an array".into(),
+        Value::Object(_) => "an object".into(),
+    }
+}
+
+/// serde_json's message, reworded: quotes instead of backticks, no long "expected one of" list,
+/// then the position.
+pub fn json_reason(e: &serde_json::Error) -> String {
+    let full = e.to_string();
+    let mut msg = match full.rfind(" at line ") {
+        Some(i) if e.line() > 0 => full[..i].to_string(),
+        _ => full,
+    };
+    if let Some(i) = msg.find(", expected one of") {
+        msg.truncate(i);
+    }
+    let msg = msg.replace('`', "\"");
+    if e.line() > 0 {
+        format!("{msg} at line {}, column {}", e.line(), e.column())
+    } else {
+        msg
+    }
+}
+
+/// Every parameter of `params` as pretty JSON, in declaration order (what `--params` reads).
+pub fn to_json(params: &Params) -> Result<String, Failure> {
+    serde_json::to_string_pretty(params)
+        .map_err(|e| Failure::Run(format!("cannot serialise the parameters: {e}")))
+}

@@ -1,0 +1,391 @@
+//! The live simulator: up to four vehicles under the same driver inputs, each with its own
+//! Kl, advanced once per animation frame into a preallocated sample buffer.
+
+use crate::params_js::params_from_js;
+use fourws_core::channels::{self, N_CHANNELS};
+use fourws_core::inputs::{KL_MAX, SPEED_MAX_M_S, STEER_MAX_RAD};
+use fourws_core::run::{outputs_at, step_with};
+use fourws_core::scenario::Drive;
+use fourws_core::tyre::peak_slip_rad;
+use fourws_core::{Inputs, Longitudinal, Outputs, Params, RearSteer, Scenario, ScenarioKind, State};
+use wasm_bindgen::prelude::*;
+
+/// Most vehicles at once.
+pub const MAX_VEHICLES: usize = 4;
+/// Internal fixed step (MODEL.md §7), s.
+pub const DT_S: f64 = 1.0e-3;
+/// Longest frame advanced in one call, s: a background tab cannot explode the step count.
+pub const FRAME_DT_MAX_S: f64 = 0.25;
+const MAX_SUBSTEPS: usize = (FRAME_DT_MAX_S / DT_S) as usize + 1;
+/// Longest prediction horizon, s.
+pub const PREDICT_MAX_S: f64 = 20.0;
+const PREDICT_MAX_POINTS: usize = 2001;
+/// |sideslip| beyond which a vehicle counts as spun, rad (30°).
+const SPUN_SIDESLIP_RAD: f64 = 30.0 * core::f64::consts::PI / 180.0;
+
+/// Vehicle status codes (see `statusMessage`).
+const OK: u8 = 0;
+const PAST_PEAK: u8 = 1;
+const SPUN: u8 = 2;
+const STOPPED: u8 = 3;
+
+/// What the driver does now: manual steer or a scenario started at `t0`, shared by all vehicles.
+#[derive(Clone, Copy)]
+struct LiveDrive {
+    steer_rad: f64,
+    preset: Option<(Scenario, f64)>,
+    kl: f64,
+    target_m_s: f64,
+}
+
+impl Drive for LiveDrive {
+    fn inputs_at(&self, t_s: f64) -> Inputs {
+        let steer = match self.preset {
+            Some((sc, t0)) => sc.steer_rad(t_s - t0),
+            None => self.steer_rad,
+        };
+        Inputs {
+            steer_front_rad: steer,
+            rear_steer: RearSteer::Ratio(self.kl),
+            longitudinal: Longitudinal::Track { target_m_s: self.target_m_s },
+        }
+    }
+}
+
+/// The live simulation behind the page. Call `free()` when discarding it.
+#[wasm_bindgen]
+pub struct Simulator {
+    params: Params,
+    vehicles: usize,
+    kl: [f64; MAX_VEHICLES],
+    states: [State; MAX_VEHICLES],
+    status: [u8; MAX_VEHICLES],
+    messages: [String; MAX_VEHICLES],
+    steer_rad: f64,
+    preset: Option<(Scenario, f64)>,
+    target_m_s: f64,
+    start_speed_m_s: f64,
+    sample_every: u32,
+    substep: u64,
+    carry_s: f64,
+    time_s: f64,
+    samples: Vec<f64>,
+    latest: Vec<f64>,
+    prediction: Vec<f64>,
+}
+
+fn check(name: &str, value: f64, min: f64, max: f64, unit: &str) -> Result<(), JsError> {
+    if value.is_finite() && value >= min && value <= max {
+        Ok(())
+    } else {
+        Err(JsError::new(&format!("{name} = {value} is outside its allowed range [{min}, {max}]{unit}")))
+    }
+}
+
+#[wasm_bindgen]
+impl Simulator {
+    /// A simulator with `params` (paper defaults for missing fields) and 1–4 vehicles, at rest
+    /// at the origin moving at 20 m/s, target speed 20 m/s.
+    #[wasm_bindgen(constructor)]
+    pub fn new(params: JsValue, vehicles: Option<usize>) -> Result<Simulator, JsError> {
+        let params = params_from_js(&params)?;
+        let n = vehicles.unwrap_or(1);
+        check("vehicles", n as f64, 1.0, MAX_VEHICLES as f64, "")?;
+        let mut sim = Simulator {
+            params,
+            vehicles: n,
+            kl: [0.0; MAX_VEHICLES],
+            states: [State::straight(20.0); MAX_VEHICLES],
+            status: [OK; MAX_VEHICLES],
+            messages: Default::default(),
+            steer_rad: 0.0,
+            preset: None,
+            target_m_s: 20.0,
+            start_speed_m_s: 20.0,
+            sample_every: 10,
+            substep: 0,
+            carry_s: 0.0,
+            time_s: 0.0,
+            samples: vec![0.0; MAX_SUBSTEPS * MAX_VEHICLES * N_CHANNELS],
+            latest: vec![0.0; MAX_VEHICLES * N_CHANNELS],
+            prediction: vec![0.0; MAX_VEHICLES * PREDICT_MAX_POINTS * 2],
+        };
+        sim.refresh_latest();
+        Ok(sim)
+    }
+
+    /// Number of vehicles.
+    #[wasm_bindgen(getter)]
+    pub fn vehicles(&self) -> usize {
+        self.vehicles
+    }
+
+    /// Channels per sample.
+    #[wasm_bindgen(getter)]
+    pub fn channels(&self) -> usize {
+        N_CHANNELS
+    }
+
+    /// Simulated time, s.
+    #[wasm_bindgen(getter)]
+    pub fn time(&self) -> f64 {
+        self.time_s
+    }
+
+    /// Substeps per recorded sample.
+    #[wasm_bindgen(getter, js_name = sampleEvery)]
+    pub fn sample_every(&self) -> u32 {
+        self.sample_every
+    }
+
+    /// Sets the substeps per recorded sample (1–1000).
+    #[wasm_bindgen(setter, js_name = sampleEvery)]
+    pub fn set_sample_every(&mut self, n: u32) {
+        self.sample_every = n.clamp(1, 1000);
+    }
+
+    /// Sets the number of vehicles (1–4); all restart from the start state.
+    #[wasm_bindgen(js_name = setVehicles)]
+    pub fn set_vehicles(&mut self, n: usize) -> Result<(), JsError> {
+        check("vehicles", n as f64, 1.0, MAX_VEHICLES as f64, "")?;
+        self.vehicles = n;
+        self.reset(self.start_speed_m_s)
+    }
+
+    /// Sets vehicle `i`'s ratio Kl (−1…1).
+    #[wasm_bindgen(js_name = setKl)]
+    pub fn set_kl(&mut self, i: usize, kl: f64) -> Result<(), JsError> {
+        check("vehicle", i as f64, 0.0, (MAX_VEHICLES - 1) as f64, "")?;
+        check("kl", kl, -KL_MAX, KL_MAX, "")?;
+        self.kl[i] = kl;
+        Ok(())
+    }
+
+    /// Sets the manual front road-wheel angle, degrees.
+    #[wasm_bindgen(js_name = setSteerDeg)]
+    pub fn set_steer_deg(&mut self, deg: f64) -> Result<(), JsError> {
+        let lim = STEER_MAX_RAD.to_degrees();
+        check("steer_deg", deg, -lim, lim, " degrees")?;
+        self.steer_rad = deg.to_radians();
+        Ok(())
+    }
+
+    /// Sets the target speed of the speed tracker, m/s (0–60).
+    #[wasm_bindgen(js_name = setSpeedTarget)]
+    pub fn set_speed_target(&mut self, mps: f64) -> Result<(), JsError> {
+        check("speed_target_m_s", mps, 0.0, SPEED_MAX_M_S, " m/s")?;
+        self.target_m_s = mps;
+        Ok(())
+    }
+
+    /// `'manual'`, or a scenario that drives the steering from now on with amplitude `amplitude_deg`.
+    #[wasm_bindgen(js_name = setPreset)]
+    pub fn set_preset(&mut self, name: &str, amplitude_deg: f64) -> Result<(), JsError> {
+        if name == "manual" {
+            self.preset = None;
+            return Ok(());
+        }
+        let kind = ScenarioKind::from_name(name).filter(|k| *k != ScenarioKind::Table).ok_or_else(|| {
+            JsError::new(&format!("preset '{name}' is not one of: manual, ramp, saw, halfsaw, step, sine, constant, none"))
+        })?;
+        let sc = Scenario::new(kind).with_amplitude_deg(amplitude_deg);
+        sc.validate().map_err(crate::js_err)?;
+        self.preset = Some((sc, self.time_s));
+        Ok(())
+    }
+
+    /// Replaces the parameters (validated); the state is kept.
+    #[wasm_bindgen(js_name = setParams)]
+    pub fn set_params(&mut self, params: JsValue) -> Result<(), JsError> {
+        self.params = params_from_js(&params)?;
+        self.refresh_latest();
+        Ok(())
+    }
+
+    /// Back to t = 0: every vehicle at the origin heading +X at `speed_mps`.
+    pub fn reset(&mut self, speed_mps: f64) -> Result<(), JsError> {
+        check("speed", speed_mps, 0.0, SPEED_MAX_M_S, " m/s")?;
+        self.start_speed_m_s = speed_mps;
+        self.time_s = 0.0;
+        self.carry_s = 0.0;
+        self.substep = 0;
+        self.states = [State::straight(speed_mps); MAX_VEHICLES];
+        self.status = [OK; MAX_VEHICLES];
+        for m in self.messages.iter_mut() {
+            m.clear();
+        }
+        if let Some((_, t0)) = self.preset.as_mut() {
+            *t0 = 0.0;
+        }
+        self.refresh_latest();
+        Ok(())
+    }
+
+    /// Advances by `frame_dt_s` (clamped to [0, 0.25] s) in 1 ms substeps; returns the number
+    /// of samples written per vehicle (readable at `samplesPtr()` until the next call).
+    pub fn advance(&mut self, frame_dt_s: f64) -> usize {
+        let dt = if frame_dt_s.is_finite() { frame_dt_s.clamp(0.0, FRAME_DT_MAX_S) } else { 0.0 };
+        self.carry_s += dt;
+        let n = ((self.carry_s + 1e-9) / DT_S).floor() as usize;
+        let n = n.min(MAX_SUBSTEPS);
+        self.carry_s = (self.carry_s - n as f64 * DT_S).max(0.0);
+        let mut written = 0;
+        let stride = self.vehicles * N_CHANNELS;
+        for _ in 0..n {
+            let record = self.substep % self.sample_every as u64 == 0;
+            let t_next = self.time_s + DT_S;
+            for v in 0..self.vehicles {
+                let drive = self.drive(v);
+                let before = self.states[v];
+                let base = written * stride + v * N_CHANNELS;
+                if self.status[v] == STOPPED {
+                    // A stopped vehicle repeats its last finite sample: never a NaN on screen.
+                    if record {
+                        self.copy_latest_into_samples(v, base);
+                    }
+                    continue;
+                }
+                match step_with(&self.params, &mut self.states[v], &drive, DT_S) {
+                    Ok(out) => {
+                        self.update_status(v, &out);
+                        if record {
+                            self.samples[base..base + N_CHANNELS].copy_from_slice(&channels::sample(&before, &out));
+                        }
+                        // Keep every vehicle on the same clock, whatever rounding did.
+                        self.states[v].t_s = t_next;
+                    }
+                    Err(e) => {
+                        self.stop(v, &e.to_string());
+                        if record {
+                            self.copy_latest_into_samples(v, base);
+                        }
+                    }
+                }
+            }
+            if record {
+                written += 1;
+            }
+            self.substep += 1;
+            self.time_s = t_next;
+        }
+        self.refresh_latest();
+        written
+    }
+
+    /// Byte offset of the samples of the last `advance`: `[sample][vehicle][channel]` f64.
+    #[wasm_bindgen(js_name = samplesPtr)]
+    pub fn samples_ptr(&self) -> usize {
+        self.samples.as_ptr() as usize
+    }
+
+    /// Byte offset of each vehicle's sample at the current state: `[vehicle][channel]` f64.
+    #[wasm_bindgen(js_name = latestPtr)]
+    pub fn latest_ptr(&self) -> usize {
+        self.latest.as_ptr() as usize
+    }
+
+    /// Status of vehicle `i`: 0 ok, 1 tyre slip past its peak, 2 spun, 3 stopped (non-finite).
+    pub fn status(&self, i: usize) -> u8 {
+        self.status.get(i).copied().unwrap_or(OK)
+    }
+
+    /// Plain-language text of vehicle `i`'s status ('' when ok).
+    #[wasm_bindgen(js_name = statusMessage)]
+    pub fn status_message(&self, i: usize) -> String {
+        match self.status(i) {
+            PAST_PEAK => "outside the model's range: tyre slip past its peak — the paper's cubic tyre loses grip here".into(),
+            SPUN => "vehicle spun: sideslip beyond 30° — press reset".into(),
+            STOPPED => format!("stopped: {} — press reset", self.messages[i]),
+            _ => String::new(),
+        }
+    }
+
+    /// Predicts each vehicle's path over `horizon_s` (≤ 20 s) at step `dt_s` (5–50 ms) with the
+    /// inputs held as they are now; returns points per vehicle (at `predictionPtr()`, x then y).
+    pub fn predict(&mut self, horizon_s: f64, dt_s: f64) -> usize {
+        let horizon = if horizon_s.is_finite() { horizon_s.clamp(0.0, PREDICT_MAX_S) } else { 0.0 };
+        let dt = if dt_s.is_finite() { dt_s.clamp(0.005, 0.05) } else { 0.02 };
+        let points = ((horizon / dt) as usize + 1).min(PREDICT_MAX_POINTS);
+        for v in 0..self.vehicles {
+            let mut drive = self.drive(v);
+            // "If the inputs stay as they are": freeze a preset's steering at its current value.
+            drive.steer_rad = drive.inputs_at(self.time_s).steer_front_rad;
+            drive.preset = None;
+            let mut s = self.states[v];
+            let base = v * PREDICT_MAX_POINTS * 2;
+            let mut ok = self.status[v] != STOPPED;
+            for k in 0..points {
+                self.prediction[base + 2 * k] = s.x_m;
+                self.prediction[base + 2 * k + 1] = s.y_m;
+                if ok && k + 1 < points && step_with(&self.params, &mut s, &drive, dt).is_err() {
+                    ok = false;
+                }
+            }
+        }
+        points
+    }
+
+    /// Byte offset of the prediction: `[vehicle][point][x, y]` f64, 2001 points per vehicle slot.
+    #[wasm_bindgen(js_name = predictionPtr)]
+    pub fn prediction_ptr(&self) -> usize {
+        self.prediction.as_ptr() as usize
+    }
+
+    /// Stride between vehicles in the prediction buffer, in points.
+    #[wasm_bindgen(getter, js_name = predictionStride)]
+    pub fn prediction_stride(&self) -> usize {
+        PREDICT_MAX_POINTS
+    }
+}
+
+impl Simulator {
+    fn drive(&self, v: usize) -> LiveDrive {
+        LiveDrive { steer_rad: self.steer_rad, preset: self.preset, kl: self.kl[v], target_m_s: self.target_m_s }
+    }
+
+    fn copy_latest_into_samples(&mut self, v: usize, base: usize) {
+        let (samples, latest) = (&mut self.samples, &self.latest);
+        samples[base..base + N_CHANNELS].copy_from_slice(&latest[v * N_CHANNELS..(v + 1) * N_CHANNELS]);
+    }
+
+    fn stop(&mut self, v: usize, why: &str) {
+        self.status[v] = STOPPED;
+        self.messages[v] = why.to_string();
+    }
+
+    fn update_status(&mut self, v: usize, out: &Outputs) {
+        if self.status[v] == SPUN || self.status[v] == STOPPED {
+            return;
+        }
+        let p = &self.params;
+        let pk_f = peak_slip_rad(p.c1_front_n_per_rad, p.c3_front_n_per_rad3);
+        let pk_r = peak_slip_rad(p.c1_rear_n_per_rad, p.c3_rear_n_per_rad3);
+        let past = out.slip_rad[..2].iter().any(|a| a.abs() > pk_f) || out.slip_rad[2..].iter().any(|a| a.abs() > pk_r);
+        // Sideslip only means something once the car moves.
+        let spun = out.sideslip_rad.abs() > SPUN_SIDESLIP_RAD && self.states[v].speed_m_s() > 1.0;
+        self.status[v] = if spun {
+            SPUN
+        } else if past {
+            PAST_PEAK
+        } else {
+            OK
+        };
+    }
+
+    fn refresh_latest(&mut self) {
+        for v in 0..self.vehicles {
+            if self.status[v] == STOPPED {
+                continue;
+            }
+            let drive = self.drive(v);
+            let mut s = self.states[v];
+            s.t_s = self.time_s;
+            match outputs_at(&self.params, &s, &drive) {
+                Ok(out) => {
+                    self.latest[v * N_CHANNELS..(v + 1) * N_CHANNELS].copy_from_slice(&channels::sample(&s, &out));
+                }
+                Err(e) => self.stop(v, &e.to_string()),
+            }
+        }
+    }
+}

@@ -1,0 +1,156 @@
+//! The adapter under wasm-bindgen-test, in Node and in headless Chromium: the golden digest
+//! is bit-identical to the native one, the per-frame path behaves as API.md says, and bad
+//! values throw errors that name the field.
+#![cfg(target_arch = "wasm32")]
+
+use fourws_wasm::*;
+use js_sys::{Object, Reflect};
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::wasm_bindgen_test;
+
+mod golden {
+    include!("../../fourws-core/tests/golden_value.rs");
+}
+
+fn message(e: wasm_bindgen::JsError) -> String {
+    let v: JsValue = e.into();
+    v.dyn_into::<js_sys::Error>().map(|e| String::from(e.message())).unwrap_or_default()
+}
+
+fn obj(fields: &[(&str, JsValue)]) -> JsValue {
+    let o = Object::new();
+    for (k, v) in fields {
+        Reflect::set(&o, &JsValue::from_str(k), v).unwrap();
+    }
+    o.into()
+}
+
+#[wasm_bindgen_test]
+fn golden_digest_is_bit_identical_to_native() {
+    assert_eq!(golden_digest().unwrap(), format!("{:016x}", golden::GOLDEN_DIGEST));
+}
+
+#[wasm_bindgen_test]
+fn bad_parameter_throws_naming_the_field_and_range() {
+    let e = Simulator::new(obj(&[("mass_sprung_kg", JsValue::from_f64(-1.0))]), None).err().expect("must throw");
+    let m = message(e);
+    assert!(m.contains("mass_sprung_kg") && m.contains("-1") && m.contains("[50, 20000]"), "{m}");
+    let e = Simulator::new(obj(&[("no_such_field", JsValue::from_f64(1.0))]), None).err().expect("must throw");
+    assert!(message(e).contains("no_such_field"));
+    let e = Simulator::new(obj(&[("h_m", JsValue::from_str("tall"))]), None).err().expect("must throw");
+    assert!(message(e).contains("h_m"));
+    let e = Simulator::new(obj(&[("tyre_model", JsValue::from_str("slick"))]), None).err().expect("must throw");
+    assert!(message(e).contains("tyre_model"));
+}
+
+#[wasm_bindgen_test]
+fn frame_dt_is_clamped_and_substeps_counted() {
+    let mut sim = Simulator::new(JsValue::UNDEFINED, Some(2)).unwrap();
+    sim.set_sample_every(1);
+    // A 100 s "frame" (background tab) advances at most 0.25 s.
+    let n = sim.advance(100.0);
+    assert_eq!(n, 250);
+    assert!((sim.time() - 0.25).abs() < 1e-12);
+    // Fractions of a substep carry over.
+    sim.set_sample_every(10);
+    let mut total = 0;
+    for _ in 0..60 {
+        total += sim.advance(1.0 / 60.0);
+    }
+    assert!((sim.time() - 1.25).abs() < 1.5e-3, "t = {}", sim.time());
+    assert!((99..=101).contains(&total), "{total}");
+    assert_eq!(sim.advance(f64::NAN), 0);
+}
+
+fn latest(sim: &Simulator, v: usize, channel: &str) -> f64 {
+    let i = fourws_core::channels::index_of(channel).unwrap();
+    let ptr = sim.latest_ptr() as *const f64;
+    // The test runs inside the module's own memory, so the pointer is directly readable.
+    unsafe { *ptr.add(v * sim.channels() + i) }
+}
+
+#[wasm_bindgen_test]
+fn steering_right_turns_right_and_kl_orders_the_yaw_rates() {
+    let mut sim = Simulator::new(JsValue::UNDEFINED, Some(3)).unwrap();
+    for (i, kl) in [-0.3, 0.0, 0.3].into_iter().enumerate() {
+        sim.set_kl(i, kl).unwrap();
+    }
+    sim.set_steer_deg(2.0).unwrap();
+    for _ in 0..(8 * 60) {
+        sim.advance(1.0 / 60.0);
+    }
+    let r: Vec<f64> = (0..3).map(|v| latest(&sim, v, "r")).collect();
+    assert!(r[0] > r[1] && r[1] > r[2] && r[2] > 0.0, "{r:?}");
+    let radius: Vec<f64> = (0..3).map(|v| latest(&sim, v, "radius_m")).collect();
+    assert!(radius[0] < radius[1] && radius[1] < radius[2], "{radius:?}");
+    for v in 0..3 {
+        assert_eq!(sim.status(v), 0);
+    }
+    sim.set_steer_deg(-2.0).unwrap();
+    for _ in 0..(8 * 60) {
+        sim.advance(1.0 / 60.0);
+    }
+    assert!(latest(&sim, 1, "r") < 0.0);
+}
+
+#[wasm_bindgen_test]
+fn speed_follows_the_target_through_the_torques() {
+    let mut sim = Simulator::new(JsValue::UNDEFINED, None).unwrap();
+    sim.set_speed_target(10.0).unwrap();
+    for _ in 0..(15 * 60) {
+        sim.advance(1.0 / 60.0);
+    }
+    let u = latest(&sim, 0, "u");
+    assert!((u - 10.0).abs() < 0.1, "u = {u}");
+    assert!(latest(&sim, 0, "drive_torque_nm") > 0.0, "holding speed needs drive torque");
+    assert!(sim.set_speed_target(61.0).is_err());
+    sim.reset(0.0).unwrap();
+    assert_eq!(sim.time(), 0.0);
+    assert_eq!(latest(&sim, 0, "x"), 0.0);
+}
+
+#[wasm_bindgen_test]
+fn presets_drive_the_steering_from_the_current_time() {
+    let mut sim = Simulator::new(JsValue::UNDEFINED, None).unwrap();
+    for _ in 0..60 {
+        sim.advance(1.0 / 60.0);
+    }
+    sim.set_preset("ramp", 2.0).unwrap();
+    for _ in 0..(2 * 60) {
+        sim.advance(1.0 / 60.0);
+    }
+    // 2 s into a ramp that starts at 0.5 s and lasts 1 s: at the amplitude.
+    assert!((latest(&sim, 0, "delta_f_rad") - 2f64.to_radians()).abs() < 1e-12);
+    assert!(sim.set_preset("wiggle", 2.0).is_err());
+    sim.set_preset("manual", 0.0).unwrap();
+}
+
+#[wasm_bindgen_test]
+fn scenario_csv_has_the_cli_columns() {
+    let cfg = obj(&[
+        ("input", JsValue::from_str("saw")),
+        ("kl", JsValue::from_f64(0.3)),
+        ("duration", JsValue::from_f64(0.5)),
+        ("every", JsValue::from_f64(100.0)),
+    ]);
+    let csv = scenario_csv(cfg).unwrap();
+    assert!(csv.starts_with("t,x,y,psi,u,v,r,phi,theta,ay,"));
+    assert_eq!(csv.lines().count(), 1 + 6);
+}
+
+#[wasm_bindgen_test]
+fn prediction_extends_the_current_turn() {
+    let mut sim = Simulator::new(JsValue::UNDEFINED, None).unwrap();
+    sim.set_steer_deg(3.0).unwrap();
+    for _ in 0..(3 * 60) {
+        sim.advance(1.0 / 60.0);
+    }
+    let n = sim.predict(5.0, 0.02);
+    assert_eq!(n, 251);
+    let p = sim.prediction_ptr() as *const f64;
+    let (x0, y0, xn, yn) = unsafe { (*p, *p.add(1), *p.add(2 * (n - 1)), *p.add(2 * (n - 1) + 1)) };
+    assert_eq!((x0, y0), (latest(&sim, 0, "x"), latest(&sim, 0, "y")));
+    let dist = ((xn - x0).powi(2) + (yn - y0).powi(2)).sqrt();
+    assert!(dist > 20.0 && dist < 110.0, "moved {dist} m in 5 s at 20 m/s on a curve");
+    assert!(yn > y0, "a right turn moves towards +Y");
+}

@@ -1,0 +1,187 @@
+// The top view's camera: follows the car, fits the whole path, or stays where the user dragged it;
+// zoom with the wheel, a pinch, the +/− buttons or keys. Scale is in CSS pixels per metre.
+
+const MIN_SCALE = 0.2;
+const MAX_SCALE = 250;
+const DEFAULT_SCALE = 22;
+const SMOOTH = 0.22; // fraction of the remaining way covered per frame
+
+function clampScale(s) {
+  return Math.min(MAX_SCALE, Math.max(MIN_SCALE, s));
+}
+
+export class Camera {
+  constructor(view) {
+    this.view = view;
+    this.mode = 'follow'; // 'follow' | 'fit' | 'free'
+    this.scale = DEFAULT_SCALE;
+    this.followScale = DEFAULT_SCALE;
+    this.cx = 0;
+    this.cy = 0;
+    this.offX = 0; // follow mode: centre − car, eased to 0 after a mode change
+    this.offY = 0;
+    this.onModeChange = null;
+    this._pointers = new Map();
+    this._pinch = 0;
+  }
+
+  setMode(mode) {
+    if (mode === this.mode) return;
+    if (mode === 'follow') {
+      this.offX = this.cx - this.view.car.x;
+      this.offY = this.cy - this.view.car.y;
+      if (!Number.isFinite(this.offX) || !Number.isFinite(this.offY)) this.offX = this.offY = 0;
+    }
+    this.mode = mode;
+    this.view.dirty = true;
+    if (this.onModeChange) this.onModeChange(mode);
+  }
+
+  /** Moves towards the mode's target; returns true while still moving (needs another frame). */
+  tick(car) {
+    let moving = false;
+    if (this.mode === 'follow') {
+      if (Math.abs(this.offX) + Math.abs(this.offY) > 1e-3) {
+        this.offX *= 1 - SMOOTH;
+        this.offY *= 1 - SMOOTH;
+        moving = true;
+      } else {
+        this.offX = this.offY = 0;
+      }
+      if (Number.isFinite(car.x) && Number.isFinite(car.y)) {
+        this.cx = car.x + this.offX;
+        this.cy = car.y + this.offY;
+      }
+      moving = this._easeScale(this.followScale) || moving;
+    } else if (this.mode === 'fit') {
+      const b = this.view._bounds;
+      let x0 = car.x, y0 = car.y, x1 = car.x, y1 = car.y;
+      if (this.view.trail.bounds(b)) {
+        x0 = Math.min(x0, b[0]); y0 = Math.min(y0, b[1]);
+        x1 = Math.max(x1, b[2]); y1 = Math.max(y1, b[3]);
+      }
+      if (!Number.isFinite(x0 + y0 + x1 + y1)) return false;
+      const margin = 3; // metres: the car's size
+      const w = x1 - x0 + 2 * margin, h = y1 - y0 + 2 * margin;
+      // Keep clear of the overlays: the legend and close-up on the right, the axes and scale bar on the left.
+      const pad = this.view.fitPadding;
+      const availW = Math.max(40, this.view.cssW - pad.left - pad.right);
+      const availH = Math.max(40, this.view.cssH - pad.top - pad.bottom);
+      const target = clampScale(Math.min(availW / w, availH / h, 60));
+      // Centre of the free area, in world terms at the target scale.
+      const shiftX = (pad.left - pad.right) / 2 / target, shiftY = (pad.top - pad.bottom) / 2 / target;
+      const tx = (x0 + x1) / 2 - shiftX, ty = (y0 + y1) / 2 - shiftY;
+      const dx = tx - this.cx, dy = ty - this.cy;
+      if (Math.abs(dx) + Math.abs(dy) > 1e-3 * Math.max(1, w)) {
+        this.cx += dx * SMOOTH;
+        this.cy += dy * SMOOTH;
+        moving = true;
+      } else {
+        this.cx = tx;
+        this.cy = ty;
+      }
+      moving = this._easeScale(target) || moving;
+    }
+    return moving;
+  }
+
+  _easeScale(target) {
+    const ratio = target / this.scale;
+    if (Math.abs(ratio - 1) < 1e-3) {
+      this.scale = target;
+      return false;
+    }
+    this.scale *= Math.pow(ratio, SMOOTH);
+    return true;
+  }
+
+  /** Zooms by `factor` about the CSS point (sx, sy) of the canvas (the centre when omitted). */
+  zoomBy(factor, sx, sy) {
+    if (this.mode === 'follow') {
+      this.followScale = clampScale(this.followScale * factor);
+      this.scale = clampScale(this.scale * factor);
+    } else {
+      const W = this.view.cssW, H = this.view.cssH;
+      const ax = sx === undefined ? W / 2 : sx, ay = sy === undefined ? H / 2 : sy;
+      const wx = this.cx + (ax - W / 2) / this.scale;
+      const wy = this.cy + (ay - H / 2) / this.scale;
+      const s = clampScale(this.scale * factor);
+      this.cx = wx - (ax - W / 2) / s;
+      this.cy = wy - (ay - H / 2) / s;
+      this.scale = s;
+      this.followScale = s;
+      this.setMode('free');
+    }
+    this.view.dirty = true;
+  }
+
+  panBy(dxCss, dyCss) {
+    if (this.mode !== 'free') {
+      this.followScale = this.scale;
+      this.setMode('free');
+    }
+    this.cx -= dxCss / this.scale;
+    this.cy -= dyCss / this.scale;
+    this.view.dirty = true;
+  }
+
+  /** Mouse wheel, drag to pan, two-finger pinch to zoom; double-click: follow the car again. */
+  attach(canvas) {
+    canvas.addEventListener(
+      'wheel',
+      (e) => {
+        e.preventDefault();
+        const unit = e.deltaMode === 1 ? 16 : e.deltaMode === 2 ? 400 : 1;
+        const rect = canvas.getBoundingClientRect();
+        this.zoomBy(Math.exp(-e.deltaY * unit * 0.0015), e.clientX - rect.left, e.clientY - rect.top);
+      },
+      { passive: false },
+    );
+    canvas.addEventListener('pointerdown', (e) => {
+      canvas.setPointerCapture(e.pointerId);
+      this._pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+      this._pinch = this._pointers.size === 2 ? this._spread() : 0;
+      canvas.classList.add('is-dragging');
+    });
+    canvas.addEventListener('pointermove', (e) => {
+      const p = this._pointers.get(e.pointerId);
+      if (!p) return;
+      if (this._pointers.size === 1) {
+        const dx = e.clientX - p.x, dy = e.clientY - p.y;
+        if (dx !== 0 || dy !== 0) this.panBy(dx, dy);
+        p.x = e.clientX;
+        p.y = e.clientY;
+      } else if (this._pointers.size === 2) {
+        const before = this._mid();
+        p.x = e.clientX;
+        p.y = e.clientY;
+        const spread = this._spread();
+        const after = this._mid();
+        const rect = canvas.getBoundingClientRect();
+        if (this._pinch > 0 && spread > 0) {
+          this.zoomBy(spread / this._pinch, after.x - rect.left, after.y - rect.top);
+        }
+        if (this.mode !== 'follow') this.panBy(after.x - before.x, after.y - before.y);
+        this._pinch = spread;
+      }
+    });
+    const end = (e) => {
+      this._pointers.delete(e.pointerId);
+      this._pinch = this._pointers.size === 2 ? this._spread() : 0;
+      if (this._pointers.size === 0) canvas.classList.remove('is-dragging');
+    };
+    canvas.addEventListener('pointerup', end);
+    canvas.addEventListener('pointercancel', end);
+    canvas.addEventListener('dblclick', () => this.setMode('follow'));
+  }
+
+  _spread() {
+    const [a, b] = this._pointers.values();
+    return a && b ? Math.hypot(a.x - b.x, a.y - b.y) : 0;
+  }
+
+  _mid() {
+    const [a, b] = this._pointers.values();
+    return { x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 };
+  }
+}

@@ -1,0 +1,122 @@
+// The transport and input controls of the top bar: play/pause, step, reset, time scale, steering
+// preset with its amplitude, the camera buttons, and keyboard shortcuts.
+
+const PRESETS = [
+  ['ramp', 'ramp: steer in over 1 s, then hold (paper Fig. 7)'],
+  ['saw', 'saw: quick lane change (paper Fig. 16)'],
+  ['halfsaw', 'half-saw: steer in and back (paper Fig. 20)'],
+  ['step', 'step'],
+  ['sine', 'sine'],
+];
+
+function byId(id) {
+  const e = document.getElementById(id);
+  if (!e) throw new Error('page element #' + id + ' is missing');
+  return e;
+}
+
+export class Controls {
+  /**
+   * @param bridge the SimBridge (for the scenario list and time-scale range)
+   * @param on callbacks: play(bool), step(), reset(), timeScale(x), preset(name, amplitudeDeg),
+   *           cameraMode(mode), zoom(factor)
+   */
+  constructor(bridge, on) {
+    this.on = on;
+    this.play = byId('play');
+    this.playLabel = this.play.querySelector('.btn-label');
+    this.step = byId('step');
+    this.reset = byId('reset');
+    this.timeScale = byId('time-scale');
+    this.preset = byId('preset');
+    this.amplitude = byId('preset-amplitude');
+    this.camFollow = byId('cam-follow');
+    this.camFit = byId('cam-fit');
+    this.zoomIn = byId('zoom-in');
+    this.zoomOut = byId('zoom-out');
+
+    // Presets: those of the adapter's scenarioList() we know how to label, in our order.
+    const known = new Map(bridge.scenarios.map((s) => [s.name, s.doc]));
+    for (const [name, label] of PRESETS) {
+      if (!known.has(name)) continue;
+      const opt = document.createElement('option');
+      opt.value = name;
+      opt.textContent = label;
+      opt.title = known.get(name) || '';
+      this.preset.append(opt);
+    }
+
+    // Time scale: keep the options inside the adapter's range, if it gives one.
+    const ts = bridge.input('time_scale');
+    if (ts && Number.isFinite(ts.min) && Number.isFinite(ts.max)) {
+      for (const opt of [...this.timeScale.options]) {
+        const v = Number(opt.value);
+        if (v < ts.min - 1e-12 || v > ts.max + 1e-12) opt.remove();
+      }
+    }
+
+    this.play.addEventListener('click', () => on.play(this.play.getAttribute('aria-pressed') !== 'true'));
+    this.step.addEventListener('click', () => on.step());
+    this.reset.addEventListener('click', () => on.reset());
+    this.timeScale.addEventListener('change', () => on.timeScale(Number(this.timeScale.value)));
+    this.preset.addEventListener('change', () => on.preset(this.preset.value, this.amplitudeDeg));
+    this.amplitude.addEventListener('change', () => {
+      if (this.preset.value !== 'manual') on.preset(this.preset.value, this.amplitudeDeg);
+    });
+    this.camFollow.addEventListener('click', () => on.cameraMode('follow'));
+    this.camFit.addEventListener('click', () => on.cameraMode('fit'));
+    this.zoomIn.addEventListener('click', () => on.zoom(1.25));
+    this.zoomOut.addEventListener('click', () => on.zoom(0.8));
+
+    document.addEventListener('keydown', (e) => this._key(e));
+  }
+
+  get amplitudeDeg() {
+    const v = Number(this.amplitude.value);
+    const min = Number(this.amplitude.min), max = Number(this.amplitude.max);
+    if (!Number.isFinite(v)) return 2;
+    return Math.min(max, Math.max(min, v));
+  }
+
+  enable() {
+    for (const e of [this.play, this.step, this.reset, this.timeScale, this.preset, this.amplitude]) e.disabled = false;
+  }
+
+  disable() {
+    for (const e of [this.play, this.step, this.timeScale, this.preset, this.amplitude]) e.disabled = true;
+  }
+
+  showRunning(running) {
+    this.play.setAttribute('aria-pressed', running ? 'true' : 'false');
+    this.playLabel.textContent = running ? 'Pause' : 'Play';
+  }
+
+  showPreset(name) {
+    if (this.preset.value !== name) this.preset.value = name;
+  }
+
+  showCameraMode(mode) {
+    this.camFollow.setAttribute('aria-pressed', mode === 'follow' ? 'true' : 'false');
+    this.camFit.setAttribute('aria-pressed', mode === 'fit' ? 'true' : 'false');
+  }
+
+  _key(e) {
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    const t = e.target;
+    const tag = t && t.tagName;
+    const inField = tag === 'INPUT' || tag === 'SELECT' || tag === 'TEXTAREA' || (t && t.isContentEditable);
+    if (inField) return; // the sliders and fields keep their own keys
+    if (e.key === ' ' && tag !== 'BUTTON' && tag !== 'SUMMARY') {
+      e.preventDefault();
+      if (!this.play.disabled) this.play.click();
+    } else if (e.key === '.') {
+      if (!this.step.disabled) this.step.click();
+    } else if (e.key === 'f' || e.key === 'F') {
+      this.camFit.click();
+    } else if (e.key === '+' || e.key === '=') {
+      this.zoomIn.click();
+    } else if (e.key === '-' || e.key === '_') {
+      this.zoomOut.click();
+    }
+  }
+}

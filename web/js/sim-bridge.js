@@ -1,0 +1,153 @@
+// The one module that talks to the wasm adapter (crates/fourws-wasm, API.md).
+//
+// Per frame exactly one call does the work, `advance(frameDt)`; the samples it wrote are then read
+// straight out of wasm memory through a Float64Array view over the whole `wasm.memory.buffer`,
+// rebuilt only when the buffer changes (memory growth detaches the old one). Nothing is allocated
+// per frame here.
+
+const PKG_URL = '../pkg/fourws_wasm.js'; // relative to this module: works under any sub-path
+
+/** Why the simulator could not start, in words for the page. */
+export class LoadError extends Error {
+  constructor(title, detail, cause) {
+    super(title);
+    this.title = title;
+    this.detail = detail;
+    this.cause = cause;
+  }
+}
+
+/** Loads the adapter and its WebAssembly; resolves to a SimBridge or rejects with a LoadError. */
+export async function loadSimulator() {
+  if (typeof WebAssembly !== 'object' || typeof WebAssembly.instantiate !== 'function') {
+    throw new LoadError(
+      'This browser cannot run WebAssembly.',
+      'The vehicle model is compiled to WebAssembly. Please use a current version of Chrome, Edge, Firefox or Safari, ' +
+        'and check that WebAssembly is not switched off (some locked-down or "JIT-less" browser settings disable it).',
+    );
+  }
+  let api;
+  try {
+    api = await import(PKG_URL);
+  } catch (e) {
+    throw new LoadError(
+      'The simulator\'s code could not be loaded.',
+      'The file pkg/fourws_wasm.js did not arrive (offline, moved, or not built). If you host this page, build it with ' +
+        'scripts/build.sh and copy all of dist/, including pkg/. Then reload the page.',
+      e,
+    );
+  }
+  let wasm;
+  try {
+    wasm = await api.default();
+  } catch (e) {
+    const msg = String(e && e.message ? e.message : e);
+    const csp = /Content Security Policy|wasm-eval|wasm-unsafe-eval|Refused to compile/i.test(msg);
+    throw new LoadError(
+      csp ? 'The browser refused to start the WebAssembly model.' : 'The WebAssembly model could not be loaded.',
+      csp
+        ? 'The site\'s Content-Security-Policy must allow WebAssembly: add \'wasm-unsafe-eval\' to script-src.'
+        : 'The file pkg/fourws_wasm_bg.wasm could not be fetched or compiled (' + msg + '). Check your connection or ' +
+            'the hosting (the file must be served, ideally as application/wasm), then reload the page.',
+      e,
+    );
+  }
+  return new SimBridge(api, wasm);
+}
+
+/** Channel names the page reads; their indices come from `channelList()`. */
+const NEEDED = {
+  t: 't', x: 'x', y: 'y', psi: 'psi', u: 'u', v: 'v', r: 'r', phi: 'phi', ay: 'ay',
+  beta: 'beta_rad', deltaF: 'delta_f_rad', deltaR: 'delta_r_rad', kl: 'kl',
+  radius: 'radius_m', speed: 'speed_m_s',
+};
+
+export class SimBridge {
+  constructor(api, wasm) {
+    this.api = api;
+    this.wasm = wasm;
+    this.inputs = api.inputSchema();
+    this.channels = api.channelList();
+    this.scenarios = api.scenarioList();
+    this.params = api.presetParams('paper');
+    this.version = typeof api.version === 'function' ? api.version() : '';
+    this.sim = new api.Simulator();
+    this.nch = this.sim.channels;
+    this.nveh = this.sim.vehicles;
+    this.sampleEvery = this.sim.sampleEvery;
+    this.stride = this.nveh * this.nch; // f64s per sample (all vehicles)
+
+    /** Channel index by short name (see NEEDED). */
+    this.ch = {};
+    for (const key of Object.keys(NEEDED)) {
+      const i = this.channels.findIndex((c) => c.name === NEEDED[key]);
+      if (i < 0) throw new Error('the adapter has no channel ' + NEEDED[key]);
+      this.ch[key] = i;
+    }
+
+    this.count = 0; // samples written by the last advance (per vehicle)
+    this._buffer = null;
+    this._f64 = null;
+    this._samplesAt = 0; // f64 index of the last advance's samples
+    this._latestAt = 0; // f64 index of the latest sample
+    this._refreshLatest();
+  }
+
+  /** The f64 view over all of wasm memory; rebuilt only when memory grew. */
+  get mem() {
+    const b = this.wasm.memory.buffer;
+    if (b !== this._buffer) {
+      this._buffer = b;
+      this._f64 = new Float64Array(b);
+      if (this.sim) this._latestAt = this.sim.latestPtr() >>> 3; // rare: after memory growth
+    }
+    return this._f64;
+  }
+
+  _refreshLatest() {
+    this._latestAt = this.sim.latestPtr() >>> 3;
+  }
+
+  /** The per-frame call: advances by `dt` simulated seconds; returns the samples written. */
+  advance(dt) {
+    const n = this.sim.advance(dt);
+    this.count = n;
+    if (n > 0) this._samplesAt = this.sim.samplesPtr() >>> 3;
+    return n;
+  }
+
+  /** Channel `c` of the i-th sample of the last advance (vehicle 0). */
+  sample(i, c) {
+    return this.mem[this._samplesAt + i * this.stride + c];
+  }
+
+  /** Channel `c` of the current state (vehicle 0). */
+  latest(c) {
+    return this.mem[this._latestAt + c];
+  }
+
+  /** 0 ok, 1 tyre past its peak, 2 spun, 3 non-finite (stopped). */
+  status() {
+    return this.sim.status(0);
+  }
+
+  statusMessage() {
+    return this.sim.statusMessage(0);
+  }
+
+  setSteerDeg(deg) { this.sim.setSteerDeg(deg); }
+  setKl(kl) { this.sim.setKl(0, kl); }
+  setSpeedTarget(mps) { this.sim.setSpeedTarget(mps); }
+  setPreset(name, amplitudeDeg) { this.sim.setPreset(name, amplitudeDeg); }
+
+  reset(speedMps) {
+    this.sim.reset(speedMps);
+    this.count = 0;
+    this._refreshLatest();
+  }
+
+  /** Schema entry of the slider input `name` (steer_deg, kl, speed_target_m_s, time_scale). */
+  input(name) {
+    return this.inputs.find((s) => s.name === name) || null;
+  }
+}

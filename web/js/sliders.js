@@ -1,0 +1,189 @@
+// The three driver-input sliders, built from the adapter's inputSchema(): steering (degrees), the
+// rear/front steer ratio Kl, and the target speed (m/s). Each input's value is in the unit it shows;
+// arrow keys move by one step, Page Up/Down by a tenth of the range, Home/End to the ends.
+
+import { fixed, signed, side, MINUS } from './format.js';
+
+function el(tag, cls, text) {
+  const e = document.createElement(tag);
+  if (cls) e.className = cls;
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+/** Number of decimals a step needs (0.1 → 1, 0.05 → 2). */
+function decimalsOf(step) {
+  const s = String(step);
+  const i = s.indexOf('.');
+  return i < 0 ? 0 : s.length - i - 1;
+}
+
+class Slider {
+  constructor(container, spec, cfg) {
+    this.spec = spec;
+    this.cfg = cfg;
+    const id = 'slider-' + cfg.testid;
+    this.root = el('div', 'slider ' + cfg.cls);
+    const head = el('div', 'slider-head');
+    const label = el('label', '', cfg.label);
+    label.htmlFor = id;
+    label.title = spec.doc || '';
+    this.valueEl = el('span', 'slider-value');
+    this.valueEl.setAttribute('aria-hidden', 'true');
+    this.mainEl = el('span', '');
+    this.unitEl = el('span', 'unit', ' ' + cfg.unit);
+    this.subEl = el('span', 'slider-sub', '');
+    this.valueEl.append(this.mainEl, this.unitEl, this.subEl);
+    head.append(label, this.valueEl);
+
+    const input = el('input');
+    input.type = 'range';
+    input.id = id;
+    input.dataset.testid = cfg.testid;
+    input.min = String(cfg.min);
+    input.max = String(cfg.max);
+    input.step = String(cfg.step);
+    input.value = String(cfg.initial);
+    input.disabled = true;
+    if (spec.doc) input.title = spec.doc;
+    this.input = input;
+
+    const ticks = el('div', 'slider-ticks');
+    ticks.setAttribute('aria-hidden', 'true');
+    for (const [text, cls] of cfg.ticks) ticks.append(el('span', cls || '', text));
+    this.noteEl = el('div', 'slider-note', '');
+    this.noteEl.setAttribute('aria-live', 'polite');
+
+    this.root.append(head, input, ticks, this.noteEl);
+    container.append(this.root);
+
+    input.addEventListener('input', () => {
+      const v = this.value;
+      this._show(v);
+      if (cfg.onInput) cfg.onInput(v);
+    });
+    input.addEventListener('dblclick', () => {
+      this.set(cfg.initial);
+      if (cfg.onInput) cfg.onInput(cfg.initial);
+    });
+    this._shown = NaN;
+    this._show(this.value);
+  }
+
+  get value() {
+    return Number(this.input.value);
+  }
+
+  /** Sets the slider from code (no input event); `shown` is displayed if given (may lie outside). */
+  set(v, shown) {
+    const s = String(v);
+    if (this.input.value !== s) this.input.value = s;
+    this._show(shown === undefined ? v : shown);
+  }
+
+  _show(v) {
+    if (v === this._shown) return;
+    this._shown = v;
+    const text = this.cfg.format(v);
+    this.mainEl.textContent = text.main;
+    this.subEl.textContent = text.sub ? '  ' + text.sub : '';
+    this.input.setAttribute('aria-valuetext', text.spoken);
+    if (this.cfg.onShow) this.cfg.onShow(v, this);
+  }
+
+  enable(on) {
+    this.input.disabled = !on;
+  }
+
+  note(text) {
+    if (this.noteEl.textContent !== text) this.noteEl.textContent = text;
+  }
+}
+
+/** Builds the sliders; `on` has steer(deg), kl(kl), speed(mps) callbacks. */
+export function buildSliders(container, bridge, on) {
+  const spec = (name, fallback) => ({ ...fallback, ...(bridge.input(name) || {}) });
+
+  const steerSpec = spec('steer_deg', { min: -10, max: 10, default: 0, step: 0.1, unit: 'deg', doc: '' });
+  const steerStep = Math.min(steerSpec.step || 0.1, 0.1);
+  const steerDigits = Math.max(1, decimalsOf(steerStep));
+  const steerMax = Math.max(Math.abs(steerSpec.min), Math.abs(steerSpec.max));
+  const steer = new Slider(container, steerSpec, {
+    testid: 'steer',
+    cls: 'slider-steer',
+    label: 'Steering δf (front wheels)',
+    unit: '°',
+    min: steerSpec.min,
+    max: steerSpec.max,
+    step: steerStep,
+    initial: steerSpec.default,
+    ticks: [
+      [fixed(-steerMax, 0) + '° left'],
+      ['straight'],
+      [fixed(steerMax, 0) + '° right'],
+    ],
+    format: (v) => ({
+      main: signed(v, steerDigits),
+      sub: side(v, 1e-9, 'right', 'left', 'straight'),
+      spoken: fixed(Math.abs(v), steerDigits) + ' degrees ' + side(v, 1e-9, 'right', 'left', 'straight'),
+    }),
+    onInput: on.steer,
+  });
+
+  const klSpec = spec('kl', { min: -1, max: 1, default: 0, step: 0.05, unit: '-', doc: '' });
+  const klStep = klSpec.step && klSpec.step <= 0.05 ? klSpec.step : 0.05;
+  const kl = new Slider(container, klSpec, {
+    testid: 'kl',
+    cls: 'slider-kl',
+    label: 'Rear steer ratio Kl = δr / δf',
+    unit: '',
+    min: klSpec.min,
+    max: klSpec.max,
+    step: klStep,
+    initial: klSpec.default,
+    ticks: [
+      [MINUS + fixed(Math.abs(klSpec.min), 0) + ' negative phase', 'tick-neg'],
+      ['0 · 2WS'],
+      ['+' + fixed(klSpec.max, 0) + ' positive phase', 'tick-pos'],
+    ],
+    format: (v) => {
+      const phase = side(v, 1e-9, 'positive (same) phase', 'negative (opposite) phase', '2WS (front steer only)');
+      return { main: signed(v, 2), sub: phase, spoken: fixed(v, 2) + ', ' + phase };
+    },
+    onShow: (v, s) => {
+      s.root.classList.toggle('is-neg', v < -1e-9);
+      s.root.classList.toggle('is-pos', v > 1e-9);
+    },
+    onInput: on.kl,
+  });
+
+  const speedSpec = spec('speed_target_m_s', { min: 0, max: 40, default: 20, step: 0.5, unit: 'm/s', doc: '' });
+  const speedStep = speedSpec.step && speedSpec.step <= 1 ? speedSpec.step : 0.5;
+  const speedDigits = Math.max(1, decimalsOf(speedStep));
+  const kmh = (v) => fixed(v * 3.6, 0) + ' km/h';
+  const speedMid = (speedSpec.min + speedSpec.max) / 2;
+  speedSpec.doc = speedSpec.doc || 'The speed the car drives to, through its own drive and brake torques (never set directly).';
+  const speed = new Slider(container, speedSpec, {
+    testid: 'speed-target',
+    cls: 'slider-speed',
+    label: 'Target speed',
+    unit: 'm/s',
+    min: speedSpec.min,
+    max: speedSpec.max,
+    step: speedStep,
+    initial: speedSpec.default,
+    ticks: [
+      [fixed(speedSpec.min, 0) + ' m/s'],
+      [fixed(speedMid, 0) + ' m/s (' + kmh(speedMid) + ')'],
+      [fixed(speedSpec.max, 0) + ' m/s (' + kmh(speedSpec.max) + ')'],
+    ],
+    format: (v) => ({
+      main: fixed(v, speedDigits),
+      sub: kmh(v),
+      spoken: fixed(v, speedDigits) + ' metres per second, ' + kmh(v),
+    }),
+    onInput: on.speed,
+  });
+
+  return { steer, kl, speed };
+}

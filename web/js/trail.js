@@ -1,0 +1,62 @@
+// The path driven, as a bounded ring buffer of ground positions (X, Y) in metres.
+//
+// A point is kept when the car has moved at least MIN_STEP_M since the last one, so a parked car
+// does not fill the buffer; at 100 samples/s the capacity holds well over 60 s of driving.
+
+const MIN_STEP_M = 0.04;
+
+export class Trail {
+  constructor(capacity = 16384) {
+    this.capacity = capacity;
+    this.x = new Float64Array(capacity);
+    this.y = new Float64Array(capacity);
+    this.clear();
+  }
+
+  clear() {
+    this.start = 0; // index of the oldest point
+    this.length = 0;
+    this.lastX = NaN;
+    this.lastY = NaN;
+  }
+
+  push(x, y) {
+    if (!Number.isFinite(x) || !Number.isFinite(y)) return;
+    const dx = x - this.lastX;
+    const dy = y - this.lastY;
+    if (this.length > 0 && dx * dx + dy * dy < MIN_STEP_M * MIN_STEP_M) return;
+    let i;
+    if (this.length < this.capacity) {
+      i = (this.start + this.length) % this.capacity;
+      this.length++;
+    } else {
+      i = this.start;
+      this.start = (this.start + 1) % this.capacity;
+    }
+    this.x[i] = x;
+    this.y[i] = y;
+    this.lastX = x;
+    this.lastY = y;
+  }
+
+  /** Ring index of the k-th oldest point. */
+  index(k) {
+    return (this.start + k) % this.capacity;
+  }
+
+  /** Writes [minX, minY, maxX, maxY] into `out`; returns false when empty. */
+  bounds(out) {
+    if (this.length === 0) return false;
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    for (let k = 0; k < this.length; k++) {
+      const i = (this.start + k) % this.capacity;
+      const x = this.x[i], y = this.y[i];
+      if (x < x0) x0 = x;
+      if (x > x1) x1 = x;
+      if (y < y0) y0 = y;
+      if (y > y1) y1 = y;
+    }
+    out[0] = x0; out[1] = y0; out[2] = x1; out[3] = y1;
+    return true;
+  }
+}
