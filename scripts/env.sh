@@ -13,8 +13,9 @@ if [[ -z "${FOURWS_ENV_LOADED:-}" ]]; then
   FOURWS_CACHE="$FOURWS_ROOT/.cache"
   export FOURWS_ROOT FOURWS_SCRIPTS FOURWS_CACHE
 
-  mkdir -p "$FOURWS_CACHE/tmp" "$FOURWS_CACHE/config" "$FOURWS_CACHE/xdg-cache" \
-           "$FOURWS_CACHE/npm" "$FOURWS_CACHE/chromium"
+  # Chromium's profiles (user-data-dir) are made by Playwright and chromedriver
+  # in TMPDIR; its crash reports go below XDG_CONFIG_HOME.
+  mkdir -p "$FOURWS_CACHE/tmp" "$FOURWS_CACHE/config" "$FOURWS_CACHE/xdg-cache" "$FOURWS_CACHE/npm"
   # The repo's package.json says "type": "module"; tools that write CommonJS
   # .js files into TMPDIR (wasm-bindgen-test-runner's Node harness) need the
   # nearest package.json above them to say otherwise.

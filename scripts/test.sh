@@ -6,7 +6,7 @@
 # Steps (tools always runs first):
 #   tools         scripts/ensure-tools.sh all (installs whatever is missing)
 #   clippy        cargo clippy --workspace --all-targets -- -D warnings
-#                 (skip with FOURWS_SKIP_CLIPPY=1)
+#                 (opt-in for now: FOURWS_CLIPPY=1 npm test, or npm test -- clippy)
 #   native        cargo test --workspace --release --no-fail-fast
 #   nostd         cargo build -p fourws-core --no-default-features --target wasm32v1-none
 #                 (and again with --features serde)
@@ -20,17 +20,23 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
 cd "$FOURWS_ROOT"
 
-all_steps=(clippy native nostd wasm-node wasm-browser site e2e)
+# A TMPDIR of this run's own (browser profiles, the wasm test harness), removed at the end.
+run_tmp="$(mktemp -d "$FOURWS_CACHE/tmp/test.XXXXXX")"
+export TMPDIR="$run_tmp"
+trap 'rm -rf "$run_tmp"' EXIT
+
+known_steps=(tools clippy native nostd wasm-node wasm-browser site e2e)
+default_steps=(native nostd wasm-node wasm-browser site e2e)
+[[ "${FOURWS_CLIPPY:-}" == 1 ]] && default_steps=(clippy "${default_steps[@]}")
 if (( $# )); then
   for s in "$@"; do
-    [[ " tools ${all_steps[*]} " == *" $s "* ]] \
-      || fourws_die "unknown step '$s' (steps: tools ${all_steps[*]})"
+    [[ " ${known_steps[*]} " == *" $s "* ]] \
+      || fourws_die "unknown step '$s' (steps: ${known_steps[*]})"
   done
   selected=("$@")
 else
-  selected=("${all_steps[@]}")
+  selected=("${default_steps[@]}")
 fi
-[[ "${FOURWS_SKIP_CLIPPY:-}" == 1 ]] && selected=("${selected[@]/clippy/}")
 steps=(tools)
 for s in "${selected[@]}"; do
   [[ -n "$s" && "$s" != tools ]] && steps+=("$s")

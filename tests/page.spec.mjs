@@ -205,10 +205,12 @@ test.describe('the simulator page', () => {
     await page.waitForTimeout(1000);
     expect(Number(await yaw.getAttribute('data-points'))).toBe(p1);
     expect(Number(await yaw.getAttribute('data-points-total'))).toBe(t1);
-    // The plots have axes with units.
-    await expect(yaw).toContainText('deg/s');
-    await expect(ay).toContainText('m/s²');
-    await expect(ay).toContainText('g');
+    // The plots are labelled with their units (the axes themselves are drawn on canvas).
+    await expect(yaw).toHaveAttribute('aria-label', /deg\/s.*time in s/);
+    await expect(ay).toHaveAttribute('aria-label', /m\/s².*g\).*time in s/);
+    await expect(page.locator('.plots-pane')).toContainText('deg/s');
+    await expect(page.locator('.plots-pane')).toContainText('m/s²');
+    await expect(page.getByTestId('plot-yaw-rate').locator('canvas')).toHaveCount(1);
   });
 
   test('speed follows the slider through the model (set 10 m/s, the readout approaches 10)', async ({ page }) => {

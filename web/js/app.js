@@ -80,6 +80,7 @@ function start(bridge, uPlot) {
     frame: 0,
     readoutsDue: true,
     crashed: false,
+    autoPausedFor: 0, // status code that paused the run (see checkStatus)
   };
 
   const banner = new StatusBanner($('status-banner'), $('status-title'), $('status-detail'));
@@ -109,6 +110,9 @@ function start(bridge, uPlot) {
     steer: (deg) => {
       if (state.preset !== 'manual') setPreset('manual');
       guard(() => bridge.setSteerDeg(deg));
+    },
+    steerGrab: () => {
+      if (state.preset !== 'manual') setPreset('manual');
     },
     kl: (kl) => {
       guard(() => bridge.setKl(kl));
@@ -227,13 +231,18 @@ function start(bridge, uPlot) {
     let code = 0, msg = '';
     try {
       code = bridge.status();
-      msg = code ? bridge.statusMessage() : '';
+      msg = code === banner.code ? banner.message : code ? bridge.statusMessage() : '';
     } catch (e) {
       crash(e);
       return;
     }
     banner.show(code, msg);
-    if (code === 3 && state.running) setRunning(false);
+    // Spun or stopped: the model is past its range, so freeze the moment once (Play goes on).
+    if (code >= 2 && state.autoPausedFor !== code) {
+      state.autoPausedFor = code;
+      if (state.running) setRunning(false);
+    }
+    if (code === 0) state.autoPausedFor = 0;
   }
 
   function crash(e) {

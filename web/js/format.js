@@ -29,3 +29,11 @@ export function side(v, epsilon, right, left, neither) {
   if (v < -epsilon) return left;
   return neither;
 }
+
+/** Signed, with fewer decimals as the magnitude grows (fits a narrow readout): 2, 1 or 0. */
+export function signedAdaptive(v, digits = 2) {
+  if (!Number.isFinite(v)) return DASH;
+  const a = Math.abs(v);
+  const d = a >= 100 ? 0 : a >= 10 ? Math.max(0, digits - 1) : digits;
+  return signed(v, d);
+}

@@ -2,7 +2,7 @@
 // and carries its unrounded SI value (m/s, rad/s, m/s², rad, m) in data-value. A non-finite
 // value shows "—". The DOM is touched only where the text changed.
 
-import { fixed, signed, side, DASH, DEG_PER_RAD, G } from './format.js';
+import { fixed, signed, signedAdaptive, side, DASH, DEG_PER_RAD, G } from './format.js';
 
 function el(tag, cls, text) {
   const e = document.createElement(tag);
@@ -22,19 +22,19 @@ const DEFS = [
   },
   {
     testid: 'yaw-rate', ch: 'r', label: 'Yaw rate r', si: 'rad/s',
-    main: (v) => signed(v * DEG_PER_RAD, 2), unit: 'deg/s',
-    sub: (v) => fixed(v, 4) + ' rad/s · ' + side(v, 1e-5, 'right', 'left', 'none'),
+    main: (v) => signedAdaptive(v * DEG_PER_RAD, 2), unit: 'deg/s',
+    sub: (v) => fixed(v, 4) + ' rad/s · ' + side(v, 1e-5, 'right', 'left', 'straight'),
     tone: (v) => side(v, 1e-5, 'tone-right', 'tone-left', ''),
   },
   {
     testid: 'lat-accel', ch: 'ay', label: 'Lat. accel. ay', si: 'm/s²',
-    main: (v) => signed(v, 2), unit: 'm/s²',
+    main: (v) => signedAdaptive(v, 2), unit: 'm/s²',
     sub: (v) => signed(v / G, 3) + ' g',
     tone: (v) => side(v, 1e-4, 'tone-right', 'tone-left', ''),
   },
   {
     testid: 'sideslip', ch: 'beta', label: 'Sideslip β', si: 'rad',
-    main: (v) => signed(v * DEG_PER_RAD, 2), unit: '°',
+    main: (v) => signedAdaptive(v * DEG_PER_RAD, 2), unit: '°',
     sub: (v) => side(v, 1e-6, 'moves right of nose', 'moves left of nose', 'moves where it points'),
   },
   {
@@ -54,7 +54,7 @@ const DEFS = [
   },
   {
     testid: 'roll', ch: 'phi', label: 'Roll φ', si: 'rad',
-    main: (v) => signed(v * DEG_PER_RAD, 2), unit: '°',
+    main: (v) => signedAdaptive(v * DEG_PER_RAD, 2), unit: '°',
     sub: (v) => side(v, 1e-6, 'leans right', 'leans left', 'level'),
   },
   {
@@ -64,7 +64,7 @@ const DEFS = [
   },
   {
     testid: 'rear-steer', ch: 'deltaR', label: 'Rear steer δr', si: 'rad',
-    main: (v) => signed(v * DEG_PER_RAD, 2), unit: '°',
+    main: (v) => signedAdaptive(v * DEG_PER_RAD, 2), unit: '°',
     sub: null, // phase, from Kl (see update)
     tone: null,
   },

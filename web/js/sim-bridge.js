@@ -1,6 +1,7 @@
 // The one module that talks to the wasm adapter (crates/fourws-wasm, API.md).
 //
-// Per frame exactly one call does the work, `advance(frameDt)`; the samples it wrote are then read
+// Per frame exactly one call crosses into wasm, `advance(frameDt)` (plus status() about ten times a
+// second, see app.js); the samples it wrote are then read
 // straight out of wasm memory through a Float64Array view over the whole `wasm.memory.buffer`,
 // rebuilt only when the buffer changes (memory growth detaches the old one). Nothing is allocated
 // per frame here.
@@ -99,20 +100,26 @@ export class SimBridge {
     if (b !== this._buffer) {
       this._buffer = b;
       this._f64 = new Float64Array(b);
-      if (this.sim) this._latestAt = this.sim.latestPtr() >>> 3; // rare: after memory growth
+      if (this.sim) this._refreshPointers(); // rare: after memory growth
     }
     return this._f64;
   }
 
-  _refreshLatest() {
+  // The adapter allocates its sample buffers once per Simulator (crates/fourws-wasm/src/live.rs),
+  // so the pointers are read at start, after a reset and after memory growth, not every frame.
+  _refreshPointers() {
     this._latestAt = this.sim.latestPtr() >>> 3;
+    this._samplesAt = this.sim.samplesPtr() >>> 3;
   }
 
-  /** The per-frame call: advances by `dt` simulated seconds; returns the samples written. */
+  _refreshLatest() {
+    this._refreshPointers();
+  }
+
+  /** The per-frame call (the only one): advances by `dt` simulated seconds; returns the samples written. */
   advance(dt) {
     const n = this.sim.advance(dt);
     this.count = n;
-    if (n > 0) this._samplesAt = this.sim.samplesPtr() >>> 3;
     return n;
   }
 

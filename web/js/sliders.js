@@ -62,6 +62,10 @@ class Slider {
       this._show(v);
       if (cfg.onInput) cfg.onInput(v);
     });
+    // Grabbing the slider (even before it moves) hands it to the user.
+    input.addEventListener('pointerdown', () => {
+      if (cfg.onGrab) cfg.onGrab(this.value);
+    });
     input.addEventListener('dblclick', () => {
       this.set(cfg.initial);
       if (cfg.onInput) cfg.onInput(cfg.initial);
@@ -128,14 +132,16 @@ export function buildSliders(container, bridge, on) {
       spoken: fixed(Math.abs(v), steerDigits) + ' degrees ' + side(v, 1e-9, 'right', 'left', 'straight'),
     }),
     onInput: on.steer,
+    onGrab: on.steerGrab,
   });
 
   const klSpec = spec('kl', { min: -1, max: 1, default: 0, step: 0.05, unit: '-', doc: '' });
+  klSpec.doc = 'Kl = δr / δf: the rear wheels steer Kl times the front angle. ' + (klSpec.doc || '');
   const klStep = klSpec.step && klSpec.step <= 0.05 ? klSpec.step : 0.05;
   const kl = new Slider(container, klSpec, {
     testid: 'kl',
     cls: 'slider-kl',
-    label: 'Rear steer ratio Kl = δr / δf',
+    label: 'Rear steer ratio Kl',
     unit: '',
     min: klSpec.min,
     max: klSpec.max,

@@ -5,7 +5,8 @@ const TEXT = {
     'A tyre is sliding beyond the slip angle where its grip peaks, where the paper\'s cubic tyre law stops being ' +
       'realistic. Steer less or drive slower.'],
   2: ['Vehicle spun.',
-    'The sideslip or yaw rate went past what a car on its wheels can do. Press Reset to start again.'],
+    'The car slides sideways by more than 30°: the model is past its range, so the run is paused. ' +
+      'Press Reset to start again (or Play to watch what the equations do next).'],
   3: ['Stopped: the state became non-finite — press Reset.',
     'The numbers of the simulation overflowed, so the car is frozen where it was. Press Reset to start again.'],
 };

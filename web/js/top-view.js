@@ -138,7 +138,7 @@ export class TopView {
   /** CSS px of the canvas kept free of the path by "fit path" (overlays sit there). */
   get fitPadding() {
     const insetShown = this.cssW >= 420 && this.cssH >= 300;
-    return { left: 24, right: insetShown ? INSET_W + 28 : 24, top: 40, bottom: 44 };
+    return { left: 24, right: insetShown ? INSET_W + 56 : 24, top: 40, bottom: 44 };
   }
 
   /** Pixels per metre along the world axes, in device pixels. */

@@ -72,6 +72,7 @@ pub struct Simulator {
     samples: Vec<f64>,
     latest: Vec<f64>,
     prediction: Vec<f64>,
+    status_codes: Vec<f64>,
 }
 
 fn check(name: &str, value: f64, min: f64, max: f64, unit: &str) -> Result<(), JsError> {
@@ -109,6 +110,7 @@ impl Simulator {
             samples: vec![0.0; MAX_SUBSTEPS * MAX_VEHICLES * N_CHANNELS],
             latest: vec![0.0; MAX_VEHICLES * N_CHANNELS],
             prediction: vec![0.0; MAX_VEHICLES * PREDICT_MAX_POINTS * 2],
+            status_codes: vec![0.0; MAX_VEHICLES],
         };
         sim.refresh_latest();
         Ok(sim)
@@ -158,6 +160,7 @@ impl Simulator {
         check("vehicle", i as f64, 0.0, (MAX_VEHICLES - 1) as f64, "")?;
         check("kl", kl, -KL_MAX, KL_MAX, "")?;
         self.kl[i] = kl;
+        self.refresh_latest();
         Ok(())
     }
 
@@ -167,6 +170,7 @@ impl Simulator {
         let lim = STEER_MAX_RAD.to_degrees();
         check("steer_deg", deg, -lim, lim, " degrees")?;
         self.steer_rad = deg.to_radians();
+        self.refresh_latest();
         Ok(())
     }
 
@@ -175,6 +179,7 @@ impl Simulator {
     pub fn set_speed_target(&mut self, mps: f64) -> Result<(), JsError> {
         check("speed_target_m_s", mps, 0.0, SPEED_MAX_M_S, " m/s")?;
         self.target_m_s = mps;
+        self.refresh_latest();
         Ok(())
     }
 
@@ -183,6 +188,7 @@ impl Simulator {
     pub fn set_preset(&mut self, name: &str, amplitude_deg: f64) -> Result<(), JsError> {
         if name == "manual" {
             self.preset = None;
+            self.refresh_latest();
             return Ok(());
         }
         let kind = ScenarioKind::from_name(name).filter(|k| *k != ScenarioKind::Table).ok_or_else(|| {
@@ -191,6 +197,7 @@ impl Simulator {
         let sc = Scenario::new(kind).with_amplitude_deg(amplitude_deg);
         sc.validate().map_err(crate::js_err)?;
         self.preset = Some((sc, self.time_s));
+        self.refresh_latest();
         Ok(())
     }
 
@@ -282,6 +289,12 @@ impl Simulator {
     #[wasm_bindgen(js_name = latestPtr)]
     pub fn latest_ptr(&self) -> usize {
         self.latest.as_ptr() as usize
+    }
+
+    /// Byte offset of the vehicles' status codes (f64 each, as `status(i)`), refreshed with `latestPtr()`.
+    #[wasm_bindgen(js_name = statusPtr)]
+    pub fn status_ptr(&self) -> usize {
+        self.status_codes.as_ptr() as usize
     }
 
     /// Status of vehicle `i`: 0 ok, 1 tyre slip past its peak, 2 spun, 3 stopped (non-finite).
@@ -386,6 +399,9 @@ impl Simulator {
                 }
                 Err(e) => self.stop(v, &e.to_string()),
             }
+        }
+        for v in 0..MAX_VEHICLES {
+            self.status_codes[v] = self.status[v] as f64;
         }
     }
 }
