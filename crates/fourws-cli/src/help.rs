@@ -17,6 +17,8 @@ Usage: fourws <command> [options]
 
 Commands:
   simulate     run a steering scenario with the full model; every channel as CSV or JSON
+  figures      draw the paper's section-6 experiments (2WS vs 4WS: ramp, saw, half-saw at Kl −0.3,
+               0, +0.3) as SVG figures, with an index.html of what the paper and the model show
   steady       solve for the steady turn at constant speed and steer
   params       print the vehicle parameters as JSON (the input of --params) or as a table
   scenarios    list the steering scenarios, longitudinal modes and their defaults
@@ -32,6 +34,7 @@ Examples:
   fourws simulate --input saw --kl 0.3 --speed 30 --every 10 --out saw.csv
   fourws simulate --kl-schedule zero_sideslip --speed 10 --format json --out zs.json
   fourws simulate --speed 0 --mode throttle --throttle 0.3 --input none --duration 20
+  fourws figures --out figures                             # 30 SVG figures and figures/index.html
   fourws steady --kl -0.3 --speed 20 --amplitude-deg 2
   fourws params --preset damped > car.json                 # edit, then --params car.json
 
@@ -61,6 +64,22 @@ fn about(command: &str) -> (&'static str, &'static str, &'static str) {
   fourws simulate --speed 0 --mode throttle --throttle 0.3 --input none  # drive off from rest
   fourws simulate --method dopri5 --rtol 1e-10 --atol 1e-10 --dt 0.01    # reference run
   fourws simulate --preset damped --set mass_sprung_kg=1300 --tyre saturate --out run.csv",
+        ),
+        "figures" => (
+            "run the paper's section-6 experiments and draw them: each steering input (ramp, saw, \
+             halfsaw; A = 2°, hold mode, 10 s, RK4 at 1 ms) with the rear wheels at Kl = −0.3 \
+             (negative phase), 0 (2WS) and +0.3 (positive phase). Writes one SVG per input and \
+             figure into --out DIR (steering input, path, lateral velocity, yaw rate, roll, pitch, \
+             the phase portraits r–ψ, p–φ and q–θ, lateral acceleration: e.g. ramp-yaw-rate.svg) \
+             and DIR/index.html, which shows them with what the paper reports and what the model \
+             shows, including where the two differ. The experiments, labels, colours and notes \
+             are fourws_core::experiments, the same as the page's. Fails (exit status 1) when DIR \
+             cannot be created or written.",
+            "fourws figures --out DIR [options]",
+            "  fourws figures --out figures
+  fourws figures --out figures --input saw --speed 30
+  fourws figures --out damped --preset damped
+  fourws figures --out mine --params car.json",
         ),
         "steady" => (
             "solve for the steady turn of the full model in hold mode: Newton's method on \

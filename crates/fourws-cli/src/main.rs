@@ -1,6 +1,7 @@
 //! `fourws`: the command line of the fourws four-wheel-steering model.
 //!
-//! `fourws simulate` runs a scenario and streams CSV or JSON, `fourws steady` solves for a
+//! `fourws simulate` runs a scenario and streams CSV or JSON, `fourws figures` draws the
+//! paper's 2WS/4WS comparison as SVG figures with notes, `fourws steady` solves for a
 //! steady turn, `fourws params` prints the parameters, `fourws scenarios` and
 //! `fourws channels` list what can be run and what comes out. The physics is all
 //! `fourws_core`; this crate parses options by hand so that every mistake is one line on
@@ -10,6 +11,7 @@
 mod args;
 mod core_errors;
 mod failure;
+mod figures;
 mod help;
 mod listings;
 mod numfmt;
@@ -25,8 +27,9 @@ use failure::{usage, Failure};
 use std::process::ExitCode;
 
 /// The commands, for dispatch and "did you mean".
-const COMMANDS: [&str; 6] = [
+const COMMANDS: [&str; 7] = [
     "simulate",
+    "figures",
     "steady",
     "params",
     "scenarios",
@@ -77,6 +80,7 @@ fn dispatch(argv: &[String]) -> Result<(), Failure> {
     };
     match command.as_str() {
         "simulate" => simulate::command(rest),
+        "figures" => figures::command(rest),
         "steady" => steady_cmd::command(rest),
         "params" => params_cmd::command(rest),
         "scenarios" => listings::scenarios(rest),
@@ -106,6 +110,7 @@ fn help_command(rest: &[String]) -> Result<(), Failure> {
         [c] => {
             let flags = match c.as_str() {
                 "simulate" => simulate::flags(),
+                "figures" => figures::flags(),
                 "steady" => steady_cmd::flags(),
                 "params" => params_cmd::flags(),
                 "scenarios" | "channels" => Vec::new(),

@@ -27,6 +27,7 @@ pub mod digest;
 pub mod dynamics;
 pub mod engine;
 pub mod error;
+pub mod experiments;
 pub mod inputs;
 pub mod integrate;
 pub mod linsolve;

@@ -85,10 +85,12 @@ impl<const N: usize> Dopri5<N> {
     fn initial_step<S: System<N>>(&mut self, sys: &mut S, t: f64, y: &[f64; N]) -> Result<f64, Error> {
         // Hairer's starting-step heuristic (II.4), order 5.
         let sc = |i: usize, y: &[f64; N]| self.atol + self.rtol * y[i].abs();
+        // `x * x`, not `powi`: f64::powi is not in core, so no_std builds (wasm32v1-none) lack it.
+        let sq = |x: f64| x * x;
         let (mut d0, mut d1) = (0.0, 0.0);
         for i in 0..N {
-            d0 += (y[i] / sc(i, y)).powi(2);
-            d1 += (self.k1[i] / sc(i, y)).powi(2);
+            d0 += sq(y[i] / sc(i, y));
+            d1 += sq(self.k1[i] / sc(i, y));
         }
         let (d0, d1) = (libm::sqrt(d0 / N as f64), libm::sqrt(d1 / N as f64));
         let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
@@ -101,7 +103,7 @@ impl<const N: usize> Dopri5<N> {
         self.stats.evaluations += 1;
         let mut d2 = 0.0;
         for i in 0..N {
-            d2 += ((f1[i] - self.k1[i]) / sc(i, y)).powi(2);
+            d2 += sq((f1[i] - self.k1[i]) / sc(i, y));
         }
         let d2 = libm::sqrt(d2 / N as f64) / h0;
         let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { pow(0.01 / d1.max(d2), 0.2) };

@@ -1,0 +1,499 @@
+//! `fourws figures` as users run it: every expected file is written; every SVG is well-formed
+//! XML with an `<svg>` root, the figure's title, its axis labels, a legend naming the three Kl
+//! values and one polyline per series; the drawn data is the model's (checked against
+//! `fourws_core::experiments` runs); index.html shows every figure with its escaped notes; and
+//! bad options fail with one line naming the option (exit 2), an unwritable --out with exit 1.
+
+use fourws_core::experiments::{
+    self, Figure, Input, FIGURES, INPUTS, KL_CASES, PLOT_EVERY, REFERENCE_COLOUR,
+};
+use fourws_core::{Params, Sample};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn fourws(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_fourws"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8(o.stderr.clone()).expect("stderr is UTF-8")
+}
+
+/// A fresh directory under the system's temporary directory, removed when dropped.
+struct TempDir(PathBuf);
+
+impl TempDir {
+    fn new(tag: &str) -> TempDir {
+        let nanos = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_nanos());
+        let dir = std::env::temp_dir().join(format!(
+            "fourws-figures-{tag}-{}-{nanos}",
+            std::process::id()
+        ));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        TempDir(dir)
+    }
+    fn path(&self) -> &Path {
+        &self.0
+    }
+    fn str(&self) -> &str {
+        self.0.to_str().expect("UTF-8 temp path")
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// Runs `fourws figures ARGS --out DIR`, which must succeed quietly.
+fn figures(dir: &TempDir, args: &[&str]) {
+    let mut all = vec!["figures", "--out", dir.str()];
+    all.extend_from_slice(args);
+    let o = fourws(&all);
+    assert!(o.status.success(), "fourws {all:?} failed: {}", stderr(&o));
+    assert!(
+        o.stderr.is_empty(),
+        "fourws {all:?} wrote to stderr: {}",
+        stderr(&o)
+    );
+    let out = String::from_utf8(o.stdout).expect("UTF-8");
+    assert!(out.contains("index.html"), "{out}");
+}
+
+/// One drawn line: its stroke colour (lower case) and its points in screen coordinates.
+struct Line {
+    colour: String,
+    points: Vec<(f64, f64)>,
+}
+
+/// An SVG file: parsed, root checked; its texts and lines.
+struct Svg {
+    texts: Vec<String>,
+    lines: Vec<Line>,
+}
+
+fn read_svg(path: &Path) -> Svg {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let doc = roxmltree::Document::parse(&text)
+        .unwrap_or_else(|e| panic!("{} is not well-formed XML: {e}", path.display()));
+    let root = doc.root_element();
+    assert_eq!(
+        root.tag_name().name(),
+        "svg",
+        "{}: root element",
+        path.display()
+    );
+    assert_eq!(
+        root.tag_name().namespace(),
+        Some("http://www.w3.org/2000/svg")
+    );
+    let texts = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .map(|n| n.text().unwrap_or("").trim().to_string())
+        .collect();
+    let lines = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("polyline"))
+        .map(|n| Line {
+            colour: n.attribute("stroke").unwrap_or("").to_ascii_lowercase(),
+            points: n
+                .attribute("points")
+                .unwrap_or("")
+                .split_whitespace()
+                .map(|p| {
+                    let (x, y) = p.split_once(',').unwrap_or_else(|| panic!("bad point {p}"));
+                    (x.parse().expect("x"), y.parse().expect("y"))
+                })
+                .collect(),
+        })
+        .collect();
+    Svg { texts, lines }
+}
+
+impl Svg {
+    /// The data lines of `colour` (the legend's sample lines have two points).
+    fn series(&self, colour: &str) -> Vec<&Line> {
+        self.lines
+            .iter()
+            .filter(|l| l.colour == colour && l.points.len() > 2)
+            .collect()
+    }
+
+    /// The one data line of `colour`.
+    fn line(&self, colour: &str) -> &Line {
+        let s = self.series(colour);
+        assert_eq!(s.len(), 1, "one data line of colour {colour}");
+        s[0]
+    }
+
+    fn has_text(&self, t: &str) -> bool {
+        self.texts.iter().any(|x| x == t)
+    }
+}
+
+/// Samples per series: every PLOT_EVERY-th of the 10 000 steps, and t = 0.
+fn points_per_series() -> usize {
+    experiments::run_config(PLOT_EVERY).steps() as usize / PLOT_EVERY + 1
+}
+
+fn check_figure(dir: &Path, input: &Input, fig: &Figure) -> Svg {
+    let path = dir.join(format!("{}-{}.svg", input.id, fig.id));
+    assert!(path.is_file(), "{} missing", path.display());
+    let svg = read_svg(&path);
+    let name = path.display();
+    assert!(
+        svg.texts.iter().any(|t| t.starts_with(fig.title)),
+        "{name}: no title \"{}\" in {:?}",
+        fig.title,
+        svg.texts
+    );
+    assert!(
+        svg.texts
+            .iter()
+            .any(|t| t.contains(input.title.to_lowercase().as_str())),
+        "{name}: title lacks the input"
+    );
+    assert!(
+        svg.has_text(fig.x.label),
+        "{name}: no x label {}",
+        fig.x.label
+    );
+    assert!(
+        svg.has_text(fig.y.label),
+        "{name}: no y label {}",
+        fig.y.label
+    );
+    for case in &KL_CASES {
+        assert!(
+            svg.has_text(case.label),
+            "{name}: no legend entry {}",
+            case.label
+        );
+        let line = svg.line(case.colour);
+        assert_eq!(
+            line.points.len(),
+            points_per_series(),
+            "{name}: points of {}",
+            case.label
+        );
+        // Inside the 820 × 520 picture.
+        assert!(
+            line.points
+                .iter()
+                .all(|&(x, y)| (0.0..=820.0).contains(&x) && (0.0..=520.0).contains(&y)),
+            "{name}"
+        );
+    }
+    match fig.reference {
+        Some(r) => {
+            assert!(svg.has_text(r.label), "{name}: no legend entry {}", r.label);
+            assert_eq!(svg.line(REFERENCE_COLOUR).points.len(), points_per_series());
+        }
+        None => assert!(
+            svg.series(REFERENCE_COLOUR).is_empty(),
+            "{name}: a reference line it should not have"
+        ),
+    }
+    // Time runs left to right over the whole run.
+    if fig.x.channel == "t" {
+        let p = &svg.line(KL_CASES[0].colour).points;
+        assert!(
+            p.windows(2).all(|w| w[1].0 >= w[0].0) && p[p.len() - 1].0 - p[0].0 > 600.0,
+            "{name}: time axis"
+        );
+    }
+    svg
+}
+
+/// The model's runs for `input` at 20 m/s (paper preset), as the CLI samples them.
+fn model_runs(input: &Input) -> Vec<Vec<Sample>> {
+    KL_CASES
+        .iter()
+        .map(|k| {
+            let mut v = Vec::new();
+            experiments::experiment_run(input, k.kl, 20.0, &Params::paper(), PLOT_EVERY, |s| {
+                v.push(*s)
+            })
+            .expect("run");
+            v
+        })
+        .collect()
+}
+
+/// Screen y is an affine, decreasing function of the data: check it on the three series.
+fn check_screen_matches_data(svg: &Svg, fig: &Figure, runs: &[Vec<Sample>], what: &str) {
+    for i in [100, 400, 1000] {
+        let data: Vec<f64> = runs.iter().map(|r| fig.y.value(&r[i])).collect();
+        let screen: Vec<f64> = KL_CASES
+            .iter()
+            .map(|k| svg.line(k.colour).points[i].1)
+            .collect();
+        let scale = (screen[0] - screen[2]) / (data[0] - data[2]);
+        assert!(scale < 0.0, "{what}: screen y must fall as the data rises");
+        let predicted = screen[2] + scale * (data[1] - data[2]);
+        assert!(
+            (predicted - screen[1]).abs() <= 1.5,
+            "{what} sample {i}: 2WS drawn at {} but the data puts it at {predicted}",
+            screen[1]
+        );
+    }
+}
+
+#[test]
+fn every_figure_of_every_input_with_index() {
+    let dir = TempDir::new("all");
+    figures(&dir, &[]);
+    let mut expected: Vec<String> = vec!["index.html".into()];
+    for input in &INPUTS {
+        for fig in &FIGURES {
+            check_figure(dir.path(), input, fig);
+            expected.push(format!("{}-{}.svg", input.id, fig.id));
+        }
+    }
+    let mut found: Vec<String> = std::fs::read_dir(dir.path())
+        .expect("dir")
+        .map(|e| e.expect("entry").file_name().into_string().expect("UTF-8"))
+        .collect();
+    found.sort();
+    expected.sort();
+    assert_eq!(found, expected, "exactly the figures and index.html");
+
+    // The data: ramp yaw rate, Kl = −0.3 peaks highest (smallest screen y), +0.3 lowest.
+    let ramp = Input::from_id("ramp").expect("ramp");
+    let yaw = Figure::from_id("yaw-rate").expect("yaw-rate");
+    let svg = read_svg(&dir.path().join("ramp-yaw-rate.svg"));
+    let top = |colour: &str| {
+        svg.line(colour)
+            .points
+            .iter()
+            .map(|p| p.1)
+            .fold(f64::INFINITY, f64::min)
+    };
+    let peaks = KL_CASES.map(|k| top(k.colour));
+    assert!(
+        peaks[0] < peaks[1] && peaks[1] < peaks[2],
+        "ramp yaw-rate peaks on screen: {peaks:?}"
+    );
+    let runs = model_runs(ramp);
+    check_screen_matches_data(&svg, yaw, &runs, "ramp-yaw-rate");
+    // Roll: outward (below zero, i.e. larger screen y than at t = 0), most for Kl = −0.3.
+    let roll = read_svg(&dir.path().join("ramp-roll.svg"));
+    let start = roll.line(KL_CASES[0].colour).points[0].1;
+    let lowest = KL_CASES.map(|k| {
+        roll.line(k.colour)
+            .points
+            .iter()
+            .map(|p| p.1)
+            .fold(f64::NEG_INFINITY, f64::max)
+    });
+    assert!(
+        lowest.iter().all(|&y| y > start + 50.0),
+        "roll must go negative: {lowest:?} vs {start}"
+    );
+    assert!(
+        lowest[0] > lowest[1] && lowest[1] > lowest[2],
+        "roll most for Kl = −0.3: {lowest:?}"
+    );
+    check_screen_matches_data(
+        &roll,
+        Figure::from_id("roll").expect("roll"),
+        &runs,
+        "ramp-roll",
+    );
+    // Saw path: the lane change ends furthest right (smallest screen y) for Kl = −0.3.
+    let saw = read_svg(&dir.path().join("saw-path.svg"));
+    let ends = KL_CASES.map(|k| saw.line(k.colour).points.last().expect("points").1);
+    assert!(
+        ends[0] < ends[1] && ends[1] < ends[2],
+        "saw lane offsets on screen: {ends:?}"
+    );
+    // Steering: the front angle (reference) is drawn above every rear angle once steered.
+    let steer = read_svg(&dir.path().join("ramp-steer.svg"));
+    let front = steer.line(REFERENCE_COLOUR).points[500].1;
+    assert!(KL_CASES
+        .iter()
+        .all(|k| steer.line(k.colour).points[500].1 > front + 20.0));
+
+    // index.html: every figure, its notes escaped, the settings and the caveat.
+    let html = std::fs::read_to_string(dir.path().join("index.html")).expect("index.html");
+    assert!(html.starts_with("<!DOCTYPE html>") && html.trim_end().ends_with("</html>"));
+    let esc = |s: &str| {
+        s.replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;")
+            .replace('"', "&quot;")
+            .replace('\'', "&#39;")
+    };
+    for input in &INPUTS {
+        assert!(html.contains(&format!("<section id=\"{}\">", input.id)));
+        assert!(
+            html.contains(&esc(input.note)),
+            "index.html lacks the {} note",
+            input.id
+        );
+        for fig in &FIGURES {
+            assert!(html.contains(&format!("<img src=\"{}-{}.svg\"", input.id, fig.id)));
+            let note = fig.note(input);
+            assert!(
+                html.contains(&esc(note.paper)) && html.contains(&esc(note.model)),
+                "{} {}: notes missing",
+                input.id,
+                fig.id
+            );
+            if let Some(n) = note.paper_figure {
+                assert!(html.contains(&format!("(paper Fig. {n})")));
+            }
+        }
+    }
+    assert!(
+        html.contains("&quot;linear angular turning displacement&quot;")
+            && !html.contains("\"linear angular")
+    );
+    assert!(!html.contains("Han & Dai") && html.contains("Han &amp; Dai"));
+    assert!(html.contains("They apply to these figures."));
+    for k in &KL_CASES {
+        assert!(html.contains(k.colour) && html.contains(&esc(k.label)));
+    }
+}
+
+#[test]
+fn one_input_other_speed_and_vehicle() {
+    let dir = TempDir::new("saw");
+    figures(
+        &dir,
+        &[
+            "--input", "saw", "--speed", "30", "--preset", "damped", "--format", "svg",
+        ],
+    );
+    let saw = Input::from_id("saw").expect("saw");
+    for fig in &FIGURES {
+        let svg = check_figure(dir.path(), saw, fig);
+        assert!(
+            svg.texts
+                .iter()
+                .any(|t| t.contains("at 30 m/s, damped vehicle")),
+            "{}: caption",
+            fig.id
+        );
+    }
+    let files = std::fs::read_dir(dir.path()).expect("dir").count();
+    assert_eq!(files, FIGURES.len() + 1);
+    let html = std::fs::read_to_string(dir.path().join("index.html")).expect("index.html");
+    assert!(html.contains("<section id=\"saw\">") && !html.contains("<section id=\"ramp\">"));
+    assert!(
+        html.contains("the damped preset at 30 m/s, where they were not checked"),
+        "caveat"
+    );
+}
+
+/// A command that must fail with `status` and one line on stderr containing each of `needles`.
+fn fails(args: &[&str], status: i32, needles: &[&str]) {
+    let o = fourws(args);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(status), "fourws {args:?}: {err}");
+    assert_eq!(
+        err.lines().count(),
+        1,
+        "fourws {args:?}: one line expected: {err}"
+    );
+    assert!(err.starts_with("error: "), "{err}");
+    for n in needles {
+        assert!(err.contains(n), "fourws {args:?}: \"{n}\" not in {err}");
+    }
+    assert!(o.stdout.is_empty());
+}
+
+#[test]
+fn bad_options_name_the_option() {
+    let dir = TempDir::new("bad");
+    let d = dir.str();
+    fails(&["figures"], 2, &["--out"]);
+    fails(
+        &["figures", "--out", d, "--input", "zigzag"],
+        2,
+        &["--input", "zigzag", "ramp, saw, halfsaw, all"],
+    );
+    fails(
+        &["figures", "--out", d, "--speed", "100"],
+        2,
+        &["--speed", "100", "[0, 60]"],
+    );
+    fails(
+        &["figures", "--out", d, "--speed", "fast"],
+        2,
+        &["--speed", "not a number"],
+    );
+    fails(
+        &["figures", "--out", d, "--format", "png"],
+        2,
+        &["--format", "svg"],
+    );
+    fails(
+        &["figures", "--out", d, "--preset", "sporty"],
+        2,
+        &["--preset", "sporty"],
+    );
+    fails(
+        &["figures", "--out", d, "--params", "/no/such/file.json"],
+        2,
+        &["--params", "no such file"],
+    );
+    fails(
+        &["figures", "--out", d, "--kl", "0.3"],
+        2,
+        &["--kl", "fourws figures"],
+    );
+    fails(&["figures", "--out"], 2, &["--out"]);
+    assert_eq!(
+        std::fs::read_dir(dir.path()).expect("dir").count(),
+        0,
+        "nothing written on a usage error"
+    );
+}
+
+#[test]
+fn an_unwritable_out_directory_fails_with_status_1() {
+    let dir = TempDir::new("unwritable");
+    let file = dir.path().join("a-file");
+    std::fs::write(&file, "not a directory").expect("file");
+    let inside = file.join("figures");
+    let inside = inside.to_str().expect("UTF-8");
+    fails(
+        &["figures", "--out", inside, "--input", "ramp"],
+        1,
+        &["--out", inside, "cannot create the directory"],
+    );
+    let f = file.to_str().expect("UTF-8");
+    fails(
+        &["figures", "--out", f, "--input", "ramp"],
+        1,
+        &["--out", f],
+    );
+}
+
+#[test]
+fn help_lists_the_command_and_its_options() {
+    let top = fourws(&["--help"]);
+    let text = String::from_utf8(top.stdout).expect("UTF-8");
+    assert!(
+        top.status.success() && text.contains("figures") && text.contains("fourws figures --out")
+    );
+    for args in [&["help", "figures"][..], &["figures", "--help"][..]] {
+        let o = fourws(args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let text = String::from_utf8(o.stdout).expect("UTF-8");
+        for flag in [
+            "--out", "--input", "--speed", "--preset", "--params", "--format",
+        ] {
+            assert!(text.contains(flag), "help lacks {flag}");
+        }
+        assert!(text.contains("index.html"));
+    }
+}
