@@ -7,7 +7,8 @@ held) at 20 m/s, timed in one invocation, so both sides see the same machine sta
 * fourws (Rust, native release build): the full 10-state model, RK4 at 1 ms, through the
   library's ``run()`` and through a bare RK4 loop; the linear bicycle model (v, r) in the same
   loop, the floor for any vehicle model. Measured by the example
-  ``crates/fourws-core/examples/bench_ramp.rs``, run here through cargo.
+  ``crates/fourws-core/examples/bench_ramp.rs``, built here with ``cargo build --release --example``
+  and run directly.
 * CommonRoad's multi-body model (PyPI ``commonroad-vehicle-models``, ``vehicle_dynamics_mb``,
   29 states, BMW 320i = ``parameters_vehicle2``, the set its unit tests use), integrated with a
   classical RK4 at 1 ms written here, and with scipy's ``solve_ivp`` (RK45, ``max_step`` =
@@ -199,20 +200,32 @@ def loadavg():
 RUST_TARGET = ["--release", "--example", "bench_ramp", "-p", "fourws-core"]
 
 
-def build_rust(cargo: str) -> None:
+def build_rust(cargo: str) -> str:
+    """`cargo build --release --example bench_ramp`; returns the executable's path, which the
+    rounds run directly (a `cargo run` per round would wait on the shared target dir's lock
+    whenever someone else is compiling)."""
     print("building the Rust example (release) ...", file=sys.stderr, flush=True)
-    subprocess.run([cargo, "build", "--quiet", "--color", "never", *RUST_TARGET], cwd=ROOT, check=True)
-
-
-def run_rust(cargo: str, runs: int) -> dict:
-    """One invocation of the example: `runs` timed 10 s runs of each Rust row, JSON back."""
     out = subprocess.run(
-        [cargo, "run", "--quiet", "--color", "never", *RUST_TARGET, "--", "--json", "--runs", str(runs)],
-        cwd=ROOT,
-        check=True,
-        capture_output=True,
-        text=True,
+        [cargo, "build", "--quiet", "--color", "never", "--message-format", "json", *RUST_TARGET],
+        cwd=ROOT, check=True, capture_output=True, text=True,
     ).stdout
+    exe = None
+    for line in out.splitlines():
+        try:
+            msg = json.loads(line)
+        except ValueError:
+            continue
+        if msg.get("reason") == "compiler-artifact" and msg.get("target", {}).get("name") == "bench_ramp":
+            exe = msg.get("executable") or exe
+    if not exe:
+        raise RuntimeError("cargo did not report the bench_ramp executable")
+    return exe
+
+
+def run_rust(exe: str, runs: int) -> dict:
+    """One invocation of the example: `runs` timed 10 s runs of each Rust row, JSON back."""
+    out = subprocess.run([exe, "--json", "--runs", str(runs)], cwd=ROOT, check=True, capture_output=True,
+                         text=True).stdout
     return json.loads(out.strip().splitlines()[-1])
 
 
@@ -226,8 +239,9 @@ def merge_rust(invocations: list[dict]) -> dict:
     for key in ("full_harness", "full_library", "bicycle_harness"):
         pooled = [x for i in invocations for x in i[key]["s_all"]]
         med = statistics.median(pooled)
+        cpu = [x for i in invocations for x in (i[key].get("cpu_s_all") or [])]
         merged[key] = {"s_median": med, "s_min": min(pooled), "ns_per_step": med / first["steps"] * 1e9,
-                       "s_all": pooled}
+                       "cpu_s_median": statistics.median(cpu) if cpu else None, "s_all": pooled, "cpu_s_all": cpu}
     for key in ("ns_per_derivative_full", "ns_per_derivative_bicycle", "ns_per_library_step"):
         merged[key] = statistics.median(i[key] for i in invocations)
     return merged
@@ -300,9 +314,13 @@ def solve_ivp_runner(mb_rhs, x0, **kw):
 
 
 def once(fn):
+    """(wall-clock s, thread CPU s, result) of one call. The CPU time leaves out the time the
+    thread was descheduled by other load on a shared machine."""
+    c0 = time.thread_time()
     t0 = time.perf_counter()
     res = fn()
-    return time.perf_counter() - t0, res
+    t1 = time.perf_counter()
+    return t1 - t0, time.thread_time() - c0, res
 
 
 # --------------------------------------------------------------------------------------------
@@ -320,12 +338,15 @@ def fmt(x: float, digits: int = 3) -> str:
 def build_rows(rust: dict, py: dict) -> list[dict]:
     ref_s = rust["full_library"]["s_median"]
     ref_min = rust["full_library"]["s_min"]
+    ref_cpu = rust["full_library"].get("cpu_s_median")
 
     def row(name, lang, integrator, states, src, steps, nfev, note=""):
         s = src["s_median"]
         return {
             "s_min": src["s_min"],
             "ratio_vs_fourws_best": src["s_min"] / ref_min,
+            "cpu_s_median": src.get("cpu_s_median"),
+            "ratio_vs_fourws_cpu": (src["cpu_s_median"] / ref_cpu) if ref_cpu and src.get("cpu_s_median") else None,
             "name": name,
             "language": lang,
             "integrator": integrator,
@@ -363,6 +384,11 @@ def build_rows(rust: dict, py: dict) -> list[dict]:
     return rows
 
 
+def spread(key: str, src: dict) -> str:
+    xs = src[key]["s_all"]
+    return f"{fmt(min(xs) * 1e3)}–{fmt(max(xs) * 1e3)}"
+
+
 def markdown(res: dict) -> str:
     m, v, rows, san = res["machine"], res["versions"], res["rows"], res["sanity"]
     rust = res["rust"]
@@ -390,20 +416,24 @@ def markdown(res: dict) -> str:
         f"bicycle), {res['settings']['reps']} Python runs per CommonRoad row, {res['settings']['bicycle_reps']} "
         f"for the Python bicycle; one untimed warm-up of each Python case first.",
         "",
-        "| model | language | integrator | states | ms per 10 s run | µs per step | derivative evals | µs per derivative | ratio vs fourws | ratio, best runs | × real time |",
-        "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "| model | language | integrator | states | ms per 10 s run | µs per step | derivative evals | µs per derivative | ratio vs fourws | ratio, CPU time | ratio, best runs | × real time |",
+        "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for r in rows:
         lines.append(
             f"| {r['name']} | {r['language']} | {r['integrator']} | {r['states']} | {fmt(r['ms_per_run'])} | "
             f"{fmt(r['us_per_step'])} | {r['derivative_evaluations']:,} | {fmt(r['us_per_derivative'])} | "
-            f"{fmt(r['ratio_vs_fourws'])} | {fmt(r['ratio_vs_fourws_best'])} | {fmt(r['realtime_factor'])} |"
+            f"{fmt(r['ratio_vs_fourws'])} | {fmt(r['ratio_vs_fourws_cpu']) if r['ratio_vs_fourws_cpu'] else 'n/a'} | "
+            f"{fmt(r['ratio_vs_fourws_best'])} | {fmt(r['realtime_factor'])} |"
         )
     lines += [
         "",
         "*ratio vs fourws* = this row's median time / the fourws library `run()` median time (> 1: slower than "
-        "fourws); *ratio, best runs* = the same with each row's fastest run (less sensitive to other load on the "
-        "machine). *× real time* = 10 s / median run time. Times per step and per derivative are the run time "
+        "fourws); *ratio, CPU time* = the same with the median CPU time of the timing thread (Linux "
+        "`clock_gettime(CLOCK_THREAD_CPUTIME_ID)` in Rust, `time.thread_time()` in Python), which leaves out time spent "
+        "descheduled by other load; *ratio, best runs* = the same with each row's fastest run. The three agree "
+        "when the machine is quiet; when they do not, other load was present and the CPU-time ratio is the "
+        "better estimate. *× real time* = 10 s / median run time. Times per step and per derivative are the run time "
         "divided by the counts shown (so they include the loop's own overhead).",
         "",
         "## Against the floor",
@@ -414,13 +444,16 @@ def markdown(res: dict) -> str:
         f"{fmt(rust['ns_per_derivative_bicycle'])} ns (the loop figure for the bicycle is latency-bound: "
         f"its four stages are serial).",
         f"  The library's single `step()` (RK4, outputs returned): {fmt(rust['ns_per_library_step'])} ns.",
+        (f"  On CPU time: {fmt(floor['cpu']['rust_full_over_bicycle'])}×." if "cpu" in floor else ""),
         f"* CommonRoad MB vs the linear bicycle, both Python, same RK4 loop: **{fmt(floor['python_mb_over_bicycle'])}×** "
         f"per step. Per isolated derivative call: {fmt(res['python']['mb_us_per_derivative_isolated'])} µs vs "
-        f"{fmt(res['python']['bicycle_us_per_derivative_isolated'])} µs.",
+        f"{fmt(res['python']['bicycle_us_per_derivative_isolated'])} µs."
+        + (f" On CPU time: {fmt(floor['cpu']['python_mb_over_bicycle'])}×." if "cpu" in floor else ""),
         f"* The Python floor (linear bicycle in a Python RK4 loop) against the full fourws model in Rust: "
         f"**{fmt(floor['python_bicycle_over_rust_full'])}×** the fourws time — the Rust full model is "
         + ("faster" if floor["python_bicycle_over_rust_full"] > 1 else "slower")
-        + " than the cheapest vehicle model a Python user can step this way.",
+        + " than the cheapest vehicle model a Python user can step this way."
+        + (f" On CPU time: {fmt(floor['cpu']['python_bicycle_over_rust_full'])}×." if "cpu" in floor else ""),
         "",
         "## What is compared (read before quoting a ratio)",
         "",
@@ -428,7 +461,8 @@ def markdown(res: dict) -> str:
         "rear unsprung masses with roll/heave/lateral, four wheel spins, compliant joints), Pacejka 2002 tyres with "
         "combined slip, explicit right-hand side, BMW 320i parameters (`parameters_vehicle2`, 1 093 kg). fourws: "
         "10 states (planar 3 DOF + sprung roll and pitch), cubic tyres, algebraic wheel spins, one 5×5 linear solve "
-        "per derivative evaluation, the paper's 1 830 kg car. Per derivative, MB does more arithmetic; the point of "
+        "per derivative evaluation, the paper's 1 830 kg car. MB's right-hand side is the longer one (combined-slip "
+        "Pacejka on four wheels: dozens of atan/sin/cos per call); the point of "
         "the comparison is *what a user would pick instead* for a non-linear multi-DOF vehicle with roll, not the "
         "same equations in two languages.",
         "* **Python vs Rust is a language difference too**, and most of the gap is that: the Python bicycle floor "
@@ -443,8 +477,11 @@ def markdown(res: dict) -> str:
         f"per-step overhead; µs per step is per accepted step. "
         + (f"The adaptive row (no `max_step`: {ada['steps']:,} steps, {ada['nfev']:,} evaluations) is not at the same "
            "step and is shown only to say what adaptive stepping alone buys." if ada else ""),
-        "* Timings are wall clock on a shared 2-core machine; expect ±10–20 % between runs. Ratios between rows of "
-        "one run are more stable than absolute times.",
+        f"* **Noise.** Wall-clock times on a shared 2-core machine (load average above). In this run the fourws "
+        f"reference ranged {spread('full_library', rust)} ms over its runs and CommonRoad MB (RK4) "
+        f"{spread('mb_rk4', res['python'])} ms. Other load inflates both sides (even CPU time, through shared caches "
+        "and cores), but not equally from minute to minute: for headline figures, run on a quiet machine and read "
+        "the three ratio columns together.",
         "",
         "## Sanity check of the trajectories",
         "",
@@ -507,7 +544,7 @@ def main() -> int:
     cargo = os.environ.get("CARGO") or shutil.which("cargo") or "cargo"
 
     load_before = loadavg()
-    build_rust(cargo)
+    rust_exe = build_rust(cargo)
     p, x0, mb_rhs = commonroad_setup()
     cases = {
         "mb_rk4": ("CommonRoad MB, Python RK4 1 ms", lambda: rk4_run(mb_rhs, x0, DT, STEPS), 1),
@@ -520,19 +557,22 @@ def main() -> int:
     # so both sides sample the same (shared, possibly busy) machine over the same minutes.
     results = {key: fn() for key, (_, fn, _) in cases.items()}
     times = {key: [] for key in cases}
+    cpu_times = {key: [] for key in cases}
     rust_runs = []
     for rnd in range(reps):
         print(f"round {rnd + 1}/{reps}: fourws (Rust) ...", file=sys.stderr, flush=True)
-        rust_runs.append(run_rust(cargo, rust_runs_per_round))
+        rust_runs.append(run_rust(rust_exe, rust_runs_per_round))
         for key, (label, fn, k) in cases.items():
             print(f"round {rnd + 1}/{reps}: {label} ...", file=sys.stderr, flush=True)
             for _ in range(k):
-                dt, results[key] = once(fn)
+                dt, dc, results[key] = once(fn)
                 times[key].append(dt)
+                cpu_times[key].append(dc)
     rust = merge_rust(rust_runs)
     py = {}
     for key in cases:
-        entry = {"s_median": statistics.median(times[key]), "s_min": min(times[key]), "s_all": times[key]}
+        entry = {"s_median": statistics.median(times[key]), "s_min": min(times[key]), "s_all": times[key],
+                 "cpu_s_median": statistics.median(cpu_times[key]), "cpu_s_all": cpu_times[key]}
         res_k = results[key]
         entry.update(res_k if isinstance(res_k, dict) else {"final": res_k})
         py[key] = entry
@@ -588,6 +628,12 @@ def main() -> int:
         "python_mb_over_bicycle": py["mb_rk4"]["s_median"] / py["bicycle_rk4"]["s_median"],
         "python_bicycle_over_rust_full": py["bicycle_rk4"]["s_median"] / rust["full_library"]["s_median"],
     }
+    if rust["full_harness"].get("cpu_s_median") and rust["bicycle_harness"].get("cpu_s_median"):
+        floors["cpu"] = {
+            "rust_full_over_bicycle": rust["full_harness"]["cpu_s_median"] / rust["bicycle_harness"]["cpu_s_median"],
+            "python_mb_over_bicycle": py["mb_rk4"]["cpu_s_median"] / py["bicycle_rk4"]["cpu_s_median"],
+            "python_bicycle_over_rust_full": py["bicycle_rk4"]["cpu_s_median"] / rust["full_library"]["cpu_s_median"],
+        }
     res = {
         "date_utc": time.strftime("%Y-%m-%d %H:%M", time.gmtime()),
         "machine": machine_info(),

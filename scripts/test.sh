@@ -121,8 +121,8 @@ done
 skipped=$((total - passed - failed))
 printf '\n==> fourws test summary (%ds)\n' "$((SECONDS - suite_start))"
 printf '%s\n' "${summary[@]}"
-if (( failed )); then
-  printf '  stopped at the first failure; %d step(s) not run\n' "$skipped"
+if (( skipped )); then
+  printf '  stopped at the first failure; not run: %s\n' "${steps[*]:$((passed + failed))}"
 fi
 printf 'steps: %d passed, %d failed\n' "$passed" "$failed"
 (( failed == 0 ))

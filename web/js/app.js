@@ -1,8 +1,13 @@
 // fourws page: loads the wasm model, builds the controls, and runs the frame loop.
 //
 // Per frame: one call into wasm, `advance(wallDt × timeScale)`; the samples it wrote are read from
-// wasm memory (sim-bridge.js) into the path ring buffer and the plot buffers; then the top view,
-// the plots (at most once per frame, only if changed) and the readouts are redrawn.
+// wasm memory (sim-bridge.js) into the path ring buffers, the plot buffers and the run history;
+// then the top view, the plots (at most once per frame, only if changed) and the readouts are
+// redrawn. The vehicles' status codes are read from wasm memory too (no call).
+//
+// Single mode drives one car with the Kl slider; compare mode (compare.js) up to four, each with
+// its own Kl and colour. Every setting that differs from its default is mirrored in the address
+// (url-state.js); the parameter panel (params-panel.js) and the exports (export.js) are rare paths.
 
 import { loadSimulator, LoadError } from './sim-bridge.js';
 import { buildSliders } from './sliders.js';
@@ -12,7 +17,16 @@ import { PlotBuffer, Plots } from './plots.js';
 import { Readouts } from './readouts.js';
 import { Controls } from './controls.js';
 import { StatusBanner } from './status-banner.js';
-import { DEG_PER_RAD, fixed } from './format.js';
+import { DEG_PER_RAD, fixed, signed } from './format.js';
+import { CompareReadouts } from './readouts.js';
+import { CompareBar } from './compare.js';
+import { RunHistory } from './history.js';
+import { ParamsPanel } from './params-panel.js';
+import { parseQuery, buildQuery, AddressWriter, errorText } from './url-state.js';
+import { download, composePng, scenarioConfig, fileNum } from './export.js';
+import {
+  MAX_VEHICLES, DEFAULT_KLS, vehicleColours, klLabel, numText, fourthKl, fourthKlNote,
+} from './vehicles.js';
 
 const PLOT_WINDOW_S = 20;
 const MAX_WALL_DT_S = 0.1; // a stalled frame or a background tab does not jump the simulation
@@ -70,8 +84,10 @@ async function main() {
 
 function start(bridge, uPlot) {
   const ch = bridge.ch;
-  const p = bridge.params;
-  const geometry = { a: p.a_m, b: p.b_m, track: p.track_m, wheelRadius: p.wheel_radius_m };
+  const api = bridge.api;
+  const paper = { ...bridge.params };
+  const geometryOf = (p) => ({ a: p.a_m, b: p.b_m, track: p.track_m, wheelRadius: p.wheel_radius_m });
+  const colours = vehicleColours();
 
   const state = {
     running: false,
@@ -81,21 +97,34 @@ function start(bridge, uPlot) {
     readoutsDue: true,
     crashed: false,
     autoPausedFor: 0, // status code that paused the run (see checkStatus)
+    compare: false,
+    n: DEFAULT_KLS.length, // cars in compare mode: 3, or 4 with the 4th added
+    kls: [...DEFAULT_KLS, fourthKl(paper, 20)],
+    shown: [true, true, true, true],
+    statusVehicle: -1,
   };
+  const activeN = () => (state.compare ? state.n : 1);
 
   const banner = new StatusBanner($('status-banner'), $('status-title'), $('status-detail'));
-  const trail = new Trail();
-  const view = new TopView($('top-view'), trail, geometry);
+  const trails = [];
+  for (let v = 0; v < MAX_VEHICLES; v++) trails.push(new Trail());
+  const view = new TopView($('top-view'), trails, geometryOf(paper), colours, document.querySelector('.view-legend'));
   view.camera.attach($('top-view'));
   const readouts = new Readouts($('readouts'));
-  const plotBuffer = new PlotBuffer(PLOT_WINDOW_S, bridge.sampleEvery * 0.001);
-  const colours = { yaw: view.colours.vel, ay: '#ff9f5a' };
+  const compareReadouts = new CompareReadouts($('compare-readouts'), MAX_VEHICLES);
+  const sampleDt = bridge.sampleEvery * 0.001;
+  const plotBuffer = new PlotBuffer(PLOT_WINDOW_S, sampleDt, MAX_VEHICLES);
+  const history = new RunHistory(bridge.nch, sampleDt);
+  history.setVehicles(1);
   const rootStyle = getComputedStyle(document.documentElement);
-  colours.yaw = rootStyle.getPropertyValue('--yaw').trim() || colours.yaw;
-  colours.ay = rootStyle.getPropertyValue('--ay').trim() || colours.ay;
+  const plotColours = {
+    yaw: rootStyle.getPropertyValue('--yaw').trim() || view.colours.vel,
+    ay: rootStyle.getPropertyValue('--ay').trim() || '#ff9f5a',
+    vehicles: colours,
+  };
   let plots;
   if (uPlot) {
-    plots = new Plots(uPlot, $('plot-yaw'), $('plot-ay'), plotBuffer, colours);
+    plots = new Plots(uPlot, $('plot-yaw'), $('plot-ay'), plotBuffer, plotColours);
   } else {
     plots = new PlotsUnavailable($('plot-yaw'), $('plot-ay'), plotBuffer);
   }
@@ -105,20 +134,28 @@ function start(bridge, uPlot) {
   const ayNow = $('plot-ay-now');
   const legendRear = $('legend-rear');
   const legendRearText = $('legend-rear-text');
+  const viewLegend = [...document.querySelectorAll('.view-legend .legend-veh')];
+  const plotLegend = [...document.querySelectorAll('#plot-legend .legend-veh')];
 
   const sliders = buildSliders($('sliders'), bridge, {
     steer: (deg) => {
       if (state.preset !== 'manual') setPreset('manual');
       guard(() => bridge.setSteerDeg(deg));
+      changed();
     },
     steerGrab: () => {
       if (state.preset !== 'manual') setPreset('manual');
     },
     kl: (kl) => {
-      guard(() => bridge.setKl(kl));
+      if (!state.compare) guard(() => bridge.setKl(kl, 0));
       showPhase(kl);
+      changed();
     },
-    speed: (mps) => guard(() => bridge.setSpeedTarget(mps)),
+    speed: (mps) => {
+      guard(() => bridge.setSpeedTarget(mps));
+      compareBar.show(state.compare, state.n, state.kls, state.shown, addTitle());
+      changed();
+    },
   });
 
   const controls = new Controls(bridge, {
@@ -131,19 +168,67 @@ function start(bridge, uPlot) {
     reset: () => reset(),
     timeScale: (x) => {
       if (Number.isFinite(x) && x > 0) state.timeScale = x;
+      changed();
     },
     preset: (name) => setPreset(name),
     cameraMode: (mode) => view.camera.setMode(mode),
     zoom: (f) => view.camera.zoomBy(f),
   });
   view.camera.onModeChange = (mode) => controls.showCameraMode(mode);
+  controls.amplitude.addEventListener('change', () => changed());
+
+  const compareBar = new CompareBar($('toolbar'), bridge.input('kl'), {
+    toggle: (on) => {
+      state.compare = on;
+      applyVehicles();
+      changed();
+    },
+    kl: (v, kl) => {
+      state.kls[v] = kl;
+      if (state.compare && v < bridge.nveh) guard(() => bridge.setKl(kl, v));
+      showVehicles();
+      changed();
+    },
+    visible: (v, on) => {
+      state.shown[v] = on;
+      showVehicles();
+      changed();
+    },
+    add: () => {
+      state.kls[MAX_VEHICLES - 1] = fourthKl(bridge.params, sliders.speed.value);
+      state.shown[MAX_VEHICLES - 1] = true;
+      state.n = MAX_VEHICLES;
+      applyVehicles();
+      changed();
+    },
+    remove: () => {
+      state.n = DEFAULT_KLS.length;
+      applyVehicles();
+      changed();
+    },
+  });
+  const addTitle = () => 'Add a 4th car at Kl = ' + numText(fourthKl(bridge.params, sliders.speed.value)) + ', the ' +
+    fourthKlNote(bridge.params, sliders.speed.value) + ' (restarts the run)';
+
+  const panel = new ParamsPanel($('params-panel'), $('params-open'), api, {
+    apply: (params) => {
+      bridge.setParams(params); // throws (naming the field) on refusal: nothing changes
+      view.setGeometry(geometryOf(params));
+      state.readoutsDue = true;
+      updateScenarioCli();
+      changed();
+    },
+    save: (text, name) => download(new Blob([text], { type: 'application/json' }), name),
+  });
 
   function guard(fn) {
     try {
       fn();
+      return true;
     } catch (e) {
       console.warn('fourws:', e);
-      banner.error('The model refused an input.', String(e && e.message ? e.message : e));
+      banner.error('The model refused an input.', errorText(e));
+      return false;
     }
   }
 
@@ -152,6 +237,53 @@ function start(bridge, uPlot) {
     legendRear.classList.toggle('is-pos', kl > 1e-9);
     legendRearText.textContent = kl < -1e-9 ? '(opposite phase)' : kl > 1e-9 ? '(same phase)' : '(2WS: fixed)';
     view.dirty = true;
+  }
+
+  /** Shows the cars' legend entries, visibility and colours everywhere (rare path). */
+  function showVehicles() {
+    const n = activeN();
+    const shown = state.shown.map((x, v) => state.compare ? v < n && x : v === 0);
+    plots.configure(shown, state.compare);
+    compareReadouts.configure(state.compare ? n : 1, state.shown);
+    compareBar.show(state.compare, state.n, state.kls, state.shown, addTitle());
+    document.body.classList.toggle('is-compare', state.compare);
+    $('readouts').hidden = state.compare;
+    $('compare-readouts').hidden = !state.compare;
+    $('plot-legend').hidden = !state.compare;
+    $('legend-trail').hidden = state.compare;
+    $('legend-rear-item').hidden = state.compare;
+    for (const items of [viewLegend, plotLegend]) {
+      items.forEach((li, v) => {
+        li.hidden = !state.compare || v >= n || !state.shown[v];
+        li.querySelector('.legend-veh-text').textContent = 'Car ' + (v + 1) + ' · ' + klLabel(state.kls[v]);
+      });
+    }
+    view.configure(state.compare, n, state.shown); // after the legend: the close-up keeps below it
+    sliders.kl.enable(!state.compare && !state.crashed);
+    sliders.kl.root.classList.toggle('is-parked', state.compare);
+    sliders.kl.note(state.compare ? 'Compare mode: each car has its own Kl, in the bar below.' : '');
+    const field = $('scenario-vehicle-field');
+    field.hidden = !state.compare;
+    const sel = $('scenario-vehicle');
+    const want = state.compare ? n : 0;
+    while (sel.options.length > want) sel.remove(sel.options.length - 1);
+    while (sel.options.length < want) sel.append(document.createElement('option'));
+    for (let v = 0; v < want; v++) {
+      sel.options[v].value = String(v);
+      sel.options[v].textContent = 'Car ' + (v + 1) + ' · ' + klLabel(state.kls[v]);
+    }
+    updateScenarioCli();
+    view.dirty = true;
+    state.readoutsDue = true;
+  }
+
+  /** Sets the number of vehicles for the mode and restarts the run (rare path). */
+  function applyVehicles() {
+    const n = activeN();
+    if (bridge.nveh !== n && !guard(() => bridge.setVehicles(n))) return;
+    history.setVehicles(n);
+    showVehicles();
+    reset();
   }
 
   function setPreset(name) {
@@ -167,6 +299,8 @@ function start(bridge, uPlot) {
       sliders.steer.note('');
       guard(() => bridge.setSteerDeg(sliders.steer.value));
     }
+    updateScenarioCli();
+    changed();
   }
 
   function setRunning(on) {
@@ -177,18 +311,23 @@ function start(bridge, uPlot) {
   }
 
   function reset() {
+    const n = bridge.nveh;
     guard(() => {
-      bridge.setKl(sliders.kl.value);
+      for (let v = 0; v < n; v++) bridge.setKl(state.compare ? state.kls[v] : sliders.kl.value, v);
       bridge.setSpeedTarget(sliders.speed.value);
       if (state.preset === 'manual') bridge.setSteerDeg(sliders.steer.value);
       bridge.reset(sliders.speed.value);
     });
-    trail.clear();
+    for (const t of trails) t.clear();
     plotBuffer.clear();
+    history.clear();
     afterStateChange();
     // The start point, so that the path begins at the origin.
-    trail.push(bridge.latest(ch.x), bridge.latest(ch.y));
-    plotBuffer.push(bridge.latest(ch.t), bridge.latest(ch.r), bridge.latest(ch.ay));
+    const k = plotBuffer.begin(bridge.latest(ch.t));
+    for (let v = 0; v < n; v++) {
+      trails[v].push(bridge.latest(ch.x, v), bridge.latest(ch.y, v));
+      if (k >= 0) plotBuffer.put(k, v, bridge.latest(ch.r, v), bridge.latest(ch.ay, v));
+    }
     plotBuffer.flush();
     checkStatus();
   }
@@ -203,11 +342,19 @@ function start(bridge, uPlot) {
       crash(e);
       return;
     }
-    const x = ch.x, y = ch.y, t = ch.t, r = ch.r, ay = ch.ay;
+    const nveh = bridge.nveh, nch = bridge.nch, stride = bridge.stride;
+    const mem = bridge.mem, at = bridge.samplesAt;
+    const cx = ch.x, cy = ch.y, ct = ch.t, cr = ch.r, cay = ch.ay;
     for (let i = 0; i < n; i++) {
-      trail.push(bridge.sample(i, x), bridge.sample(i, y));
-      plotBuffer.push(bridge.sample(i, t), bridge.sample(i, r), bridge.sample(i, ay));
+      const base = at + i * stride;
+      const k = plotBuffer.begin(mem[base + ct]);
+      for (let v = 0; v < nveh; v++) {
+        const b = base + v * nch;
+        trails[v].push(mem[b + cx], mem[b + cy]);
+        if (k >= 0) plotBuffer.put(k, v, mem[b + cr], mem[b + cay]);
+      }
     }
+    history.pushFrom(mem, at, n, nveh);
     plotBuffer.flush();
     afterStateChange();
     if (state.frame % STATUS_EVERY_FRAMES === 0 || !state.running) checkStatus();
@@ -227,16 +374,28 @@ function start(bridge, uPlot) {
     state.readoutsDue = true;
   }
 
+  /** The worst status of the cars, read from wasm memory; the banner names the car in compare mode. */
   function checkStatus() {
-    let code = 0, msg = '';
+    let code = 0, who = -1;
+    const n = bridge.nveh;
+    for (let v = 0; v < n; v++) {
+      const c = bridge.status(v);
+      if (c > code) {
+        code = c;
+        who = v;
+      }
+    }
+    const same = code === banner.code && who === state.statusVehicle;
+    if (same) return; // nothing new (and nothing to allocate)
+    let msg = '';
     try {
-      code = bridge.status();
-      msg = code === banner.code ? banner.message : code ? bridge.statusMessage() : '';
+      msg = code ? bridge.statusMessage(who) : '';
     } catch (e) {
       crash(e);
       return;
     }
-    banner.show(code, msg);
+    state.statusVehicle = who;
+    banner.show(code, msg, state.compare && code ? 'Car ' + (who + 1) + ' (' + klLabel(state.kls[who]) + ')' : '');
     // Spun or stopped: the model is past its range, so freeze the moment once (Play goes on).
     if (code >= 2 && state.autoPausedFor !== code) {
       state.autoPausedFor = code;
@@ -250,18 +409,20 @@ function start(bridge, uPlot) {
     state.crashed = true;
     setRunning(false);
     controls.disable();
+    compareBar.enable(false);
     banner.error('The simulation stopped with an internal error.',
-      String(e && e.message ? e.message : e) + ' — reload the page to start again.');
+      errorText(e) + ' — reload the page to start again.');
   }
 
   const canvas = $('top-view');
   function updateReadouts() {
     readouts.update(bridge);
+    if (state.compare) compareReadouts.update(bridge, bridge.nveh);
     // The car's ground position and heading, SI, for tests and debugging (not shown).
     canvas.dataset.carX = String(bridge.latest(ch.x));
     canvas.dataset.carY = String(bridge.latest(ch.y));
     canvas.dataset.carPsi = String(bridge.latest(ch.psi));
-    canvas.dataset.trailPoints = String(trail.length);
+    canvas.dataset.trailPoints = String(trails[0].length);
     const t = bridge.latest(ch.t);
     simTime.dataset.value = String(t);
     simTimeText.textContent = fixed(t, 2);
@@ -270,6 +431,254 @@ function start(bridge, uPlot) {
     yawNow.textContent = (Number.isFinite(r) ? fixed(r, 2) : '—') + ' deg/s';
     ayNow.textContent = Number.isFinite(ay) ? fixed(ay, 2) + ' m/s² · ' + fixed(ay / 9.80665, 3) + ' g' : '— m/s²';
   }
+
+  // ---------- the address ----------
+  const timeScales = [...controls.timeScale.options].map((o) => Number(o.value));
+  const presets = [...controls.preset.options].map((o) => o.value);
+  const urlCtx = {
+    defaults: {
+      steer: sliders.steer.cfg.initial,
+      kl: sliders.kl.cfg.initial,
+      speed: sliders.speed.cfg.initial,
+      preset: 'manual',
+      amp: Number(controls.amplitude.defaultValue) || 2,
+      timeScale: 1,
+      kls: DEFAULT_KLS,
+    },
+    ranges: {
+      steer: { min: sliders.steer.cfg.min, max: sliders.steer.cfg.max, step: sliders.steer.cfg.step, unit: '°' },
+      kl: { min: sliders.kl.cfg.min, max: sliders.kl.cfg.max, step: sliders.kl.cfg.step, unit: '' },
+      speed: { min: sliders.speed.cfg.min, max: sliders.speed.cfg.max, step: sliders.speed.cfg.step, unit: 'm/s' },
+      amp: { min: Number(controls.amplitude.min), max: Number(controls.amplitude.max), step: 0, unit: '°' },
+    },
+    presets,
+    timeScales,
+    paramSchema: panel.schema,
+    optionSchema: panel.options,
+    paper,
+    validateParams: (p) => api.validateParams(p),
+    fourthKl: state.kls[MAX_VEHICLES - 1],
+  };
+
+  /** Every setting, as the address writes it. */
+  function settings() {
+    return {
+      steer: sliders.steer.value,
+      kl: sliders.kl.value,
+      speed: sliders.speed.value,
+      preset: state.preset,
+      amp: controls.amplitudeDeg,
+      timeScale: state.timeScale,
+      compare: state.compare,
+      kls: state.kls.slice(0, state.n),
+      visible: state.shown.slice(0, state.n),
+      params: bridge.params,
+    };
+  }
+  const address = new AddressWriter(() => buildQuery(settings(), urlCtx));
+  let started = false;
+  function changed() {
+    if (started) address.schedule();
+  }
+
+  function showNotices(messages) {
+    const box = $('notices');
+    const list = $('notice-list');
+    list.textContent = '';
+    for (const m of messages) {
+      const li = document.createElement('li');
+      li.textContent = m; // never HTML: the address is untrusted
+      list.append(li);
+    }
+    box.hidden = messages.length === 0;
+  }
+  $('notices-close').addEventListener('click', () => {
+    $('notices').hidden = true;
+  });
+
+  /** Applies the settings found in the address (start-up). */
+  function applyAddress() {
+    let parsed;
+    try {
+      parsed = parseQuery(location.search, urlCtx);
+    } catch (e) {
+      console.warn('fourws: could not read the address:', e);
+      showNotices(['URL: the address could not be read (' + errorText(e) + '); using the defaults']);
+      return;
+    }
+    const s = parsed.settings;
+    const messages = parsed.messages;
+    if (s.params) {
+      const full = { ...paper, ...s.params };
+      try {
+        bridge.setParams(full);
+        view.setGeometry(geometryOf(full));
+        panel.setApplied(full);
+      } catch (e) {
+        messages.push('URL: the parameters were refused (' + errorText(e) + '); using the paper\'s values');
+      }
+    }
+    if (s.steer !== undefined) sliders.steer.set(s.steer);
+    if (s.kl !== undefined) {
+      sliders.kl.set(s.kl);
+      showPhase(s.kl);
+    }
+    if (s.speed !== undefined) sliders.speed.set(s.speed);
+    if (s.timeScale !== undefined) {
+      state.timeScale = s.timeScale;
+      controls.timeScale.value = String(s.timeScale);
+    }
+    if (s.amp !== undefined) controls.amplitude.value = String(s.amp);
+    if (s.kls) {
+      state.n = s.kls.length;
+      s.kls.forEach((k, v) => {
+        state.kls[v] = k;
+      });
+      if (s.kls.length < MAX_VEHICLES) state.kls[MAX_VEHICLES - 1] = fourthKl(bridge.params, sliders.speed.value);
+    }
+    if (s.visible) s.visible.forEach((x, v) => {
+      state.shown[v] = x;
+    });
+    if (s.compare !== undefined) state.compare = s.compare;
+    guard(() => bridge.setSpeedTarget(sliders.speed.value));
+    if (s.preset !== undefined && s.preset !== 'manual') setPreset(s.preset);
+    showNotices(messages);
+  }
+
+  // ---------- exports ----------
+  const menu = $('export-menu');
+  document.addEventListener('click', (e) => {
+    if (menu.open && !menu.contains(e.target)) menu.open = false;
+  });
+  menu.addEventListener('keydown', (e) => {
+    if (e.key === 'Escape' && menu.open) {
+      menu.open = false;
+      menu.querySelector('summary').focus();
+    }
+  });
+  menu.addEventListener('toggle', () => {
+    if (!menu.open) return;
+    const t = history.durationS;
+    $('run-csv-info').textContent = 'Every channel of ' + (state.compare ? 'every car (' + bridge.nveh + ')' : 'the car') +
+      ', one row per car and sample (100 Hz): ' + history.length + ' samples, ' + fixed(t, 2) + ' s' +
+      (history.dropped ? ' (the last 10 min; earlier samples are no longer kept)' : '') + '. Columns: see "Compare, export and share".';
+    updateScenarioCli();
+  });
+
+  const settingsLine = () => {
+    const steer = state.preset === 'manual' ? 'steer ' + signed(sliders.steer.value, 2) + '°' :
+      state.preset + ' input ±' + fixed(controls.amplitudeDeg, 1) + '°';
+    const kl = state.compare ? '' : ' · ' + klLabel(sliders.kl.value);
+    const changedParams = panel.changedNames();
+    return 't = ' + fixed(bridge.latest(ch.t), 2) + ' s · ' + steer + kl + ' · target ' + fixed(sliders.speed.value, 1) + ' m/s' +
+      (changedParams.length ? ' · changed: ' + changedParams.join(', ') : ' · paper parameters');
+  };
+  const legendItems = () => {
+    if (!state.compare) return [];
+    const out = [];
+    for (let v = 0; v < state.n; v++) if (state.shown[v]) out.push({ colour: colours[v], text: 'Car ' + (v + 1) + ' · ' + klLabel(state.kls[v]) });
+    return out;
+  };
+  const stamp = () => 't' + fixed(bridge.latest(ch.t), 1).replace('−', '-') + 's';
+
+  $('export-csv').addEventListener('click', () => {
+    const parts = history.csvParts(bridge.channels);
+    const what = state.compare ? 'compare' + bridge.nveh : 'kl' + fileNum(sliders.kl.value);
+    download(new Blob(parts, { type: 'text/csv' }), 'fourws-run-' + what + '-' + stamp() + '.csv');
+  });
+
+  function scenarioSettings() {
+    const msg = $('scenario-msg');
+    const dur = Number($('scenario-duration').value);
+    const every = Number($('scenario-every').value);
+    let problem = '';
+    if (!(dur >= 0.01 && dur <= 600)) problem = 'Duration must be a number of seconds from 0.01 to 600.';
+    else if (!(Number.isInteger(every) && every >= 1 && every <= 1000)) problem = 'Sample every must be a whole number of 1 ms steps from 1 to 1000.';
+    msg.textContent = problem;
+    if (problem) return null;
+    const v = state.compare ? Math.min(Number($('scenario-vehicle').value) || 0, state.n - 1) : 0;
+    const kl = state.compare ? state.kls[v] : sliders.kl.value;
+    return scenarioConfig({
+      preset: state.preset,
+      amplitudeDeg: controls.amplitudeDeg,
+      steerDeg: sliders.steer.value,
+      kl,
+      speed: sliders.speed.value,
+      duration: dur,
+      every,
+      params: bridge.params,
+      paperChanged: panel.changedNames().length > 0,
+    });
+  }
+  function updateScenarioCli() {
+    const sc = scenarioSettings();
+    const code = $('scenario-cli');
+    code.textContent = '';
+    if (!sc) return;
+    // One unbreakable piece per option, so that a line never breaks inside "--kl 0.3".
+    sc.cli.split(/ (?=--)/).forEach((part, i) => {
+      if (i) code.append(' ');
+      const span = document.createElement('span');
+      span.className = 'cli-part';
+      span.textContent = part;
+      code.append(span);
+    });
+  }
+  for (const id of ['scenario-duration', 'scenario-every', 'scenario-vehicle']) $(id).addEventListener('input', updateScenarioCli);
+  $('scenario-vehicle').addEventListener('change', updateScenarioCli);
+  $('export-scenario-csv').addEventListener('click', () => {
+    const sc = scenarioSettings();
+    if (!sc) return;
+    let text;
+    try {
+      text = api.scenarioCsv(sc.config);
+    } catch (e) {
+      $('scenario-msg').textContent = 'The model refused the scenario: ' + errorText(e);
+      return;
+    }
+    const c = sc.config;
+    download(new Blob([text], { type: 'text/csv' }),
+      'fourws-' + c.input + '-kl' + fileNum(c.kl) + '-u' + fileNum(c.speed) + '-a' + fileNum(c.amplitudeDeg) + '.csv');
+  });
+
+  async function exportPng(source, title, name) {
+    try {
+      const blob = await composePng(source, {
+        title, detail: settingsLine(), legend: legendItems(),
+        background: view.colours.panel, text: view.colours.text, dim: view.colours.textDim,
+      });
+      download(blob, name + '-' + stamp() + '.png');
+    } catch (e) {
+      banner.error('The image could not be made.', errorText(e));
+    }
+  }
+  $('export-png-view').addEventListener('click', () => {
+    view.dirty = true;
+    view.draw();
+    exportPng(canvas, 'fourws · top view (to scale, seen from above; X = start heading, Y to its right)', 'fourws-top-view');
+  });
+  $('export-png-yaw').addEventListener('click', () => {
+    const c = plots.canvases[0];
+    if (c) exportPng(c, 'fourws · yaw rate r (deg/s, right axis rad/s) against simulated time (s)', 'fourws-yaw-rate');
+  });
+  $('export-png-ay').addEventListener('click', () => {
+    const c = plots.canvases[1];
+    if (c) exportPng(c, 'fourws · lateral acceleration ay (m/s², right axis g) against simulated time (s)', 'fourws-lat-accel');
+  });
+
+  $('copy-link').addEventListener('click', async () => {
+    address.flush();
+    const note = $('copy-link-note');
+    try {
+      await navigator.clipboard.writeText(location.href);
+      note.textContent = 'Link copied.';
+    } catch {
+      note.textContent = 'Copy the address bar: it holds every setting.';
+    }
+    setTimeout(() => {
+      note.textContent = '';
+    }, 4000);
+  });
 
   let last = -1;
   function frame(now) {
@@ -288,18 +697,24 @@ function start(bridge, uPlot) {
     }
   }
 
-  // Start: paper car at the default target speed, going straight, running.
+  // Start: the settings in the address (else the defaults), the paper car, going straight, running.
   showPhase(sliders.kl.value);
-  reset();
-  for (const s of [sliders.steer, sliders.kl, sliders.speed]) s.enable(true);
+  applyAddress();
+  applyVehicles();
+  for (const s of [sliders.steer, sliders.speed]) s.enable(true);
+  sliders.kl.enable(!state.compare);
   controls.enable();
+  compareBar.enable(true);
+  $('params-open').disabled = false;
   controls.showCameraMode(view.camera.mode);
   $('version').textContent = bridge.version ? 'fourws ' + bridge.version : '';
   updateReadouts();
   setRunning(true);
+  started = true;
+  address.flush();
   requestAnimationFrame(frame);
 
-  window.fourws = Object.freeze({ sim: bridge.sim, wasm: bridge.wasm, api: bridge.api, bridge });
+  window.fourws = Object.freeze({ sim: bridge.sim, wasm: bridge.wasm, api: bridge.api, bridge, settings });
 }
 
 /** Stand-in when uPlot could not load: keeps the point counters, says why there is no plot. */
@@ -313,6 +728,12 @@ class PlotsUnavailable {
       p.textContent = 'Plot unavailable: vendor/uPlot.esm.js did not load. The readouts above still work.';
       e.append(p);
     }
+  }
+
+  configure() {}
+
+  get canvases() {
+    return [];
   }
 
   render() {

@@ -1,5 +1,7 @@
 // The top view's camera: follows the car, fits the whole path, or stays where the user dragged it;
 // zoom with the wheel, a pinch, the +/− buttons or keys. Scale is in CSS pixels per metre.
+// With several cars (compare mode), "follow" keeps the visible cars' centre in view and zooms out
+// as far as needed to keep them all on screen; "fit" fits every visible path.
 
 const MIN_SCALE = 0.2;
 const MAX_SCALE = 250;
@@ -28,8 +30,9 @@ export class Camera {
   setMode(mode) {
     if (mode === this.mode) return;
     if (mode === 'follow') {
-      this.offX = this.cx - this.view.car.x;
-      this.offY = this.cy - this.view.car.y;
+      const f = this.view.focus();
+      this.offX = this.cx - f.x;
+      this.offY = this.cy - f.y;
       if (!Number.isFinite(this.offX) || !Number.isFinite(this.offY)) this.offX = this.offY = 0;
     }
     this.mode = mode;
@@ -38,8 +41,9 @@ export class Camera {
   }
 
   /** Moves towards the mode's target; returns true while still moving (needs another frame). */
-  tick(car) {
+  tick() {
     let moving = false;
+    const f = this.view.focus();
     if (this.mode === 'follow') {
       if (Math.abs(this.offX) + Math.abs(this.offY) > 1e-3) {
         this.offX *= 1 - SMOOTH;
@@ -48,15 +52,28 @@ export class Camera {
       } else {
         this.offX = this.offY = 0;
       }
-      if (Number.isFinite(car.x) && Number.isFinite(car.y)) {
-        this.cx = car.x + this.offX;
-        this.cy = car.y + this.offY;
+      let target = this.followScale;
+      let sx = 0, sy = 0;
+      if (f.count > 1) {
+        // Several cars: zoom out until they all fit the free area, centred in it.
+        const pad = this.view.fitPadding;
+        const margin = 6; // metres: a car and a bit
+        const availW = Math.max(40, this.view.cssW - pad.left - pad.right);
+        const availH = Math.max(40, this.view.cssH - pad.top - pad.bottom);
+        const fit = Math.min(availW / (f.x1 - f.x0 + 2 * margin), availH / (f.y1 - f.y0 + 2 * margin));
+        if (Number.isFinite(fit)) target = clampScale(Math.min(target, fit));
+        sx = (pad.left - pad.right) / 2 / this.scale;
+        sy = (pad.top - pad.bottom) / 2 / this.scale;
       }
-      moving = this._easeScale(this.followScale) || moving;
+      if (Number.isFinite(f.x) && Number.isFinite(f.y)) {
+        this.cx = f.x - sx + this.offX;
+        this.cy = f.y - sy + this.offY;
+      }
+      moving = this._easeScale(target) || moving;
     } else if (this.mode === 'fit') {
-      const b = this.view._bounds;
-      let x0 = car.x, y0 = car.y, x1 = car.x, y1 = car.y;
-      if (this.view.trail.bounds(b)) {
+      const b = this.view._fitBounds;
+      let x0 = f.x0, y0 = f.y0, x1 = f.x1, y1 = f.y1;
+      if (this.view.pathBounds(b)) {
         x0 = Math.min(x0, b[0]); y0 = Math.min(y0, b[1]);
         x1 = Math.max(x1, b[2]); y1 = Math.max(y1, b[3]);
       }

@@ -1,4 +1,5 @@
-// Live plots of yaw rate and lateral acceleration over a sliding window of simulated time (uPlot).
+// Live plots of yaw rate and lateral acceleration over a sliding window of simulated time (uPlot),
+// one trace per vehicle (compare mode overlays up to four, in the vehicles' colours).
 //
 // The data live in preallocated, fixed-length Float64Arrays used as shift registers: each frame the
 // new samples are appended at the end and the rest shifted left once. Slots not yet filled repeat
@@ -26,16 +27,28 @@ function symmetricRange(floor) {
 }
 
 export class PlotBuffer {
-  /** @param windowS the window, s; @param sampleDtS the sample period, s */
-  constructor(windowS, sampleDtS) {
+  /**
+   * @param windowS the window, s; @param sampleDtS the sample period, s;
+   * @param vehicles series per quantity (one per vehicle slot)
+   */
+  constructor(windowS, sampleDtS, vehicles = 1) {
     this.windowS = windowS;
+    this.vehicles = vehicles;
     this.capacity = Math.ceil(windowS / sampleDtS) + 1;
     this.t = new Float64Array(this.capacity);
-    this.yaw = new Float64Array(this.capacity); // deg/s
-    this.ay = new Float64Array(this.capacity); // m/s²
+    this.yaw = []; // per vehicle, deg/s
+    this.ay = []; // per vehicle, m/s²
+    this._sy = [];
+    this._sa = [];
+    this._lastYaw = new Float64Array(vehicles);
+    this._lastAy = new Float64Array(vehicles);
+    for (let v = 0; v < vehicles; v++) {
+      this.yaw.push(new Float64Array(this.capacity));
+      this.ay.push(new Float64Array(this.capacity));
+      this._sy.push(new Float64Array(STAGE));
+      this._sa.push(new Float64Array(STAGE));
+    }
     this._st = new Float64Array(STAGE);
-    this._sy = new Float64Array(STAGE);
-    this._sa = new Float64Array(STAGE);
     this._staged = 0;
     this.clear();
   }
@@ -45,20 +58,40 @@ export class PlotBuffer {
     this.count = 0; // points in the buffer (≤ capacity)
     this.tNow = 0;
     this.t.fill(0);
-    this.yaw.fill(0);
-    this.ay.fill(0);
+    for (let v = 0; v < this.vehicles; v++) {
+      this.yaw[v].fill(0);
+      this.ay[v].fill(0);
+      this._lastYaw[v] = 0;
+      this._lastAy[v] = 0;
+    }
     this._staged = 0;
     this.changed = true;
   }
 
-  /** One sample: time s, yaw rate rad/s, lateral acceleration m/s². Non-finite values are skipped. */
-  push(t, rRadS, ayMS2) {
-    if (!Number.isFinite(t) || !Number.isFinite(rRadS) || !Number.isFinite(ayMS2)) return;
+  /** Starts a sample at time `t` s; returns its staging index, or −1 (non-finite time: skipped). */
+  begin(t) {
+    if (!Number.isFinite(t)) return -1;
     if (this._staged === STAGE) this.flush();
     const k = this._staged++;
     this._st[k] = t;
-    this._sy[k] = rRadS * DEG_PER_RAD;
-    this._sa[k] = ayMS2;
+    return k;
+  }
+
+  /** Vehicle `v`'s values of staged sample `k`: yaw rate rad/s, lateral acceleration m/s². */
+  put(k, v, rRadS, ayMS2) {
+    // A non-finite value repeats the vehicle's last one (never a NaN in the plot).
+    const yaw = Number.isFinite(rRadS) ? rRadS * DEG_PER_RAD : this._lastYaw[v];
+    const ay = Number.isFinite(ayMS2) ? ayMS2 : this._lastAy[v];
+    this._lastYaw[v] = yaw;
+    this._lastAy[v] = ay;
+    this._sy[v][k] = yaw;
+    this._sa[v][k] = ay;
+  }
+
+  /** One sample of vehicle 0 (the single-vehicle form). */
+  push(t, rRadS, ayMS2) {
+    const k = this.begin(t);
+    if (k >= 0) this.put(k, 0, rRadS, ayMS2);
   }
 
   /** Moves the staged samples into the window (once per frame). */
@@ -67,22 +100,23 @@ export class PlotBuffer {
     if (n === 0) return;
     this._staged = 0;
     const cap = this.capacity;
-    if (this.count === 0) {
-      // First point: every slot repeats it.
-      this.t.fill(this._st[0]);
-      this.yaw.fill(this._sy[0]);
-      this.ay.fill(this._sa[0]);
-    }
     const m = Math.min(n, cap);
     const from = n - m; // if more arrived than fit, keep the newest
+    if (this.count === 0) this.t.fill(this._st[0]); // first point: every slot repeats it
     this.t.copyWithin(0, m);
-    this.yaw.copyWithin(0, m);
-    this.ay.copyWithin(0, m);
-    for (let k = 0; k < m; k++) {
-      const i = cap - m + k;
-      this.t[i] = this._st[from + k];
-      this.yaw[i] = this._sy[from + k];
-      this.ay[i] = this._sa[from + k];
+    for (let k = 0; k < m; k++) this.t[cap - m + k] = this._st[from + k];
+    for (let v = 0; v < this.vehicles; v++) {
+      const yaw = this.yaw[v], ay = this.ay[v], sy = this._sy[v], sa = this._sa[v];
+      if (this.count === 0) {
+        yaw.fill(sy[0]);
+        ay.fill(sa[0]);
+      }
+      yaw.copyWithin(0, m);
+      ay.copyWithin(0, m);
+      for (let k = 0; k < m; k++) {
+        yaw[cap - m + k] = sy[from + k];
+        ay[cap - m + k] = sa[from + k];
+      }
     }
     this.total += n;
     this.count = Math.min(cap, this.count + n);
@@ -114,7 +148,7 @@ const AXIS_STYLE = {
   labelFont: '12px system-ui, sans-serif',
 };
 
-function makePlot(uPlot, el, buffer, { yLabel, colour, floor, seriesLabel, second, data }) {
+function makePlot(uPlot, el, buffer, { yLabel, stroke, floor, seriesLabel, second, data }) {
   const axes = [
     { ...AXIS_STYLE, label: 'simulated time (s)', labelSize: 14, size: 30, space: 40 },
     { ...AXIS_STYLE, label: yLabel, labelSize: 14, size: axisSize, space: 22 },
@@ -158,31 +192,42 @@ function makePlot(uPlot, el, buffer, { yLabel, colour, floor, seriesLabel, secon
       x: { time: false, range: () => [buffer.xMin, buffer.xMax] },
       y: { range: symmetricRange(floor) },
     },
-    series: [{ label: 'time, s' }, { label: seriesLabel, stroke: colour, width: 2, points: { show: false } }],
+    series: [{ label: 'time, s' }],
     axes,
   };
+  for (let v = 1; v < data.length; v++) {
+    opts.series.push({ label: seriesLabel + ' ' + v, stroke, width: 2, points: { show: false }, show: v === 1 });
+  }
   return new uPlot(opts, data, el);
 }
 
 export class Plots {
+  /**
+   * @param colours {yaw, ay}: the single-vehicle trace colours; compare mode uses the vehicles'.
+   */
   constructor(uPlot, yawEl, ayEl, buffer, colours) {
     this.buffer = buffer;
     this.els = [yawEl, ayEl];
-    this.yawData = [buffer.t, buffer.yaw];
-    this.ayData = [buffer.t, buffer.ay];
+    this.single = colours;
+    this.vehicleColours = colours.vehicles || [];
+    this.yawColours = [colours.yaw];
+    this.ayColours = [colours.ay];
+    this.shown = [true];
+    this.yawData = [buffer.t, ...buffer.yaw];
+    this.ayData = [buffer.t, ...buffer.ay];
     this.yaw = makePlot(uPlot, yawEl, buffer, {
       yLabel: 'deg/s',
-      colour: colours.yaw,
+      stroke: (u, si) => this.yawColours[si - 1] || '#fff',
       floor: 2,
-      seriesLabel: 'yaw rate, deg/s',
+      seriesLabel: 'yaw rate, deg/s, vehicle',
       second: { label: 'rad/s', perUnit: DEG_PER_RAD },
       data: this.yawData,
     });
     this.ay = makePlot(uPlot, ayEl, buffer, {
       yLabel: 'm/s²',
-      colour: colours.ay,
+      stroke: (u, si) => this.ayColours[si - 1] || '#fff',
       floor: 0.5,
-      seriesLabel: 'lateral acceleration, m/s²',
+      seriesLabel: 'lateral acceleration, m/s², vehicle',
       second: { label: 'g', perUnit: G },
       data: this.ayData,
     });
@@ -190,6 +235,34 @@ export class Plots {
     this._resize = new ResizeObserver(() => this._onResize());
     this._resize.observe(yawEl);
     this._resize.observe(ayEl);
+  }
+
+  /** The canvases uPlot draws on (yaw, ay), for the PNG export. */
+  get canvases() {
+    return [this.yaw.ctx.canvas, this.ay.ctx.canvas];
+  }
+
+  /**
+   * Which traces to draw (rare path: mode changes, legend checkboxes). `shown[v]` for the
+   * vehicle slots; `compare` picks the vehicles' colours instead of the single trace colours.
+   */
+  configure(shown, compare) {
+    const n = this.yawData.length - 1;
+    for (let v = 0; v < n; v++) {
+      this.yawColours[v] = compare ? this.vehicleColours[v] : this.single.yaw;
+      this.ayColours[v] = compare ? this.vehicleColours[v] : this.single.ay;
+    }
+    for (const plot of [this.yaw, this.ay]) {
+      plot.batch(() => {
+        for (let v = 0; v < n; v++) {
+          const on = !!shown[v];
+          if (plot.series[v + 1].show !== on) plot.setSeries(v + 1, { show: on });
+        }
+      });
+      plot.redraw(false, true);
+    }
+    const visible = shown.slice(0, n).map((x) => (x ? '1' : '0')).join(',');
+    for (const el of this.els) el.dataset.shown = visible;
   }
 
   _onResize() {

@@ -1,8 +1,12 @@
 // The live readouts. Each shows human units (km/h, deg/s, m/s² and g, deg, m, ∞ when straight)
 // and carries its unrounded SI value (m/s, rad/s, m/s², rad, m) in data-value. A non-finite
 // value shows "—". The DOM is touched only where the text changed.
+//
+// Compare mode shows the same quantities as a table, one column per vehicle; its cells are
+// data-testid'd like the single readouts with the vehicle index appended (radius-0, yaw-rate-2, …).
 
 import { fixed, signed, signedAdaptive, side, DASH, DEG_PER_RAD, G } from './format.js';
+import { klLabel } from './vehicles.js';
 
 function el(tag, cls, text) {
   const e = document.createElement(tag);
@@ -124,6 +128,112 @@ export class Readouts {
     if (it.last[lastKey] !== text) {
       it.last[lastKey] = text;
       it[elKey].textContent = text;
+    }
+  }
+}
+
+/** Short quantity names and display units for the table rows (the cells hold the numbers). */
+const ROW = {
+  speed: ['Speed', 'km/h'],
+  'yaw-rate': ['Yaw rate', 'deg/s'],
+  'lat-accel': ['Lat. accel.', 'm/s²'],
+  sideslip: ['Sideslip', '°'],
+  radius: ['Radius', 'm'],
+  roll: ['Roll', '°'],
+  heading: ['Heading', '°'],
+  'rear-steer': ['Rear steer', '°'],
+};
+
+/** The compare-mode table: a row per quantity, a column per vehicle slot. */
+export class CompareReadouts {
+  constructor(container, slots) {
+    this.slots = slots;
+    const table = el('table', 'compare-table');
+    table.dataset.testid = 'compare-readouts';
+    const cap = el('caption', 'sr-only', 'Live values of each compared vehicle');
+    const head = el('tr');
+    const corner = el('th', 'corner');
+    corner.append(el('span', 'sr-only', 'Quantity'));
+    corner.scope = 'col';
+    head.append(corner);
+    this.heads = [];
+    for (let v = 0; v < slots; v++) {
+      const th = el('th', 'veh-col veh-' + v);
+      th.scope = 'col';
+      const sw = el('span', 'swatch swatch-veh veh-' + v);
+      sw.setAttribute('aria-hidden', 'true');
+      const name = el('span', 'veh-name-text', '');
+      const line = el('span', 'veh-name');
+      line.append(sw, name);
+      const phase = el('span', 'veh-phase', '');
+      th.append(line, phase);
+      head.append(th);
+      this.heads.push({ th, name, phase, kl: NaN });
+    }
+    const thead = el('thead');
+    thead.append(head);
+    const tbody = el('tbody');
+    this.cells = [];
+    for (const d of DEFS) {
+      const tr = el('tr');
+      const [label, unit] = ROW[d.testid] || [d.label, d.si];
+      const th = el('th', '', label + ' ');
+      th.scope = 'row';
+      th.append(el('span', 'unit', unit));
+      tr.append(th);
+      for (let v = 0; v < slots; v++) {
+        const td = el('td', 'veh-' + v, DASH);
+        td.dataset.testid = d.testid + '-' + v;
+        td.dataset.value = '0';
+        td.dataset.unit = d.si;
+        tr.append(td);
+        this.cells.push({ def: d, v, td, last: NaN, text: DASH });
+      }
+      tbody.append(tr);
+    }
+    table.append(cap, thead, tbody);
+    container.append(table);
+    this.table = table;
+    this.columns = [...table.querySelectorAll('tr')].map((tr) => [...tr.children].slice(1));
+  }
+
+  /** n slots in use, shown[v] drawn (rare path). */
+  configure(n, shown) {
+    for (const row of this.columns) {
+      row.forEach((cell, v) => {
+        cell.hidden = v >= n;
+        cell.classList.toggle('is-hidden', !shown[v]);
+      });
+    }
+    this.heads.forEach((h, v) => {
+      h.th.title = shown[v] ? '' : 'hidden in the view and the plots';
+    });
+  }
+
+  /** Updates the cells of the first `n` vehicles from the bridge's latest samples. */
+  update(bridge, n) {
+    for (let v = 0; v < n; v++) {
+      const kl = bridge.latest(bridge.ch.kl, v);
+      const h = this.heads[v];
+      if (!Object.is(kl, h.kl)) {
+        h.kl = kl;
+        h.name.textContent = Number.isFinite(kl) ? 'Kl ' + signed(kl, 2).replace(/^0\.00$/, '0') : 'Kl —';
+        h.phase.textContent = kl < -1e-9 ? 'opposite phase' : kl > 1e-9 ? 'same phase' : '2WS';
+        h.th.setAttribute('aria-label', 'Car ' + (h.th.cellIndex) + ', ' + klLabel(kl));
+      }
+    }
+    for (const c of this.cells) {
+      if (c.v >= n) continue;
+      const v = bridge.latest(bridge.ch[c.def.ch], c.v);
+      if (Object.is(v, c.last)) continue;
+      c.last = v;
+      c.td.dataset.value = String(v);
+      let text = c.def.main(v);
+      if (c.def.testid === 'radius' && Number.isFinite(v) && Math.abs(v) >= 10000) text += ' km';
+      if (text !== c.text) {
+        c.text = text;
+        c.td.textContent = text;
+      }
     }
   }
 }

@@ -1,10 +1,12 @@
 // The one module that talks to the wasm adapter (crates/fourws-wasm, API.md).
 //
-// Per frame exactly one call crosses into wasm, `advance(frameDt)` (plus status() about ten times a
-// second, see app.js); the samples it wrote are then read
-// straight out of wasm memory through a Float64Array view over the whole `wasm.memory.buffer`,
-// rebuilt only when the buffer changes (memory growth detaches the old one). Nothing is allocated
-// per frame here.
+// Per frame exactly one call crosses into wasm, `advance(frameDt)`; the samples it wrote, the latest
+// state and the vehicles' status codes are then read straight out of wasm memory through a
+// Float64Array view over the whole `wasm.memory.buffer`, rebuilt only when the buffer changes
+// (memory growth detaches the old one). Nothing is allocated per frame here.
+//
+// Up to four vehicles run at once (compare mode); every read takes the vehicle index last, 0 by
+// default, so the single-vehicle callers need not know.
 
 const PKG_URL = '../pkg/fourws_wasm.js'; // relative to this module: works under any sub-path
 
@@ -91,6 +93,7 @@ export class SimBridge {
     this._f64 = null;
     this._samplesAt = 0; // f64 index of the last advance's samples
     this._latestAt = 0; // f64 index of the latest sample
+    this._statusAt = 0; // f64 index of the status codes
     this._refreshLatest();
   }
 
@@ -110,6 +113,13 @@ export class SimBridge {
   _refreshPointers() {
     this._latestAt = this.sim.latestPtr() >>> 3;
     this._samplesAt = this.sim.samplesPtr() >>> 3;
+    this._statusAt = this.sim.statusPtr() >>> 3;
+  }
+
+  /** f64 index in `mem` of the last advance's samples, `[sample][vehicle][channel]`. */
+  get samplesAt() {
+    void this.mem; // refreshes the pointers after memory growth
+    return this._samplesAt;
   }
 
   _refreshLatest() {
@@ -123,27 +133,42 @@ export class SimBridge {
     return n;
   }
 
-  /** Channel `c` of the i-th sample of the last advance (vehicle 0). */
-  sample(i, c) {
-    return this.mem[this._samplesAt + i * this.stride + c];
+  /** Channel `c` of vehicle `v` in the i-th sample of the last advance. */
+  sample(i, c, v = 0) {
+    return this.mem[this._samplesAt + i * this.stride + v * this.nch + c];
   }
 
-  /** Channel `c` of the current state (vehicle 0). */
-  latest(c) {
-    return this.mem[this._latestAt + c];
+  /** Channel `c` of vehicle `v`'s current state. */
+  latest(c, v = 0) {
+    return this.mem[this._latestAt + v * this.nch + c];
   }
 
-  /** 0 ok, 1 tyre past its peak, 2 spun, 3 non-finite (stopped). */
-  status() {
-    return this.sim.status(0);
+  /** Vehicle `v`'s status, read from memory (no call): 0 ok, 1 tyre past its peak, 2 spun, 3 stopped. */
+  status(v = 0) {
+    return this.mem[this._statusAt + v];
   }
 
-  statusMessage() {
-    return this.sim.statusMessage(0);
+  statusMessage(v = 0) {
+    return this.sim.statusMessage(v);
+  }
+
+  /** 1…4 vehicles; every vehicle restarts at the origin (a reset). */
+  setVehicles(n) {
+    this.sim.setVehicles(n);
+    this.nveh = this.sim.vehicles;
+    this.stride = this.nveh * this.nch;
+    this.count = 0;
+    this._refreshLatest();
+  }
+
+  /** Replaces the parameters (throws naming a bad field; then nothing changes). State kept. */
+  setParams(obj) {
+    this.sim.setParams(obj);
+    this.params = { ...obj };
   }
 
   setSteerDeg(deg) { this.sim.setSteerDeg(deg); }
-  setKl(kl) { this.sim.setKl(0, kl); }
+  setKl(kl, v = 0) { this.sim.setKl(v, kl); }
   setSpeedTarget(mps) { this.sim.setSpeedTarget(mps); }
   setPreset(name, amplitudeDeg) { this.sim.setPreset(name, amplitudeDeg); }
 

@@ -18,21 +18,26 @@ export class StatusBanner {
     this.detailEl = detailEl;
     this.code = 0;
     this.message = '';
+    this.who = '';
   }
 
-  /** Shows the banner for status `code` (0 hides it); `message` is the adapter's own text. */
-  show(code, message) {
+  /**
+   * Shows the banner for status `code` (0 hides it); `message` is the adapter's own text; `who`
+   * names the vehicle in compare mode ('' for the single car).
+   */
+  show(code, message, who = '') {
     const msg = message || '';
-    if (code === this.code && msg === this.message) return;
+    if (code === this.code && msg === this.message && who === this.who) return;
     this.code = code;
     this.message = msg;
+    this.who = who;
     if (!code) {
       this.root.hidden = true;
       this.root.dataset.status = '0';
       return;
     }
     const [title, detail] = TEXT[code] || ['The simulation reports a problem (status ' + code + ').', ''];
-    this.titleEl.textContent = title;
+    this.titleEl.textContent = (who ? who + ': ' : '') + title;
     this.detailEl.textContent = detail + (msg && msg !== title ? ' (Model: ' + msg + ')' : '');
     this.root.classList.toggle('is-error', code >= 2);
     this.root.dataset.status = String(code);

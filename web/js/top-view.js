@@ -1,5 +1,7 @@
 // The to-scale top view: ground grid with a scale bar, the path driven, the car with its four wheels
 // at their real steer angles, its velocity and turn centre, and a close-up of the car.
+// In compare mode, up to four cars (each with its own path, in its vehicle colour) share the view;
+// hidden vehicles are not drawn.
 //
 // Ground frame (MODEL.md §1): X along the initial heading, Y to its right, yaw ψ clockwise seen from
 // above. The screen mapping is screen-x = X, screen-y = Y (downwards), a right-handed top view:
@@ -19,12 +21,19 @@ function dash(pattern, onPx, offPx, px) {
   pattern[1] = offPx * px;
   return pattern;
 }
+const BODY_COLOUR = '#dfe7f1'; // the single car's body
 const FRONT_OVERHANG_M = 0.85; // body ahead of the front axle (drawing only)
 const REAR_OVERHANG_M = 0.9; // body behind the rear axle (drawing only)
 const BODY_MARGIN_M = 0.16; // body half-width beyond half the track
 const WHEEL_WIDTH_M = 0.21;
-const INSET_W = 150; // close-up box, CSS px
+const INSET_W = 150; // close-up box, CSS px (one car)
 const INSET_H = 214;
+const INSET_COL_W = 66; // compare mode: width per car in the close-up
+const MAX_CARS = 4;
+
+function newCar() {
+  return { x: 0, y: 0, psi: 0, u: 0, v: 0, r: 0, deltaF: 0, deltaR: 0, kl: 0, speed: 0 };
+}
 
 function cssColour(style, name, fallback) {
   const v = style.getPropertyValue(name).trim();
@@ -41,22 +50,34 @@ function niceUp(x) {
 export class TopView {
   /**
    * @param canvas the <canvas>
-   * @param trail  a Trail
+   * @param trails a Trail per vehicle slot (the first is the single car's)
    * @param geometry {a, b, track, wheelRadius} in metres
+   * @param vehicleColours the slots' colours (compare mode)
    */
-  constructor(canvas, trail, geometry) {
+  constructor(canvas, trails, geometry, vehicleColours, legend = null) {
     this.canvas = canvas;
+    this.legend = legend; // the HTML legend over the canvas: the close-up stays below it
+    this.legendBottom = 0;
     this.ctx = canvas.getContext('2d', { alpha: false });
-    this.trail = trail;
+    this.trails = trails;
+    this.trail = trails[0];
     this.geometry = geometry;
+    this.vehicleColours = vehicleColours;
+    this.compare = false;
+    this.nveh = 1;
+    this.shown = [true, true, true, true];
     this.cssW = 1;
     this.cssH = 1;
     this.dpr = 1;
     this.dirty = true;
     this.camera = new Camera(this);
 
-    // The car's current pose and motion, set by update().
-    this.car = { x: 0, y: 0, psi: 0, u: 0, v: 0, r: 0, deltaF: 0, deltaR: 0, kl: 0, speed: 0 };
+    // The cars' current pose and motion, set by update(); `car` is the first.
+    this.cars = [];
+    for (let v = 0; v < MAX_CARS; v++) this.cars.push(newCar());
+    this.car = this.cars[0];
+    // Where the camera looks: the visible cars' centre and bounding box (see focus()).
+    this._focus = { x: 0, y: 0, x0: 0, y0: 0, x1: 0, y1: 0, count: 0 };
 
     const style = getComputedStyle(document.documentElement);
     this.colours = {
@@ -79,6 +100,8 @@ export class TopView {
     this.fontSmall = '11px ' + cssColour(style, '--font', 'system-ui, sans-serif');
 
     this._bounds = new Float64Array(4);
+    this._fitBounds = new Float64Array(4);
+    this._pad = { left: 24, right: 24, top: 40, bottom: 44 }; // see fitPadding (reused: no allocation per frame)
     this._resizeObserver = new ResizeObserver((entries) => this._onResize(entries));
     try {
       this._resizeObserver.observe(canvas, { box: 'device-pixel-content-box' });
@@ -95,6 +118,7 @@ export class TopView {
 
   _onResize(entries) {
     this._measure(entries[entries.length - 1]);
+    this._measureLegend();
     this.dirty = true;
     this.draw(); // redraw at once so a resize never shows a stretched or blank frame
   }
@@ -119,26 +143,117 @@ export class TopView {
     }
   }
 
-  /** Copies the car state from the latest sample (called once per frame). */
-  update(bridge) {
-    const c = this.car, ch = bridge.ch;
-    c.x = bridge.latest(ch.x);
-    c.y = bridge.latest(ch.y);
-    c.psi = bridge.latest(ch.psi);
-    c.u = bridge.latest(ch.u);
-    c.v = bridge.latest(ch.v);
-    c.r = bridge.latest(ch.r);
-    c.deltaF = bridge.latest(ch.deltaF);
-    c.deltaR = bridge.latest(ch.deltaR);
-    c.kl = bridge.latest(ch.kl);
-    c.speed = bridge.latest(ch.speed);
+  /** Single car, or compare mode with `n` cars shown where `shown[v]` (rare path). */
+  configure(compare, n, shown) {
+    this.compare = compare;
+    this.nveh = compare ? n : 1;
+    for (let v = 0; v < MAX_CARS; v++) this.shown[v] = !compare || (v < n && !!shown[v]);
+    this._measureLegend();
     this.dirty = true;
+  }
+
+  _measureLegend() {
+    const l = this.legend;
+    this.legendBottom = l && l.offsetParent ? l.offsetTop + l.offsetHeight : 0;
+  }
+
+  /** Whether vehicle `v` is drawn. */
+  isShown(v) {
+    return v < this.nveh && this.shown[v];
+  }
+
+  /** Copies the cars' state from the latest sample (called once per frame). */
+  update(bridge) {
+    const ch = bridge.ch;
+    for (let v = 0; v < this.nveh; v++) {
+      const c = this.cars[v];
+      c.x = bridge.latest(ch.x, v);
+      c.y = bridge.latest(ch.y, v);
+      c.psi = bridge.latest(ch.psi, v);
+      c.u = bridge.latest(ch.u, v);
+      c.v = bridge.latest(ch.v, v);
+      c.r = bridge.latest(ch.r, v);
+      c.deltaF = bridge.latest(ch.deltaF, v);
+      c.deltaR = bridge.latest(ch.deltaR, v);
+      c.kl = bridge.latest(ch.kl, v);
+      c.speed = bridge.latest(ch.speed, v);
+    }
+    this.dirty = true;
+  }
+
+  /**
+   * The visible cars' centre and bounding box, m (the first car when none is visible).
+   * Reuses one object: no allocation.
+   */
+  focus() {
+    const f = this._focus;
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity, n = 0;
+    for (let v = 0; v < this.nveh; v++) {
+      const c = this.cars[v];
+      if (!this.isShown(v) || !Number.isFinite(c.x) || !Number.isFinite(c.y)) continue;
+      if (c.x < x0) x0 = c.x;
+      if (c.x > x1) x1 = c.x;
+      if (c.y < y0) y0 = c.y;
+      if (c.y > y1) y1 = c.y;
+      n++;
+    }
+    if (n === 0) {
+      x0 = x1 = this.car.x;
+      y0 = y1 = this.car.y;
+    }
+    f.x0 = x0; f.y0 = y0; f.x1 = x1; f.y1 = y1;
+    f.x = (x0 + x1) / 2;
+    f.y = (y0 + y1) / 2;
+    f.count = n;
+    return f;
+  }
+
+  /** Writes the visible paths' [minX, minY, maxX, maxY] into `out`; false when there is none. */
+  pathBounds(out) {
+    const b = this._bounds;
+    let any = false;
+    for (let v = 0; v < this.nveh; v++) {
+      if (!this.isShown(v) || !this.trails[v].bounds(b)) continue;
+      if (!any) {
+        out[0] = b[0]; out[1] = b[1]; out[2] = b[2]; out[3] = b[3];
+        any = true;
+      } else {
+        if (b[0] < out[0]) out[0] = b[0];
+        if (b[1] < out[1]) out[1] = b[1];
+        if (b[2] > out[2]) out[2] = b[2];
+        if (b[3] > out[3]) out[3] = b[3];
+      }
+    }
+    return any;
+  }
+
+  /** Number of cars in the close-up. */
+  get insetCars() {
+    if (!this.compare) return 1;
+    let n = 0;
+    for (let v = 0; v < this.nveh; v++) if (this.isShown(v)) n++;
+    return n;
+  }
+
+  get insetW() {
+    const n = this.insetCars;
+    return n <= 1 ? INSET_W : Math.max(INSET_W, n * INSET_COL_W + 16);
+  }
+
+  /** Height of the close-up: up to INSET_H, kept below the legend. */
+  get insetH() {
+    return Math.min(INSET_H, this.cssH - 10 - (this.legendBottom + 8));
+  }
+
+  get insetShown() {
+    return this.cssW >= 420 + (this.insetW - INSET_W) && this.cssH >= 300 && this.insetH >= 160 && this.insetCars > 0;
   }
 
   /** CSS px of the canvas kept free of the path by "fit path" (overlays sit there). */
   get fitPadding() {
-    const insetShown = this.cssW >= 420 && this.cssH >= 300;
-    return { left: 24, right: insetShown ? INSET_W + 56 : 24, top: 40, bottom: 44 };
+    const p = this._pad;
+    p.right = this.insetShown ? this.insetW + 56 : 24;
+    return p;
   }
 
   /** Pixels per metre along the world axes, in device pixels. */
@@ -148,7 +263,7 @@ export class TopView {
 
   /** Draws the whole view if anything changed (at most once per frame). */
   draw() {
-    const animating = this.camera.tick(this.car);
+    const animating = this.camera.tick();
     const moving = animating ? 'true' : 'false';
     if (this.canvas.dataset.cameraMoving !== moving) this.canvas.dataset.cameraMoving = moving;
     if (this.canvas.dataset.camera !== this.camera.mode) this.canvas.dataset.camera = this.camera.mode;
@@ -168,18 +283,41 @@ export class TopView {
     this._drawGrid(ctx, W, H);
     this._setWorldTransform(ctx);
     this._drawStart(ctx);
-    this._drawTrail(ctx);
-    this._drawTurnCentre(ctx);
-    this._drawCar(ctx, this.car.x, this.car.y, this.car.psi, 1 / this.camera.scale, true);
+    const px = 1 / this.camera.scale;
+    for (let v = 0; v < this.nveh; v++) {
+      if (this.isShown(v)) this._drawTrail(ctx, this.trails[v], this.cars[v], this.trailColour(v));
+    }
+    for (let v = 0; v < this.nveh; v++) {
+      if (this.isShown(v) && this.finite(this.cars[v])) this._drawTurnCentre(ctx, this.cars[v]);
+    }
+    for (let v = 0; v < this.nveh; v++) {
+      const c = this.cars[v];
+      if (this.isShown(v) && this.finite(c)) this._drawCar(ctx, c, c.x, c.y, c.psi, px, true, this.bodyColour(v));
+    }
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    this._drawCarFinder(ctx);
+    for (let v = 0; v < this.nveh; v++) {
+      if (this.isShown(v) && this.finite(this.cars[v])) this._drawCarFinder(ctx, this.cars[v], v);
+    }
     this._drawHud(ctx);
     this._drawInset(ctx);
   }
 
-  carIsFinite() {
-    const c = this.car;
+  finite(c) {
     return Number.isFinite(c.x) && Number.isFinite(c.y) && Number.isFinite(c.psi);
+  }
+
+  /** Whether there is a car to draw (single: the car; compare: any vehicle, shown or not). */
+  carIsFinite() {
+    for (let v = 0; v < this.nveh; v++) if (this.finite(this.cars[v])) return true;
+    return false;
+  }
+
+  trailColour(v) {
+    return this.compare ? this.vehicleColours[v] : this.colours.trail;
+  }
+
+  bodyColour(v) {
+    return this.compare ? this.vehicleColours[v] : BODY_COLOUR;
   }
 
   /** world (m) → device px */
@@ -237,14 +375,13 @@ export class TopView {
     ctx.globalAlpha = 1;
   }
 
-  _drawTrail(ctx) {
-    const t = this.trail;
+  _drawTrail(ctx, t, car, colour) {
     if (t.length < 2) return;
     ctx.setLineDash(NO_DASH);
     ctx.lineWidth = 3 / this.camera.scale;
     ctx.lineJoin = 'round';
     ctx.lineCap = 'round';
-    ctx.strokeStyle = this.colours.trail;
+    ctx.strokeStyle = colour;
     ctx.beginPath();
     let i = t.index(0);
     ctx.moveTo(t.x[i], t.y[i]);
@@ -253,12 +390,11 @@ export class TopView {
       ctx.lineTo(t.x[i], t.y[i]);
     }
     // Join the last stored point to the car, so the path ends under it.
-    ctx.lineTo(this.car.x, this.car.y);
+    if (this.finite(car)) ctx.lineTo(car.x, car.y);
     ctx.stroke();
   }
 
-  _drawTurnCentre(ctx) {
-    const c = this.car;
+  _drawTurnCentre(ctx, c) {
     if (!(Math.abs(c.r) > 1e-4) || !(c.speed > 0.3)) return;
     // Point of the body at rest: body coordinates (−v/r, u/r) (MODEL.md (20) with u_i = v_i = 0).
     const bx = -c.v / c.r, by = c.u / c.r;
@@ -289,11 +425,11 @@ export class TopView {
   }
 
   /**
-   * The car at (x, y) heading psi, in the current world transform; `px` is one CSS pixel in
-   * metres (for line widths); `full` also draws the velocity arrow.
+   * Car `c` at (x, y) heading psi, in the current world transform; `px` is one CSS pixel in
+   * metres (for line widths); `full` also draws the velocity arrow; `body` is its fill colour.
    */
-  _drawCar(ctx, x, y, psi, px, full) {
-    const g = this.geometry, c = this.car;
+  _drawCar(ctx, c, x, y, psi, px, full, body) {
+    const g = this.geometry;
     const a = g.a, b = g.b, halfT = g.track / 2, R = g.wheelRadius;
     const front = a + FRONT_OVERHANG_M, rear = -(b + REAR_OVERHANG_M);
     const halfW = halfT + BODY_MARGIN_M;
@@ -316,7 +452,7 @@ export class TopView {
     ctx.globalAlpha = 1;
 
     // Body.
-    ctx.fillStyle = '#dfe7f1';
+    ctx.fillStyle = body;
     ctx.globalAlpha = 0.92;
     roundRect(ctx, rear, -halfW, front - rear, 2 * halfW, 0.35);
     ctx.fill();
@@ -401,14 +537,14 @@ export class TopView {
     ctx.restore();
   }
 
-  /** A ring around the car when it is drawn small, and an arrow at the edge when it is off screen. */
-  _drawCarFinder(ctx) {
+  /** A ring around car `c` when it is drawn small, and an arrow at the edge when it is off screen. */
+  _drawCarFinder(ctx, c, v) {
     const cam = this.camera, dpr = this.dpr;
     const lengthPx = (this.geometry.a + this.geometry.b + 1.75) * cam.scale;
-    const sx = this.cssW / 2 + (this.car.x - cam.cx) * cam.scale;
-    const sy = this.cssH / 2 + (this.car.y - cam.cy) * cam.scale;
+    const sx = this.cssW / 2 + (c.x - cam.cx) * cam.scale;
+    const sy = this.cssH / 2 + (c.y - cam.cy) * cam.scale;
     const inside = sx >= 0 && sy >= 0 && sx <= this.cssW && sy <= this.cssH;
-    ctx.strokeStyle = this.colours.text;
+    ctx.strokeStyle = this.compare ? this.vehicleColours[v] : this.colours.text;
     ctx.lineWidth = 1.5 * dpr;
     if (inside && lengthPx < 28) {
       ctx.globalAlpha = 0.7;
@@ -423,7 +559,7 @@ export class TopView {
       ctx.save();
       ctx.translate(ex * dpr, ey * dpr);
       ctx.rotate(ang);
-      ctx.fillStyle = this.colours.front;
+      ctx.fillStyle = this.compare ? this.vehicleColours[v] : this.colours.front;
       ctx.beginPath();
       ctx.moveTo(12 * dpr, 0);
       ctx.lineTo(-6 * dpr, -7 * dpr);
@@ -489,47 +625,71 @@ export class TopView {
     ctx.setTransform(1, 0, 0, 1, 0, 0);
   }
 
-  /** Close-up of the car, heading up the box, its right to the right (bottom right). */
+  /**
+   * Close-up of the car, heading up the box, its right to the right (bottom right); in compare
+   * mode the visible cars side by side, each labelled with its rear angle in its colour.
+   */
   _drawInset(ctx) {
-    if (this.cssW < 420 || this.cssH < 300) return;
+    if (!this.insetShown) return;
     const dpr = this.dpr;
     const g = this.geometry;
+    const n = this.insetCars;
+    const W = this.insetW;
+    const IH = this.insetH;
+    const colW = n <= 1 ? INSET_W : INSET_COL_W;
     const bodyLen = g.a + g.b + FRONT_OVERHANG_M + REAR_OVERHANG_M;
-    const s = Math.min((INSET_H - 20 - 32 - 8) / bodyLen, (INSET_W - 40) / (g.track + 1.2)); // px per m
-    const x0 = this.cssW - INSET_W - 10, y0 = this.cssH - INSET_H - 10;
+    const s = Math.min((IH - 20 - 32 - 8) / bodyLen, (colW - (n <= 1 ? 40 : 14)) / (g.track + 1.2)); // px per m
+    const x0 = this.cssW - W - 10, y0 = this.cssH - IH - 10;
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.fillStyle = 'rgba(15, 20, 28, 0.82)';
     ctx.strokeStyle = this.colours.line;
     ctx.lineWidth = 1;
-    roundRect(ctx, x0 + 0.5, y0 + 0.5, INSET_W, INSET_H, 8);
+    roundRect(ctx, x0 + 0.5, y0 + 0.5, W, IH, 8);
     ctx.fill();
     ctx.stroke();
     ctx.fillStyle = this.colours.textDim;
     ctx.font = this.fontSmall;
     ctx.textBaseline = 'top';
-    ctx.fillText('close-up (car points up)', x0 + 8, y0 + 6);
-    ctx.save();
-    ctx.beginPath();
-    ctx.rect(x0 + 1, y0 + 20, INSET_W - 2, INSET_H - 22);
-    ctx.clip();
+    ctx.fillText(n <= 1 ? 'close-up (car points up)' : 'close-up (cars point up)', x0 + 8, y0 + 6);
 
-    // Title, δf label, car (heading up: psi = −90° on screen), δr label, top to bottom.
+    // Front label, cars (heading up: psi = −90° on screen), rear labels, top to bottom.
     const carTop = y0 + 20 + 16;
-    const cxp = x0 + INSET_W / 2, cyp = carTop + (g.a + FRONT_OVERHANG_M) * s;
-    ctx.setTransform(s * dpr, 0, 0, s * dpr, cxp * dpr, cyp * dpr);
-    this._drawCar(ctx, 0, 0, -Math.PI / 2, 1 / s, false);
-    ctx.restore();
-
-    // Angle labels.
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    const c = this.car;
-    ctx.font = this.fontSmall;
-    ctx.textBaseline = 'alphabetic';
-    ctx.textAlign = 'center';
-    ctx.fillStyle = this.colours.front;
-    ctx.fillText('front δf ' + degText(c.deltaF), cxp, carTop - 4);
-    ctx.fillStyle = this.rearColour(c.kl);
-    ctx.fillText('rear δr ' + degText(c.deltaR), cxp, cyp + (g.b + REAR_OVERHANG_M) * s + 14);
+    const cyp = carTop + (g.a + FRONT_OVERHANG_M) * s;
+    const rearY = cyp + (g.b + REAR_OVERHANG_M) * s + 14;
+    let k = 0;
+    for (let v = 0; v < this.nveh; v++) {
+      if (!this.isShown(v)) continue;
+      const c = this.cars[v];
+      const cxp = n <= 1 ? x0 + W / 2 : x0 + 8 + colW * (k + 0.5);
+      ctx.save();
+      ctx.beginPath();
+      ctx.rect(x0 + 1, y0 + 20, W - 2, IH - 22);
+      ctx.clip();
+      ctx.setTransform(s * dpr, 0, 0, s * dpr, cxp * dpr, cyp * dpr);
+      this._drawCar(ctx, c, 0, 0, -Math.PI / 2, 1 / s, false, this.bodyColour(v));
+      ctx.restore();
+      ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      ctx.font = this.fontSmall;
+      ctx.textBaseline = 'alphabetic';
+      ctx.textAlign = 'center';
+      if (n <= 1) {
+        ctx.fillStyle = this.colours.front;
+        ctx.fillText('front δf ' + degText(c.deltaF), cxp, carTop - 4);
+        ctx.fillStyle = this.rearColour(c.kl);
+        ctx.fillText('rear δr ' + degText(c.deltaR), cxp, rearY);
+      } else {
+        ctx.fillStyle = this.vehicleColours[v];
+        ctx.fillText('δr ' + degText(c.deltaR), cxp, rearY);
+      }
+      k++;
+    }
+    if (n > 1) {
+      // One front angle for all: they share the steering.
+      const c = this.cars[0];
+      ctx.fillStyle = this.colours.front;
+      ctx.textAlign = 'center';
+      ctx.fillText('front δf ' + degText(c.deltaF) + ' (all cars)', x0 + W / 2, carTop - 4);
+    }
     ctx.textAlign = 'start';
     ctx.setTransform(1, 0, 0, 1, 0, 0);
   }

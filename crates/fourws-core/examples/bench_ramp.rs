@@ -76,17 +76,80 @@ fn median(mut v: Vec<f64>) -> f64 {
     }
 }
 
-/// Times `body` `runs` times (after one warm-up call); returns (median, min, all) in seconds.
-fn time_runs<T>(runs: usize, mut body: impl FnMut() -> T) -> (f64, f64, Vec<f64>) {
+/// CPU time of the calling thread, s (`clock_gettime(CLOCK_THREAD_CPUTIME_ID)`, ns resolution),
+/// so a run descheduled by other load on a shared machine is not charged for the wait. Linux
+/// (64-bit) only; `None` elsewhere. (`/proc/thread-self/schedstat` would need no FFI but only
+/// advances on scheduler ticks, too coarse for millisecond runs.)
+#[cfg(all(target_os = "linux", target_pointer_width = "64"))]
+fn thread_cpu_s() -> Option<f64> {
+    #[repr(C)]
+    struct Timespec {
+        tv_sec: i64,
+        tv_nsec: i64,
+    }
+    extern "C" {
+        fn clock_gettime(clock_id: i32, tp: *mut Timespec) -> i32;
+    }
+    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
+    let mut ts = Timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `ts` is a valid, writable timespec (two 64-bit fields on 64-bit Linux) and the
+    // call only writes it; std links the C library that provides clock_gettime.
+    let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    (rc == 0).then_some(ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9)
+}
+
+#[cfg(not(all(target_os = "linux", target_pointer_width = "64")))]
+fn thread_cpu_s() -> Option<f64> {
+    None
+}
+
+/// Wall-clock and thread-CPU times of repeated runs, s.
+struct Timing {
+    wall: Vec<f64>,
+    cpu: Vec<f64>,
+}
+
+impl Timing {
+    fn median(&self) -> f64 {
+        median(self.wall.clone())
+    }
+    fn json(&self, steps: usize) -> String {
+        let med = self.median();
+        let min = self.wall.iter().copied().fold(f64::INFINITY, f64::min);
+        let cpu = if self.cpu.is_empty() {
+            "null".to_string()
+        } else {
+            format!("{:e}", median(self.cpu.clone()))
+        };
+        format!(
+            "{{\"s_median\":{med:e},\"s_min\":{min:e},\"ns_per_step\":{:.3},\"cpu_s_median\":{cpu},\"s_all\":{},\"cpu_s_all\":{}}}",
+            med / steps as f64 * 1e9,
+            json_list(&self.wall),
+            json_list(&self.cpu)
+        )
+    }
+}
+
+/// Times `body` `runs` times after one warm-up call.
+fn time_runs<T>(runs: usize, mut body: impl FnMut() -> T) -> Timing {
     black_box(body());
-    let mut all = Vec::with_capacity(runs);
+    let mut t = Timing {
+        wall: Vec::with_capacity(runs),
+        cpu: Vec::with_capacity(runs),
+    };
     for _ in 0..runs {
+        let c0 = thread_cpu_s();
         let t0 = Instant::now();
         black_box(body());
-        all.push(t0.elapsed().as_secs_f64());
+        t.wall.push(t0.elapsed().as_secs_f64());
+        if let (Some(a), Some(b)) = (c0, thread_cpu_s()) {
+            t.cpu.push(b - a);
+        }
     }
-    let min = all.iter().copied().fold(f64::INFINITY, f64::min);
-    (median(all.clone()), min, all)
+    t
 }
 
 fn full_harness(p: &Params, drive: &impl fourws_core::scenario::Drive) -> [f64; 10] {
@@ -137,14 +200,14 @@ fn main() {
     let drive = sc.drive(Inputs::default());
 
     // Whole 10 s runs.
-    let (full_med, full_min, full_all) = time_runs(runs, || full_harness(&p, &drive));
+    let full_t = time_runs(runs, || full_harness(&p, &drive));
     let cfg = RunConfig {
         duration_s: 10.0,
         dt_s: DT_S,
         ..RunConfig::default()
     };
     let r_channel = fourws_core::channels::index_of("r_rad_s").unwrap_or(0);
-    let (lib_med, lib_min, lib_all) = time_runs(runs, || {
+    let lib_t = time_runs(runs, || {
         let mut last_r = 0.0;
         let s = run(&p, &State::straight(SPEED_M_S), &drive, &cfg, |x| {
             last_r = black_box(x)[r_channel];
@@ -153,7 +216,7 @@ fn main() {
         (s, last_r)
     });
     let bike_runs = runs * 10;
-    let (bike_med, bike_min, bike_all) = time_runs(bike_runs, || bicycle_harness(&p, &sc));
+    let bike_t = time_runs(bike_runs, || bicycle_harness(&p, &sc));
 
     // Single evaluations at a mid-manoeuvre state (as benches/step.rs).
     let s_mid = [
@@ -164,7 +227,7 @@ fn main() {
         ..Inputs::default()
     };
     const N_EVAL: usize = 20_000;
-    let (deriv_med, _, _) = time_runs(15, || {
+    let deriv_med = time_runs(15, || {
         let mut acc = 0.0;
         for _ in 0..N_EVAL {
             acc += evaluate(black_box(&p), 0.0, black_box(&s_mid), black_box(&inp))
@@ -172,9 +235,10 @@ fn main() {
                 .derivative[5];
         }
         acc
-    });
+    })
+    .median();
     const N_BIKE_EVAL: usize = 1_000_000;
-    let (bike_deriv_med, _, _) = time_runs(15, || {
+    let bike_deriv_med = time_runs(15, || {
         let mut acc = 0.0;
         for _ in 0..N_BIKE_EVAL {
             let (dv, dr) = bicycle::linear_bicycle_derivative(
@@ -188,14 +252,16 @@ fn main() {
             acc += dv + dr;
         }
         acc
-    });
-    let (step_med, _, _) = time_runs(15, || {
+    })
+    .median();
+    let step_med = time_runs(15, || {
         let mut st = State::from_vector(0.0, &s_mid);
         for _ in 0..N_EVAL / 4 {
             black_box(step(black_box(&p), &mut st, black_box(&inp), DT_S).expect("step"));
         }
         st
-    });
+    })
+    .median();
 
     // Trajectory check: the state at t = 10 s from each loop.
     let y_full = full_harness(&p, &drive);
@@ -205,22 +271,18 @@ fn main() {
     let r_bicycle_ss = bicycle::yaw_rate_gain_per_s(&p, SPEED_M_S, 0.0) * steer;
 
     let per_step = |s: f64| s / STEPS as f64 * 1e9;
+    let (full_med, lib_med, bike_med) = (full_t.median(), lib_t.median(), bike_t.median());
     if json {
         println!(
             "{{\"steps\":{STEPS},\"dt_s\":{DT_S},\"speed_m_s\":{SPEED_M_S},\"runs\":{runs},\"bicycle_runs\":{bike_runs},\
-\"full_harness\":{{\"s_median\":{full_med:e},\"s_min\":{full_min:e},\"ns_per_step\":{:.3},\"s_all\":{}}},\
-\"full_library\":{{\"s_median\":{lib_med:e},\"s_min\":{lib_min:e},\"ns_per_step\":{:.3},\"s_all\":{}}},\
-\"bicycle_harness\":{{\"s_median\":{bike_med:e},\"s_min\":{bike_min:e},\"ns_per_step\":{:.3},\"s_all\":{}}},\
+\"full_harness\":{},\"full_library\":{},\"bicycle_harness\":{},\
 \"ns_per_derivative_full\":{:.3},\"ns_per_derivative_bicycle\":{:.4},\"ns_per_library_step\":{:.3},\
 \"final\":{{\"full\":{{\"u_m_s\":{},\"v_m_s\":{},\"r_rad_s\":{},\"phi_rad\":{},\"psi_rad\":{},\"x_m\":{},\"y_m\":{}}},\
 \"library\":{{\"r_rad_s\":{},\"u_m_s\":{}}},\"bicycle\":{{\"v_m_s\":{},\"r_rad_s\":{}}},\
 \"steer_front_rad\":{steer},\"r_linear_bicycle_steady_rad_s\":{r_bicycle_ss}}}}}",
-            per_step(full_med),
-            json_list(&full_all),
-            per_step(lib_med),
-            json_list(&lib_all),
-            per_step(bike_med),
-            json_list(&bike_all),
+            full_t.json(STEPS),
+            lib_t.json(STEPS),
+            bike_t.json(STEPS),
             deriv_med / N_EVAL as f64 * 1e9,
             bike_deriv_med / N_BIKE_EVAL as f64 * 1e9,
             step_med / (N_EVAL / 4) as f64 * 1e9,

@@ -110,3 +110,12 @@ pub fn sample(state: &State, o: &Outputs) -> Sample {
     s[40] = o.dynamic_weight;
     s
 }
+
+/// The name of the first channel of `s` that is NaN or infinite, if any (`radius_m` may be
+/// ±∞: that is a straight line, not a failure).
+pub fn first_non_finite(s: &Sample) -> Option<&'static str> {
+    s.iter()
+        .zip(CHANNELS.iter())
+        .find(|(x, c)| !(x.is_finite() || (c.name == "radius_m" && x.is_infinite())))
+        .map(|(_, c)| c.name)
+}

@@ -12,7 +12,7 @@ use crate::engine;
 use crate::error::Error;
 use crate::inputs::{Inputs, Longitudinal};
 use crate::linsolve::solve5;
-use crate::math::{atan2, cos, hypot, sin, sin_cos};
+use crate::math::{atan2, cos, hypot, limit, sin, sin_cos};
 use crate::params::Params;
 use crate::standstill;
 use crate::state::N_STATES;
@@ -68,12 +68,6 @@ pub struct Evaluation {
 /// Evaluates the model at time `t_s` (used only to label errors), state vector `s` and inputs.
 pub fn evaluate(p: &Params, t_s: f64, s: &[f64; N_STATES], inputs: &Inputs) -> Result<Evaluation, Error> {
     let [_, _, psi, u, v, r, phi, p_roll, theta, q] = *s;
-    let mu = p.mass_unsprung_kg;
-    let ms = p.mass_sprung_kg;
-    let m = mu + ms;
-    let l = p.wheelbase_m();
-    let g = p.gravity_m_s2;
-    let h = p.h_m;
     let d = p.track_m;
     let rw = p.wheel_radius_m;
 
@@ -122,7 +116,7 @@ pub fn evaluate(p: &Params, t_s: f64, s: &[f64; N_STATES], inputs: &Inputs) -> R
     let (udot, drive, xi, brake_nm) = match inputs.longitudinal {
         Longitudinal::Hold => (Aff::constant(0.0), Aff::unknown(0), 1.0, 0.0),
         Longitudinal::Track { target_m_s } => {
-            let a = ((target_m_s - u) / p.track_tau_s).clamp(-p.track_decel_max_m_s2, p.track_accel_max_m_s2);
+            let a = limit((target_m_s - u) / p.track_tau_s, -p.track_decel_max_m_s2, p.track_accel_max_m_s2);
             (Aff::constant(a), Aff::unknown(0), 1.0, 0.0)
         }
         Longitudinal::Throttle { throttle } => {
@@ -132,73 +126,44 @@ pub fn evaluate(p: &Params, t_s: f64, s: &[f64; N_STATES], inputs: &Inputs) -> R
         }
         Longitudinal::Brake { torque_nm } => (Aff::unknown(0), Aff::constant(0.0), 0.0, torque_nm),
     };
-    let vdot = Aff::unknown(1);
-    let rdot = Aff::unknown(2);
-    let pdot = Aff::unknown(3);
-    let qdot = Aff::unknown(4);
 
-    // Sprung-mass acceleration (11)–(13).
-    let ai0 = h * (sth * cphi * (p_roll * p_roll + q * q) + 2.0 * cth * sphi * p_roll * q)
-        - 2.0 * h * r * cphi * p_roll
-        - r * v;
-    let aj0 = -h * sphi * p_roll * p_roll - 2.0 * h * r * (cth * cphi * q - sth * sphi * p_roll) + r * u;
-    let ak0 = h * (cth * cphi * (p_roll * p_roll + q * q) - 2.0 * sth * sphi * p_roll * q);
-    let ai = udot - (h * cth * cphi) * qdot + (h * sth * sphi) * pdot + ai0;
-    let aj = vdot + (h * cphi) * pdot + aj0;
-    let ak = (h * cth * sphi) * pdot + (h * sth * cphi) * qdot + ak0;
-
-    // Normal loads (34)–(37), Π·Ai front/rear per §4.7.
-    let ax = udot - r * v;
-    let ayl = vdot + (ms / m * h) * pdot + (r * u - g * ms * h * sphi / (m * d));
-    let big_lambda = m * p.hcg_m / (2.0 * l);
-    let big_pi = ms * p.hsg_m / (2.0 * l);
-    let gamma_f = p.krsf * m * p.hcg_m / (2.0 * d);
-    let gamma_r = (1.0 - p.krsf) * m * p.hcg_m / (2.0 * d);
-    let fz_static = [m * g * p.b_m / (2.0 * l), m * g * p.b_m / (2.0 * l), m * g * p.a_m / (2.0 * l), m * g * p.a_m / (2.0 * l)];
-    let gamma = [gamma_f, gamma_f, gamma_r, gamma_r];
-
-    // Wheels (24)–(28), (D3), (D4); aero (23).
-    let (fxa, fya) = aero::forces_n(p, u, v);
-    let i_rear = p.i_wheel_front_kgm2 + xi * p.i_driveline_kgm2;
-    let inertia = [p.i_wheel_front_kgm2, p.i_wheel_front_kgm2, i_rear, i_rear];
-    let brake = [
-        p.brake_front_share * brake_nm,
-        p.brake_front_share * brake_nm,
-        (1.0 - p.brake_front_share) * brake_nm,
-        (1.0 - p.brake_front_share) * brake_nm,
-    ];
-
-    let mut fz = [Aff::constant(0.0); 4];
-    let mut ft = [Aff::constant(0.0); 4];
-    let mut g1 = mu * ax + ms * ai + fxa;
-    let mut g2 = mu * (vdot + r * u) + ms * aj + fya;
-    let mut g3 = p.iz_kgm2 * rdot - p.ixz_sprung_kgm2 * pdot;
-    for i in 0..4 {
-        fz[i] = (sigma[i] * big_lambda) * ax + (sigma[i] * big_pi) * ai - (lambda[i] * gamma[i]) * ayl + fz_static[i];
-        let omega_dot = (1.0 / (rw * v_floor[i])) * (ui[i] * (udot - yw[i] * rdot) + vi[i] * (vdot + xw[i] * rdot));
-        let resist = standstill::friction_factor(p, ui[i]) * (p.rr_offset_m * fz[i] + brake[i]);
-        let torque = if i >= 2 { drive } else { Aff::constant(0.0) };
-        ft[i] = (1.0 / rw) * (torque - resist - inertia[i] * omega_dot);
-        g1 = g1 + f_lat[i] * sd[i] - cd[i] * ft[i];
-        g2 = g2 - f_lat[i] * cd[i] - sd[i] * ft[i];
-        g3 = g3 - f_lat[i] * (xw[i] * cd[i] + yw[i] * sd[i]) - (xw[i] * sd[i] - yw[i] * cd[i]) * ft[i];
+    let ctx = Balances {
+        p,
+        s,
+        ui,
+        vi,
+        v_floor,
+        f_lat,
+        sd,
+        cd,
+        xw,
+        yw,
+        sigma,
+        lambda,
+        sphi,
+        cphi,
+        sth,
+        cth,
+        brake_nm,
+    };
+    let mut solved = if matches!(inputs.longitudinal, Longitudinal::Throttle { .. } | Longitudinal::Brake { .. })
+        && u.abs() < p.standstill_friction_m_s
+    {
+        ctx.solve_with_static_friction(t_s, drive, xi)?
+    } else {
+        ctx.solve(t_s, udot, drive, xi, Resistance::Smooth)?
+    };
+    if let Longitudinal::Track { .. } = inputs.longitudinal {
+        // The tracker asks for an acceleration; the drive line can only give so much torque.
+        let t_max = engine::drive_torque_nm(p, 1.0, 0.5 * (spin[2] + spin[3]));
+        let t_min = -p.track_retard_torque_nm;
+        let t = solved.drive.eval(&solved.z);
+        if t > t_max || t < t_min {
+            let limited = Aff::constant(limit(t, t_min, t_max));
+            solved = ctx.solve(t_s, Aff::unknown(0), limited, xi, Resistance::Smooth)?;
+        }
     }
-    // Roll (41) and pitch (42), with the §9 damping (0 in the paper preset).
-    let g4 = p.ix_sprung_kgm2 * pdot - p.ixz_sprung_kgm2 * rdot + (ms * h * sphi) * ak + (ms * h * cth * cphi) * aj
-        + (-ms * g * h * sphi + p.k_roll_nm_per_rad * phi + p.c_roll_nms_per_rad * p_roll);
-    let g5 = p.iy_sprung_kgm2 * qdot + (ms * h * sth * cphi) * ak - (ms * h * cth * cphi) * ai
-        + (-ms * g * h * sth * cphi + p.k_pitch_nm_per_rad * theta + p.c_pitch_nms_per_rad * q);
-
-    let rows = [g1, g2, g3, g4, g5];
-    let mut a = [[0.0; 5]; 5];
-    let mut z = [0.0; 5];
-    for k in 0..5 {
-        a[k] = rows[k].c;
-        z[k] = -rows[k].k;
-    }
-    if !solve5(&mut a, &mut z) {
-        return Err(Error::Singular { t_s });
-    }
+    let Solved { z, udot, drive, fz, ft } = solved;
 
     let u_dot = udot.eval(&z);
     let mut v_dot = z[1];
@@ -236,4 +201,167 @@ pub fn evaluate(p: &Params, t_s: f64, s: &[f64; N_STATES], inputs: &Inputs) -> R
         outputs.tangential_force_n[i] = ft[i].eval(&z);
     }
     Ok(Evaluation { derivative, outputs })
+}
+
+/// How rolling resistance and brake torque act on a wheel (MODEL.md §9 standstill regime).
+#[derive(Clone, Copy)]
+enum Resistance {
+    /// `sign(u_i)·(e·Fz_i + Tbrk_i)`: full and against the wheel's motion (Coulomb friction).
+    Smooth,
+    /// The full `e·Fz_i + Tbrk_i`, times ±1: sliding friction at the limit.
+    Full(f64),
+    /// Static friction: `z0·(e·Fz0_i + Tbrk_i)`, the unknown z0 ∈ [−1, 1] being the share of
+    /// the friction capacity needed to hold the prescribed u̇.
+    Stick,
+}
+
+/// Everything about the state and inputs the five balances need, computed once per evaluation.
+struct Balances<'a> {
+    p: &'a Params,
+    s: &'a [f64; N_STATES],
+    ui: [f64; 4],
+    vi: [f64; 4],
+    v_floor: [f64; 4],
+    f_lat: [f64; 4],
+    sd: [f64; 4],
+    cd: [f64; 4],
+    xw: [f64; 4],
+    yw: [f64; 4],
+    sigma: [f64; 4],
+    lambda: [f64; 4],
+    sphi: f64,
+    cphi: f64,
+    sth: f64,
+    cth: f64,
+    brake_nm: f64,
+}
+
+/// The solved accelerations with the affine forms they came from.
+struct Solved {
+    z: [f64; 5],
+    udot: Aff,
+    drive: Aff,
+    fz: [Aff; 4],
+    ft: [Aff; 4],
+}
+
+impl Balances<'_> {
+    /// Throttle and brake modes inside the friction band |u| < u_fric (Coulomb friction):
+    /// first the car sliding with the full resistance against it. If that still drives it
+    /// forward, it slides. Otherwise static friction holds it: u̇ is prescribed as the sliding
+    /// deceleration scaled by u/u_fric (equal to it at the band's edge, so u̇ is continuous,
+    /// and vanishing at rest, so u never changes sign), and the share of the friction capacity
+    /// that needs is solved for; past ±1 the friction saturates and the car slides.
+    fn solve_with_static_friction(&self, t_s: f64, drive: Aff, xi: f64) -> Result<Solved, Error> {
+        let u = self.s[3];
+        let slide = self.solve(t_s, Aff::unknown(0), drive, xi, Resistance::Full(1.0))?;
+        let u_dot_slide = slide.z[0];
+        if u_dot_slide >= 0.0 {
+            return Ok(slide);
+        }
+        let held = Aff::constant(u_dot_slide * u / self.p.standstill_friction_m_s);
+        match self.solve(t_s, held, drive, xi, Resistance::Stick) {
+            Ok(stick) if stick.z[0].abs() <= 1.0 => Ok(stick),
+            Ok(stick) => self.solve(t_s, Aff::unknown(0), drive, xi, Resistance::Full(stick.z[0].signum())),
+            // No friction capacity at all (e = 0, no brake): nothing can hold the car.
+            Err(Error::Singular { .. }) => Ok(slide),
+            Err(e) => Err(e),
+        }
+    }
+
+    /// Builds the five balances (D1), (38), (39), (41), (42) as affine forms and solves them.
+    fn solve(&self, t_s: f64, udot: Aff, drive: Aff, xi: f64, resistance: Resistance) -> Result<Solved, Error> {
+        let p = self.p;
+        let [_, _, _, u, v, r, phi, p_roll, theta, q] = *self.s;
+        let (sphi, cphi, sth, cth) = (self.sphi, self.cphi, self.sth, self.cth);
+        let mu = p.mass_unsprung_kg;
+        let ms = p.mass_sprung_kg;
+        let m = mu + ms;
+        let l = p.wheelbase_m();
+        let g = p.gravity_m_s2;
+        let h = p.h_m;
+        let d = p.track_m;
+        let rw = p.wheel_radius_m;
+        let (xw, yw, ui, vi) = (self.xw, self.yw, self.ui, self.vi);
+        let vdot = Aff::unknown(1);
+        let rdot = Aff::unknown(2);
+        let pdot = Aff::unknown(3);
+        let qdot = Aff::unknown(4);
+
+        // Sprung-mass acceleration (11)–(13).
+        let ai0 = h * (sth * cphi * (p_roll * p_roll + q * q) + 2.0 * cth * sphi * p_roll * q)
+            - 2.0 * h * r * cphi * p_roll
+            - r * v;
+        let aj0 = -h * sphi * p_roll * p_roll - 2.0 * h * r * (cth * cphi * q - sth * sphi * p_roll) + r * u;
+        let ak0 = h * (cth * cphi * (p_roll * p_roll + q * q) - 2.0 * sth * sphi * p_roll * q);
+        let ai = udot - (h * cth * cphi) * qdot + (h * sth * sphi) * pdot + ai0;
+        let aj = vdot + (h * cphi) * pdot + aj0;
+        let ak = (h * cth * sphi) * pdot + (h * sth * cphi) * qdot + ak0;
+
+        // Normal loads (34)–(37), Π·Ai front/rear per §4.7.
+        let ax = udot - r * v;
+        let ayl = vdot + (ms / m * h) * pdot + (r * u - g * ms * h * sphi / (m * d));
+        let big_lambda = m * p.hcg_m / (2.0 * l);
+        let big_pi = ms * p.hsg_m / (2.0 * l);
+        let gamma_f = p.krsf * m * p.hcg_m / (2.0 * d);
+        let gamma_r = (1.0 - p.krsf) * m * p.hcg_m / (2.0 * d);
+        let fz_front = m * g * p.b_m / (2.0 * l);
+        let fz_rear = m * g * p.a_m / (2.0 * l);
+        let fz_static = [fz_front, fz_front, fz_rear, fz_rear];
+        let gamma = [gamma_f, gamma_f, gamma_r, gamma_r];
+
+        // Wheels (24)–(28), (D3), (D4); aero (23).
+        let (fxa, fya) = aero::forces_n(p, u, v);
+        let i_rear = p.i_wheel_front_kgm2 + xi * p.i_driveline_kgm2;
+        let inertia = [p.i_wheel_front_kgm2, p.i_wheel_front_kgm2, i_rear, i_rear];
+        let front_brake = p.brake_front_share * self.brake_nm;
+        let rear_brake = (1.0 - p.brake_front_share) * self.brake_nm;
+        let brake = [front_brake, front_brake, rear_brake, rear_brake];
+
+        let mut fz = [Aff::constant(0.0); 4];
+        let mut ft = [Aff::constant(0.0); 4];
+        let mut g1 = mu * ax + ms * ai + fxa;
+        let mut g2 = mu * (vdot + r * u) + ms * aj + fya;
+        let mut g3 = p.iz_kgm2 * rdot - p.ixz_sprung_kgm2 * pdot;
+        for i in 0..4 {
+            fz[i] = (self.sigma[i] * big_lambda) * ax + (self.sigma[i] * big_pi) * ai - (self.lambda[i] * gamma[i]) * ayl
+                + fz_static[i];
+            let omega_dot =
+                (1.0 / (rw * self.v_floor[i])) * (ui[i] * (udot - yw[i] * rdot) + vi[i] * (vdot + xw[i] * rdot));
+            let capacity = p.rr_offset_m * fz[i] + brake[i];
+            let resist = match resistance {
+                Resistance::Smooth => standstill::friction_factor(p, ui[i]) * capacity,
+                Resistance::Full(sign) => sign * capacity,
+                Resistance::Stick => capacity.k * Aff::unknown(0),
+            };
+            let torque = if i >= 2 { drive } else { Aff::constant(0.0) };
+            ft[i] = (1.0 / rw) * (torque - resist - inertia[i] * omega_dot);
+            let (sd, cd, f) = (self.sd[i], self.cd[i], self.f_lat[i]);
+            g1 = g1 + f * sd - cd * ft[i];
+            g2 = g2 - f * cd - sd * ft[i];
+            g3 = g3 - f * (xw[i] * cd + yw[i] * sd) - (xw[i] * sd - yw[i] * cd) * ft[i];
+        }
+        // Roll (41) and pitch (42), with the §9 damping (0 in the paper preset).
+        let g4 = p.ix_sprung_kgm2 * pdot - p.ixz_sprung_kgm2 * rdot + (ms * h * sphi) * ak + (ms * h * cth * cphi) * aj
+            + (-ms * g * h * sphi + p.k_roll_nm_per_rad * phi + p.c_roll_nms_per_rad * p_roll);
+        let g5 = p.iy_sprung_kgm2 * qdot + (ms * h * sth * cphi) * ak - (ms * h * cth * cphi) * ai
+            + (-ms * g * h * sth * cphi + p.k_pitch_nm_per_rad * theta + p.c_pitch_nms_per_rad * q);
+
+        let rows = [g1, g2, g3, g4, g5];
+        let mut a = [[0.0; 5]; 5];
+        let mut z = [0.0; 5];
+        for k in 0..5 {
+            a[k] = rows[k].c;
+            z[k] = -rows[k].k;
+        }
+        if !solve5(&mut a, &mut z) {
+            // A stage of a step that is blowing up arrives here with a non-finite state (its
+            // sines are NaN, so is the matrix): that is a non-finite state, not a singular system.
+            if let Some(i) = self.s.iter().position(|x| !x.is_finite()) {
+                return Err(Error::NonFinite { t_s, state: crate::state::STATE_NAMES[i] });
+            }
+            return Err(Error::Singular { t_s });
+        }
+        Ok(Solved { z, udot, drive, fz, ft })
+    }
 }

@@ -80,7 +80,8 @@ impl KlTable {
 /// Piecewise-linear interpolation, clamped at both ends. `xs` strictly increasing, non-empty.
 pub(crate) fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
     let n = xs.len();
-    if x <= xs[0] {
+    // NaN must not walk off the end of the table.
+    if x.is_nan() || x <= xs[0] {
         return ys[0];
     }
     if x >= xs[n - 1] {
@@ -96,6 +97,8 @@ pub(crate) fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
 }
 
 /// The rear-steer law.
+// The table is inline (no allocation in a no_std core); Inputs are copied rarely.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum RearSteer {
     /// Constant ratio Kl ∈ [−1, 1]: < 0 negative (opposite) phase, 0 2WS, > 0 positive phase.
@@ -111,7 +114,7 @@ impl RearSteer {
     pub fn kl(&self, params: &Params, u_m_s: f64) -> f64 {
         match self {
             RearSteer::Ratio(k) => *k,
-            RearSteer::ZeroSideslip => bicycle::zero_sideslip_kl(params, u_m_s).clamp(-KL_MAX, KL_MAX),
+            RearSteer::ZeroSideslip => crate::math::limit(bicycle::zero_sideslip_kl(params, u_m_s), -KL_MAX, KL_MAX),
             RearSteer::Table(t) => t.at(u_m_s),
         }
     }

@@ -1,6 +1,8 @@
 //! Gaussian elimination with partial pivoting for the 5×5 acceleration system (MODEL.md §3.9).
 
 /// Solves `a·x = b` in place (`b` becomes x). Returns `false` if a pivot is zero or not finite.
+// Index loops mirror the textbook elimination; iterators would hide the row/column roles.
+#[allow(clippy::needless_range_loop)]
 pub fn solve5(a: &mut [[f64; 5]; 5], b: &mut [f64; 5]) -> bool {
     const N: usize = 5;
     for col in 0..N {

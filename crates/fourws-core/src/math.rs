@@ -52,3 +52,10 @@ pub(crate) fn smoothstep(x: f64) -> f64 {
         x * x * (3.0 - 2.0 * x)
     }
 }
+
+/// `x` limited to `[lo, hi]`; unlike `f64::clamp` it never panics (NaN bounds or lo > hi
+/// from unvalidated parameters give a NaN or the upper bound, which the caller's checks catch).
+#[inline]
+pub(crate) fn limit(x: f64, lo: f64, hi: f64) -> f64 {
+    x.max(lo).min(hi)
+}

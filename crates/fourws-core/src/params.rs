@@ -254,7 +254,7 @@ define_params! {
     u_floor_m_s ["u_floor", "m/s"] = 1.0, [0.01, 10.0];
     /// Speed at and above which the paper model holds exactly; below it the standstill regime blends in (§9). Typ. 1–3 m/s.
     standstill_blend_m_s ["u_blend", "m/s"] = 2.0, [0.1, 10.0];
-    /// Wheel speed over which rolling resistance and brakes grow from 0 to full, like friction (§9). Typ. 0.05–0.2 m/s.
+    /// Speed below which throttle and brake modes hold the car by static friction when its resistances can (§9). Typ. 0.05–0.2 m/s.
     standstill_friction_m_s ["u_fric", "m/s"] = 0.1, [0.001, 5.0];
     /// Relaxation time of v and r towards their kinematic values at standstill (§9). Typ. 0.05–0.3 s.
     kinematic_relax_s ["τ_kin", "s"] = 0.1, [0.005, 5.0];
@@ -264,6 +264,8 @@ define_params! {
     track_accel_max_m_s2 ["a_drive", "m/s²"] = 3.0, [0.0, 20.0];
     /// Largest deceleration the speed tracker asks for. Typ. 4–8 m/s².
     track_decel_max_m_s2 ["a_brake", "m/s²"] = 6.0, [0.0, 30.0];
+    /// Largest retarding torque per rear wheel the speed tracker may use (its drive side is limited by the engine at full throttle). Typ. 1 000–3 000 N·m.
+    track_retard_torque_nm ["T_retard", "N·m"] = 2000.0, [0.0, 20000.0];
 }
 
 /// The schema entry of `name`.

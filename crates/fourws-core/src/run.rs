@@ -135,8 +135,18 @@ pub fn run<D: Drive, F: FnMut(&Sample)>(
     initial: &State,
     drive: &D,
     cfg: &RunConfig,
-    mut emit: F,
+    mut user_emit: F,
 ) -> Result<RunSummary, Error> {
+    // Never hand out a NaN: a sample whose outputs are not finite ends the run, naming its time.
+    let mut emit = |s: &Sample| -> Result<(), Error> {
+        match channels::first_non_finite(s) {
+            Some(name) => Err(Error::NonFinite { t_s: s[0], state: name }),
+            None => {
+                user_emit(s);
+                Ok(())
+            }
+        }
+    };
     params.validate()?;
     cfg.validate()?;
     drive.inputs_at(initial.t_s).validate()?;
@@ -154,7 +164,7 @@ pub fn run<D: Drive, F: FnMut(&Sample)>(
                 let out = step_with(params, &mut state, drive, cfg.dt_s)?;
                 evaluations += 4;
                 if i % cfg.every as u64 == 0 {
-                    emit(&channels::sample(&before, &out));
+                    emit(&channels::sample(&before, &out))?;
                 }
                 // Fixed output grid: t = t0 + i·dt exactly, never an accumulated sum.
                 state.t_s = t_start + (i + 1) as f64 * cfg.dt_s;
@@ -162,7 +172,7 @@ pub fn run<D: Drive, F: FnMut(&Sample)>(
             if n % cfg.every as u64 == 0 {
                 let out = outputs_at(params, &state, drive)?;
                 evaluations += 1;
-                emit(&channels::sample(&state, &out));
+                emit(&channels::sample(&state, &out))?;
             }
             Ok(RunSummary { final_state: state, steps: n, evaluations, accepted: 0, rejected: 0 })
         }
@@ -186,7 +196,7 @@ pub fn run<D: Drive, F: FnMut(&Sample)>(
                     let s = State::from_vector(t, &y);
                     let out = outputs_at(params, &s, drive)?;
                     evaluations += 1;
-                    emit(&channels::sample(&s, &out));
+                    emit(&channels::sample(&s, &out))?;
                 }
             }
             let st = dp.stats();

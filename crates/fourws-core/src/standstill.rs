@@ -2,11 +2,15 @@
 //!
 //! Three pieces, each exactly neutral above its band so the paper model is untouched there:
 //!
-//! * **Friction-like resistances.** Rolling resistance `e·Fz_i` and brake torque `Tbrk_i` are
-//!   multiplied by `s_i = sat(u_i / u_fric)` (u_i: the wheel's forward speed), where `sat` is
-//!   the odd C¹ cubic `s(3 − s²)/2` on |s| < 1 and ±1 beyond. They oppose motion, vanish at
-//!   rest and so can never push the car backwards; a braked car decays to rest with time
-//!   constant ≈ `u_fric·M_eff/(brake force)` instead of reversing.
+//! * **Friction-like resistances.** Rolling resistance `e·Fz_i` and brake torque `Tbrk_i` act
+//!   like Coulomb friction: full and against the wheel's motion while it rolls. In throttle
+//!   and brake modes, below `u_fric` (0.1 m/s) the car is held by static friction when the
+//!   resistances can hold it: the model then prescribes `u̇ = u̇_slide·u/u_fric` (u̇_slide: the
+//!   deceleration sliding with full friction, so u̇ is continuous at the band's edge and zero at
+//!   rest) and solves for the share of the friction capacity this needs, sliding with the full
+//!   friction if the share exceeds ±1. A braked or coasting car therefore comes to rest and
+//!   stays there, its speed never changing sign, whatever the body's pitch does; a throttle
+//!   below the rolling resistance does not move it; a larger one drives it off forwards.
 //! * **Tyre lateral forces** are multiplied by `w(u) = smoothstep(u / u_blend)`
 //!   (`3x² − 2x³`, 0 at rest, 1 from u_blend up), removing the slip-angle singularity that
 //!   would push a steered car sideways at rest.
@@ -33,16 +37,17 @@ pub fn dynamic_weight(p: &Params, u_m_s: f64) -> f64 {
     smoothstep(u_m_s / p.standstill_blend_m_s)
 }
 
-/// Friction factor of the resistances at wheel forward speed `u_m_s`: −1 … 1, ±1 beyond ±u_fric.
+/// Direction factor of the resistances of a wheel moving forward at `u_m_s`: +1 forward,
+/// −1 backward, 0 at rest (Coulomb friction). Near rest, throttle and brake modes switch to
+/// static friction (`dynamics`), so this sign never reverses the car.
 #[inline]
-pub fn friction_factor(p: &Params, u_m_s: f64) -> f64 {
-    let s = u_m_s / p.standstill_friction_m_s;
-    if s >= 1.0 {
+pub fn friction_factor(_p: &Params, u_m_s: f64) -> f64 {
+    if u_m_s > 0.0 {
         1.0
-    } else if s <= -1.0 {
+    } else if u_m_s < 0.0 {
         -1.0
     } else {
-        0.5 * s * (3.0 - s * s)
+        0.0
     }
 }
 

@@ -82,7 +82,7 @@ pub fn steady_state(p: &Params, u_m_s: f64, steer_front_rad: f64, kl: f64) -> Re
         res = residual(&x)?;
     }
     let worst = res.iter().fold(0.0f64, |m, r| m.max(r.abs()));
-    if !(worst <= 1.0e-9) {
+    if worst.is_nan() || worst > 1.0e-9 {
         return Err(Error::NoSteadyState { reason: "Newton's method did not converge (the turn may be past the tyre's peak)" });
     }
     // Newton can land on roots no car can be in (past the cubic tyre's peak, or with the

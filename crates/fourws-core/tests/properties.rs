@@ -115,7 +115,7 @@ fn a_straight_line_stays_straight_in_every_mode() {
         Longitudinal::Track { target_m_s: 30.0 },
     ];
     for lon in modes {
-        // 4 s: the braked car is still above the standstill band (u ≈ 4.8 m/s).
+        // 4 s: the braked car is still above the standstill band (u ≈ 4.3 m/s).
         let run = run_scenario(&p, &scenario(ScenarioKind::None, 2.0), 0.3, lon, 20.0, 4.0);
         for &c in &lateral {
             let m = max_abs(&run, c);
@@ -401,7 +401,8 @@ fn e_roll_settles_outward_under_ramp() {
             let phi_ss = -c.ms * c.h * end[r_c] * end[u_c] / (c.k_roll - c.ms * c.g * c.h);
             let early = peak_to_peak(window(&run, 1.5, 2.5), phi_c);
             let late = peak_to_peak(window(&run, 7.0, 8.0), phi_c);
-            let mean_late = window(&run, 7.0, 8.0).map(|s| s[phi_c]).sum::<f64>() / 1001.0;
+            let late_phi: Vec<f64> = window(&run, 7.0, 8.0).map(|s| s[phi_c]).collect();
+            let mean_late = late_phi.iter().sum::<f64>() / late_phi.len() as f64;
             eprintln!(
                 "(e) roll U {u0} Kl {kl:+.1}: φ_ss = {phi_ss:.4e}, mean 7–8 s {mean_late:.4e}, p-p 1.5–2.5 s {early:.3e}, p-p 7–8 s {late:.3e}, amplitude {:.1} % of |φ_ss|",
                 100.0 * 0.5 * late / phi_ss.abs()

@@ -312,8 +312,19 @@ fn check_cases(cases: &[Case]) {
         match c.inputs.longitudinal {
             Longitudinal::Hold => assert_eq!(o.accelerations[0], 0.0, "case {n}: hold must give u̇ = 0"),
             Longitudinal::Track { target_m_s } => {
+                // The tracker's u̇, unless that needs more torque than the drive line has (§9):
+                // then T sits at its limit (full throttle, or the retarding limit) and u̇ follows.
                 let want = ((target_m_s - u) / c.p.track_tau_s).clamp(-c.p.track_decel_max_m_s2, c.p.track_accel_max_m_s2);
-                assert!((o.accelerations[0] - want).abs() <= 1e-15 * want.abs().max(1.0), "case {n}: track u̇");
+                let omega_rear = 0.5 * (o.wheel_spin_rad_s[2] + o.wheel_spin_rad_s[3]);
+                let t_full = fourws_core::engine::drive_torque_nm(&c.p, 1.0, omega_rear);
+                let t_retard = -c.p.track_retard_torque_nm;
+                let t = o.drive_torque_nm;
+                let tol = 1e-12 * t.abs().max(1.0);
+                assert!(t <= t_full + tol && t >= t_retard - tol, "case {n}: track torque {t} outside [{t_retard}, {t_full}]");
+                let at_limit = (t - t_full).abs() <= tol || (t - t_retard).abs() <= tol;
+                if !at_limit {
+                    assert!((o.accelerations[0] - want).abs() <= 1e-15 * want.abs().max(1.0), "case {n}: track u̇");
+                }
             }
             _ => {}
         }
@@ -356,8 +367,8 @@ fn check_cases(cases: &[Case]) {
         // Derivative vector: kinematics (1), (3) and the accelerations.
         let [_, _, psi, _, v, r, _, pr, _, q] = c.s;
         let want = [u * psi.cos() - v * psi.sin(), u * psi.sin() + v * psi.cos(), r, z[0], z[1], z[2], pr, z[3], q, z[4]];
-        for i in 0..10 {
-            assert!((ev.derivative[i] - want[i]).abs() <= 1e-12 * want[i].abs().max(1.0), "case {n}: derivative[{i}]");
+        for (i, (got, want)) in ev.derivative.iter().zip(want).enumerate() {
+            assert!((got - want).abs() <= 1e-12 * want.abs().max(1.0), "case {n}: derivative[{i}]");
         }
         assert!((o.ax_m_s2 - (z[0] - r * v)).abs() < 1e-12 && (o.ay_m_s2 - (z[1] + r * u)).abs() < 1e-12, "case {n}: ax, ay (2)");
 

@@ -7,10 +7,12 @@
 //! (schemas, parameters, experiments). JS must call `free()` on a `Simulator` it discards.
 #![warn(missing_docs)]
 
+mod experiments_js;
 mod live;
 mod params_js;
 mod schema;
 
+pub use experiments_js::experiment_catalog;
 pub use live::Simulator;
 
 use fourws_core::{channels, csv, run, Inputs, Longitudinal, Method, RearSteer, RunConfig, Scenario, ScenarioKind, State};

@@ -254,9 +254,18 @@ impl Simulator {
                 }
                 match step_with(&self.params, &mut self.states[v], &drive, DT_S) {
                     Ok(out) => {
+                        let sample = channels::sample(&before, &out);
+                        if let Some(name) = channels::first_non_finite(&sample) {
+                            self.states[v] = before;
+                            self.stop(v, &format!("{name} became non-finite at t = {:.3} s", before.t_s));
+                            if record {
+                                self.copy_latest_into_samples(v, base);
+                            }
+                            continue;
+                        }
                         self.update_status(v, &out);
                         if record {
-                            self.samples[base..base + N_CHANNELS].copy_from_slice(&channels::sample(&before, &out));
+                            self.samples[base..base + N_CHANNELS].copy_from_slice(&sample);
                         }
                         // Keep every vehicle on the same clock, whatever rounding did.
                         self.states[v].t_s = t_next;
@@ -395,7 +404,11 @@ impl Simulator {
             s.t_s = self.time_s;
             match outputs_at(&self.params, &s, &drive) {
                 Ok(out) => {
-                    self.latest[v * N_CHANNELS..(v + 1) * N_CHANNELS].copy_from_slice(&channels::sample(&s, &out));
+                    let sample = channels::sample(&s, &out);
+                    match channels::first_non_finite(&sample) {
+                        None => self.latest[v * N_CHANNELS..(v + 1) * N_CHANNELS].copy_from_slice(&sample),
+                        Some(name) => self.stop(v, &format!("{name} became non-finite at t = {:.3} s", s.t_s)),
+                    }
                 }
                 Err(e) => self.stop(v, &e.to_string()),
             }

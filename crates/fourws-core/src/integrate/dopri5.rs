@@ -82,6 +82,8 @@ impl<const N: usize> Dopri5<N> {
         self.k1_valid = false;
     }
 
+    // Index loops over the stage arrays read like the Butcher tableau they implement.
+    #[allow(clippy::needless_range_loop)]
     fn initial_step<S: System<N>>(&mut self, sys: &mut S, t: f64, y: &[f64; N]) -> Result<f64, Error> {
         // Hairer's starting-step heuristic (II.4), order 5.
         let sc = |i: usize, y: &[f64; N]| self.atol + self.rtol * y[i].abs();
@@ -110,6 +112,7 @@ impl<const N: usize> Dopri5<N> {
         Ok((100.0 * h0).min(h1).min(self.h_max))
     }
 
+    #[allow(clippy::needless_range_loop)]
     /// Takes one accepted step from `t` towards `t_end` (never past it, nor past a kink).
     /// Returns the new time. Rejected trial steps are retried internally.
     pub fn step<S: System<N>>(&mut self, sys: &mut S, t: f64, y: &mut [f64; N], t_end: f64) -> Result<f64, Error> {

@@ -1,0 +1,106 @@
+//! Guards the steering scenarios against their definitions in MODEL.md §6 (the §8 properties
+//! are only meaningful on the right inputs): ramp, saw and half-saw shapes and timing, the
+//! other shapes, the kink lists the adaptive integrator relies on, and names.
+
+use fourws_core::scenario::{Drive, SteerTable};
+use fourws_core::{Inputs, Scenario, ScenarioKind};
+
+const A: f64 = 2.0;
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() < 1e-12
+}
+
+#[test]
+fn ramp_saw_and_halfsaw_follow_section_6() {
+    let ramp = Scenario::new(ScenarioKind::Ramp);
+    assert_eq!((ramp.amplitude_deg, ramp.t0_s, ramp.ramp_s, ramp.period_s), (2.0, 0.5, 1.0, 2.0));
+    for (t, want) in [(0.0, 0.0), (0.5, 0.0), (0.75, 0.5), (1.0, 1.0), (1.5, 2.0), (9.0, 2.0)] {
+        assert!(close(ramp.steer_deg(t), want), "ramp({t}) = {}", ramp.steer_deg(t));
+    }
+    // saw: 0 → +A at t0 + P/4 → −A at t0 + 3P/4 → 0 at t0 + P, piecewise linear.
+    let saw = Scenario::new(ScenarioKind::Saw);
+    for (t, want) in [(0.4, 0.0), (0.5, 0.0), (0.75, 1.0), (1.0, A), (1.25, 1.0), (1.5, 0.0), (2.0, -A), (2.25, -1.0), (2.5, 0.0), (4.0, 0.0)] {
+        assert!(close(saw.steer_deg(t), want), "saw({t}) = {}", saw.steer_deg(t));
+    }
+    // halfsaw: the first half of the saw, then 0.
+    let half = Scenario::new(ScenarioKind::HalfSaw);
+    for (t, want) in [(0.5, 0.0), (0.75, 1.0), (1.0, A), (1.25, 1.0), (1.5, 0.0), (1.75, 0.0), (2.0, 0.0)] {
+        assert!(close(half.steer_deg(t), want), "halfsaw({t}) = {}", half.steer_deg(t));
+    }
+    // Symmetric triangle: the saw's integral over its period is 0.
+    let n = 20_000;
+    let integral: f64 = (0..n).map(|i| saw.steer_deg(0.5 + 2.0 * (i as f64 + 0.5) / n as f64)).sum::<f64>() * 2.0 / n as f64;
+    assert!(integral.abs() < 1e-9);
+    assert!(close(saw.steer_rad(1.0), A.to_radians()));
+}
+
+#[test]
+fn other_shapes() {
+    let step = Scenario::new(ScenarioKind::Step);
+    assert_eq!((step.steer_deg(0.49), step.steer_deg(0.5), step.steer_deg(3.0)), (0.0, A, A));
+    let mut sine = Scenario::new(ScenarioKind::Sine);
+    sine.frequency_hz = 0.5;
+    assert!(close(sine.steer_deg(0.5), 0.0) && close(sine.steer_deg(1.0), A) && close(sine.steer_deg(2.0), -A));
+    assert_eq!(Scenario::new(ScenarioKind::Constant).steer_deg(0.0), A);
+    assert_eq!(Scenario::new(ScenarioKind::None).steer_deg(1.0), 0.0);
+    let table = Scenario::from_table(SteerTable::new(&[(1.0, 0.0), (2.0, 4.0), (3.0, -2.0)]).unwrap());
+    for (t, want) in [(0.0, 0.0), (1.5, 2.0), (2.5, 1.0), (3.0, -2.0), (9.0, -2.0)] {
+        assert!(close(table.steer_deg(t), want), "table({t})");
+    }
+    assert_eq!(table.settles_at(), Some(3.0));
+    // A negative amplitude mirrors every shape.
+    for kind in ScenarioKind::ALL {
+        if kind == ScenarioKind::Table {
+            continue;
+        }
+        let (pos, neg) = (Scenario::new(kind), Scenario::new(kind).with_amplitude_deg(-A));
+        for i in 0..400 {
+            let t = i as f64 * 0.01;
+            assert_eq!(pos.steer_deg(t), -neg.steer_deg(t), "{kind:?} at {t}");
+        }
+    }
+}
+
+#[test]
+fn kinks_are_listed_in_order_and_the_input_is_linear_between_them() {
+    for kind in [ScenarioKind::Ramp, ScenarioKind::Saw, ScenarioKind::HalfSaw] {
+        let sc = Scenario::new(kind);
+        let mut kinks = vec![];
+        let mut t = 0.0;
+        while let Some(k) = sc.next_kink_after(t) {
+            assert!(k > t);
+            kinks.push(k);
+            t = k;
+        }
+        let want: &[f64] = match kind {
+            ScenarioKind::Ramp => &[0.5, 1.5],
+            ScenarioKind::Saw => &[0.5, 1.0, 2.0, 2.5],
+            _ => &[0.5, 1.0, 1.5],
+        };
+        assert_eq!(kinks, want, "{kind:?}");
+        assert_eq!(sc.settles_at(), kinks.last().copied());
+        // Between kinks, the midpoint value is the mean of the ends (linear pieces).
+        let mut bounds = vec![0.0];
+        bounds.extend(&kinks);
+        bounds.push(5.0);
+        for w in bounds.windows(2) {
+            let (a, b) = (w[0] + 1e-9, w[1] - 1e-9);
+            let mid = sc.steer_deg(0.5 * (a + b));
+            assert!((mid - 0.5 * (sc.steer_deg(a) + sc.steer_deg(b))).abs() < 1e-6, "{kind:?} between {a} and {b}");
+        }
+        // The driver built from it reports the same kinks and injects the steer.
+        let d = sc.drive(Inputs::default());
+        assert_eq!(d.next_kink_after(0.0), Some(0.5));
+        assert_eq!(d.inputs_at(1.0).steer_front_rad, sc.steer_rad(1.0));
+    }
+}
+
+#[test]
+fn names_round_trip() {
+    for kind in ScenarioKind::ALL {
+        assert_eq!(ScenarioKind::from_name(kind.name()), Some(kind));
+        assert!(!kind.describe().is_empty());
+    }
+    assert_eq!(ScenarioKind::from_name("zigzag"), None);
+}

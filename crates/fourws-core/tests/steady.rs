@@ -1,0 +1,68 @@
+//! Guards the steady-state solver (`fourws_core::steady`): the equilibrium it returns is an
+//! equilibrium of the full model (all accelerations vanish there), it is the state the
+//! time-domain run settles to, and in the small-angle limit it meets MODEL.md §8 (c2).
+
+mod common;
+
+use common::{at_time, ch, run_scenario, scenario};
+use fourws_core::steady::steady_state;
+use fourws_core::{evaluate, Inputs, Longitudinal, Params, RearSteer, ScenarioKind};
+
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+#[test]
+fn the_steady_turn_is_an_equilibrium_of_the_full_model() {
+    let p = Params::paper();
+    for u in [10.0, 20.0, 30.0] {
+        for kl in [-0.3, 0.0, 0.3] {
+            let ss = steady_state(&p, u, 2.0 * DEG, kl).unwrap();
+            let s = [0.0, 0.0, 0.0, u, ss.v_m_s, ss.r_rad_s, ss.phi_rad, 0.0, ss.theta_rad, 0.0];
+            let inputs = Inputs { steer_front_rad: 2.0 * DEG, rear_steer: RearSteer::Ratio(kl), longitudinal: Longitudinal::Hold };
+            let acc = evaluate(&p, 0.0, &s, &inputs).unwrap().outputs.accelerations;
+            assert!(acc.iter().all(|a| a.abs() < 1e-9), "U {u} Kl {kl}: accelerations {acc:?}");
+            assert!(ss.residual < 1e-9 && ss.phi_rad < 0.0 && ss.r_rad_s > 0.0);
+            assert!((ss.radius_m - u.hypot(ss.v_m_s) / ss.r_rad_s).abs() < 1e-9 * ss.radius_m);
+        }
+    }
+}
+
+#[test]
+fn the_time_domain_run_settles_to_the_steady_turn() {
+    let p = Params::paper();
+    for u in [10.0, 20.0, 30.0] {
+        for kl in [-0.3, 0.3] {
+            let ss = steady_state(&p, u, 2.0 * DEG, kl).unwrap();
+            let run = run_scenario(&p, &scenario(ScenarioKind::Ramp, 2.0), kl, Longitudinal::Hold, u, 10.0);
+            let end = at_time(&run, 10.0);
+            let (r, v) = (end[ch("r")], end[ch("v")]);
+            assert!((r - ss.r_rad_s).abs() < 2e-3 * ss.r_rad_s, "U {u} Kl {kl}: r {r} vs steady {}", ss.r_rad_s);
+            assert!((v - ss.v_m_s).abs() < 2e-2 * ss.v_m_s.abs() + 1e-4, "U {u} Kl {kl}: v {v} vs steady {}", ss.v_m_s);
+            let t_col = ch("drive_torque_nm");
+            assert!((end[t_col] - ss.drive_torque_nm).abs() < 0.01 * ss.drive_torque_nm.abs(), "U {u} Kl {kl}: T");
+        }
+    }
+}
+
+#[test]
+fn small_angle_steady_turn_meets_the_extended_linear_limit() {
+    let p = Params::paper();
+    for u in [10.0, 20.0, 30.0] {
+        for kl in [-0.3, 0.0, 0.3] {
+            let ss = steady_state(&p, u, 0.5 * DEG, kl).unwrap();
+            let (v_ext, r_ext) = fourws_core::bicycle::extended_steady(&p, u, 0.5 * DEG, kl);
+            assert!((ss.r_rad_s - r_ext).abs() < 1e-3 * r_ext, "U {u} Kl {kl}: r");
+            let dv = (ss.v_m_s - v_ext).abs();
+            assert!(dv < 1e-4 || dv < 5e-3 * v_ext.abs(), "U {u} Kl {kl}: v");
+        }
+    }
+}
+
+#[test]
+fn no_steady_turn_outside_the_paper_models_range() {
+    let p = Params::paper();
+    // Below the blend speed the standstill regime, not the paper model, holds.
+    assert!(matches!(steady_state(&p, 1.0, 2.0 * DEG, 0.0), Err(fourws_core::Error::InputOutOfRange { name: "speed_m_s", .. })));
+    assert!(steady_state(&p, 61.0, 2.0 * DEG, 0.0).is_err());
+    assert!(steady_state(&p, 20.0, 2.0, 0.0).is_err());
+    assert!(steady_state(&p, 20.0, 0.01, f64::NAN).is_err());
+}

@@ -1,0 +1,318 @@
+// The experiments page (web/experiments.html) on the built site (dist/): the paper's section-6
+// experiments for ramp, saw and half-saw, every catalog figure drawn with one series per Kl and
+// its notes; computed in a worker so the page stays responsive; stale results dropped; the
+// numbers agree with MODEL.md §8 e; PNG export; strict CSP and a sub-path.
+import { readFileSync } from 'node:fs';
+import { test, expect } from '@playwright/test';
+import { watchPage } from './helpers/page-watch.mjs';
+import { startServer } from './helpers/server.mjs';
+
+const READY_TIMEOUT = 30_000;
+const INPUTS = ['ramp', 'saw', 'halfsaw'];
+
+/** Waits until the page shows "ready" for `input`, failing early on a page problem. */
+async function waitReady(page, watch, input) {
+  const status = page.getByTestId('exp-status');
+  const deadline = Date.now() + READY_TIMEOUT;
+  while (Date.now() < deadline && watch.problems.length === 0) {
+    const [text, shown] = await Promise.all([
+      status.textContent(),
+      page.getByTestId('exp-figures').getAttribute('data-input'),
+    ]);
+    if (text === 'ready' && (!input || shown === input)) break;
+    if (text === 'error' || text === 'unavailable') break;
+    await page.waitForTimeout(50);
+  }
+  watch.expectClean('the experiments page');
+  await expect(status, 'the experiment did not finish').toHaveText('ready', { timeout: 1_000 });
+  if (input) await expect(page.getByTestId('exp-figures')).toHaveAttribute('data-input', input, { timeout: 1_000 });
+  const ms = Number(await status.getAttribute('data-ms'));
+  expect(ms, 'data-ms is the compute time in ms').toBeGreaterThan(0);
+  return ms;
+}
+
+const catalogOf = (page) => page.evaluate(() => window.fourwsExperiments.catalog);
+
+/** Every catalog figure is drawn with `series` Kl series of the right length, and its notes. */
+async function expectFigures(page, catalog, input, series) {
+  const inputIndex = catalog.inputs.findIndex((i) => i.id === input);
+  const points = Math.floor(Math.round(catalog.durationS / catalog.dtS) / catalog.plotEvery) + 1;
+  await expect(page.getByTestId('exp-input-title')).toHaveText(catalog.inputs[inputIndex].title);
+  await expect(page.getByTestId('exp-input-note')).toHaveText(catalog.inputs[inputIndex].note);
+  for (const f of catalog.figures) {
+    const fig = page.getByTestId('fig-' + f.id);
+    await expect(fig, `figure ${f.id}`).toBeVisible();
+    await expect(fig, `figure ${f.id}: series drawn`).toHaveAttribute('data-series', String(series));
+    await expect(fig, `figure ${f.id}: points per series`).toHaveAttribute('data-points', String(points));
+    await expect(fig.locator('canvas').first(), `figure ${f.id} has a plot`).toBeVisible();
+    await expect(fig.getByRole('heading', { name: f.title, exact: true })).toBeVisible();
+    await expect(fig.locator('.exp-legend li'), `figure ${f.id}: legend`).toHaveCount(
+      series + (f.reference ? 1 : 0) + (f.x.channel === 't' ? 0 : 1),
+    );
+    for (const k of catalog.kls) await expect(fig.locator('.exp-legend')).toContainText(k.label);
+    const note = f.notes[inputIndex];
+    await expect(page.getByTestId('note-paper-' + f.id)).toContainText(note.paper);
+    await expect(page.getByTestId('note-model-' + f.id)).toContainText(note.model);
+    const label = await page.getByTestId('plot-' + f.id).getAttribute('aria-label');
+    expect(label, `figure ${f.id}: aria-label names both axes`).toContain(f.x.label);
+    expect(label).toContain(f.y.label);
+  }
+}
+
+test('the experiments page draws every figure with its notes for ramp, saw and half-saw', async ({ page, baseURL }, testInfo) => {
+  const watch = await watchPage(page, baseURL);
+  const response = await page.goto('./experiments.html');
+  expect(response?.status()).toBe(200);
+  await waitReady(page, watch, 'ramp');
+  const catalog = await catalogOf(page);
+  expect(catalog.inputs.map((i) => i.id)).toEqual(INPUTS);
+  expect(catalog.figures.length).toBeGreaterThanOrEqual(10);
+  expect(await page.evaluate(() => window.fourwsExperiments.mode), 'computed in the worker').toBe('worker');
+  for (const input of INPUTS) {
+    if (input !== 'ramp') await page.getByTestId('exp-input').selectOption(input);
+    await waitReady(page, watch, input);
+    await expectFigures(page, catalog, input, catalog.kls.length);
+    await page.screenshot({ path: testInfo.outputPath(`experiments-${input}.png`), fullPage: true });
+  }
+  watch.expectClean();
+});
+
+test('the figures agree with the model\'s claims (MODEL.md §8 e) and with a direct runExperiment', async ({ page, baseURL }) => {
+  const watch = await watchPage(page, baseURL);
+  await page.goto('./experiments.html?input=saw');
+  await waitReady(page, watch, 'saw');
+  const fig = (id) => page.evaluate((i) => window.fourwsExperiments.figure(i), id);
+  const peakAbs = (s) => Math.max(...s.y.map(Math.abs));
+  const atT = (s, t) => s.y[s.x.findIndex((x) => x >= t - 1e-9)];
+  const klOrder = (series) => series.map((s) => s.kl);
+
+  for (const input of ['saw', 'halfsaw']) {
+    if (input !== 'saw') {
+      await page.getByTestId('exp-input').selectOption(input);
+      await waitReady(page, watch, input);
+    }
+    const yaw = await fig('yaw-rate');
+    expect(klOrder(yaw.series)).toEqual([-0.3, 0, 0.3]);
+    const peaks = yaw.series.map(peakAbs);
+    expect(peaks[0], `${input}: peak |r| of Kl = −0.3 > 2WS`).toBeGreaterThan(peaks[1]);
+    expect(peaks[1], `${input}: peak |r| of 2WS > Kl = +0.3`).toBeGreaterThan(peaks[2]);
+    for (const [k, s] of yaw.series.entries()) {
+      const late = Math.max(...s.y.filter((_, i) => s.x[i] >= 7).map(Math.abs));
+      expect(late, `${input}: r decays below 2 % of its peak by 7 s (Kl = ${s.kl})`).toBeLessThan(0.02 * peaks[k]);
+    }
+    // The reference series is the front steer: the same scenario for every Kl.
+    const steer = await fig('steer');
+    expect(Math.max(...steer.reference.y)).toBeCloseTo(2, 6);
+    expect(atT({ x: steer.series[0].x, y: steer.reference.y }, 2.0)).toBeCloseTo(input === 'saw' ? -2 : 0, 6);
+  }
+
+  await page.getByTestId('exp-input').selectOption('ramp');
+  await waitReady(page, watch, 'ramp');
+  const yaw = await fig('yaw-rate');
+  const steady = yaw.series.map((s) => s.y[s.y.length - 1]);
+  expect(steady[0], 'ramp: r(−0.3) > r(0)').toBeGreaterThan(steady[1]);
+  expect(steady[1], 'ramp: r(0) > r(+0.3)').toBeGreaterThan(steady[2]);
+  expect(steady[2], 'ramp: r(+0.3) > 0').toBeGreaterThan(0);
+  const roll = await fig('roll');
+  for (const s of roll.series) expect(s.y[s.y.length - 1], 'roll settles outward (φ < 0)').toBeLessThan(0);
+  const pitch = await fig('pitch');
+  for (const s of pitch.series) expect(peakAbs(s), '|θ| < 2e-3 rad').toBeLessThan((2e-3 * 180) / Math.PI);
+  const path = await fig('path');
+  for (const s of path.series) expect(s.x[0] === 0 && s.y[0] === 0, 'paths start at the origin').toBe(true);
+
+  // The same numbers straight from the adapter, on the page's main thread.
+  const direct = await page.evaluate(async () => {
+    const api = await import(new URL('pkg/fourws_wasm.js', document.baseURI).href);
+    await api.default();
+    const names = api.channelList().map((c) => c.name);
+    const r = names.indexOf('r');
+    const scale = window.fourwsExperiments.catalog.figures.find((f) => f.id === 'yaw-rate').y.scale;
+    const data = api.runExperiment({ input: 'ramp', kls: [-0.3, 0, 0.3], speed: 20, duration: 10, amplitudeDeg: 2, every: 10, params: api.presetParams('paper') });
+    const per = data.length / 3;
+    return [0, 1, 2].map((k) => {
+      const out = [];
+      for (let i = 0; i < per / names.length; i++) out.push(data[k * per + i * names.length + r] * scale);
+      return out;
+    });
+  });
+  for (let k = 0; k < 3; k++) expect(yaw.series[k].y, `the worker's yaw rate equals runExperiment's (Kl #${k})`).toEqual(direct[k]);
+  watch.expectClean();
+});
+
+test('the page stays responsive while an experiment computes, and drops stale results', async ({ page, baseURL }) => {
+  const watch = await watchPage(page, baseURL);
+  // Eight cars: the longest run the page makes.
+  await page.goto('./experiments.html?input=ramp&kl=0.1,0.2,-0.1,-0.2,0.5');
+  await waitReady(page, watch, 'ramp');
+  await expect(page.getByTestId('fig-yaw-rate')).toHaveAttribute('data-series', '8');
+  await page.evaluate(() => {
+    const w = (window.__frames = { count: 0, maxGap: 0, last: 0, on: true });
+    const status = document.querySelector('[data-testid="exp-status"]');
+    const tick = (now) => {
+      if (status.textContent !== 'ready') {
+        if (w.last) w.maxGap = Math.max(w.maxGap, now - w.last);
+        w.count++;
+        w.last = now;
+      } else w.last = 0;
+      if (w.on) requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
+  // A real click during the computation: its handler runs within 100 ms of the input event.
+  const toggle = page.getByText('How to read these figures');
+  await page.evaluate(() => {
+    document.querySelector('.exp-explain summary').addEventListener('click', (e) => {
+      window.__click = {
+        delay: performance.now() - e.timeStamp,
+        status: document.querySelector('[data-testid="exp-status"]').textContent,
+      };
+    }, { once: true });
+  });
+  const t0 = Date.now();
+  await page.getByTestId('exp-input').selectOption('saw');
+  await toggle.click();
+  const ms = await waitReady(page, watch, 'saw');
+  const wall = Date.now() - t0;
+  const frames = await page.evaluate(() => {
+    window.__frames.on = false;
+    return window.__frames;
+  });
+  const click = await page.evaluate(() => window.__click);
+  expect(click.status, 'the click came while computing').toBe('computing…');
+  expect(click.delay, 'a click while computing is handled within 100 ms').toBeLessThan(100);
+  await expect(page.locator('.exp-explain'), 'the click was handled').toHaveAttribute('open', '');
+  expect(frames.count, `animation frames kept coming while computing (${ms} ms compute, ${wall} ms in all)`).toBeGreaterThan(5);
+  expect(frames.maxGap, `no frame waited long while computing for ${ms} ms`).toBeLessThan(Math.max(250, ms / 2));
+
+  // A new request while one is running: the running one stops, only the new one is drawn.
+  const before = await page.evaluate(() => ({ ...window.fourwsExperiments.stats }));
+  await page.getByTestId('exp-input').selectOption('ramp');
+  await expect(page.getByTestId('exp-timing')).toContainText('of 8 runs done');
+  await page.getByTestId('exp-input').selectOption('halfsaw');
+  await page.getByTestId('exp-speed').fill('30');
+  await waitReady(page, watch, 'halfsaw');
+  const job = await page.evaluate(() => window.fourwsExperiments.job);
+  expect(job.input).toBe('halfsaw');
+  expect(job.speed).toBe(30);
+  const after = await page.evaluate(() => ({ ...window.fourwsExperiments.stats }));
+  expect(after.superseded, 'the running request was superseded').toBeGreaterThan(before.superseded);
+  expect(after.cancelledInWorker, 'the worker stopped the stale run').toBeGreaterThan(before.cancelledInWorker);
+  const steer = await page.evaluate(() => window.fourwsExperiments.figure('steer'));
+  expect(steer.series[0].x[200]).toBeCloseTo(2.0, 9);
+  expect(steer.reference.y[200], 'the half-saw input (0 at 2.0 s) is drawn, not the ramp (2°)').toBeCloseTo(0, 9);
+  watch.expectClean();
+});
+
+test('without Web Workers the page computes on the main thread, after painting "computing"', async ({ page, baseURL }) => {
+  const watch = await watchPage(page, baseURL);
+  await page.addInitScript(() => {
+    delete window.Worker;
+    window.__statusSeen = [];
+    new MutationObserver(() => {
+      const s = document.querySelector('[data-testid="exp-status"]');
+      if (s && window.__statusSeen[window.__statusSeen.length - 1] !== s.textContent) window.__statusSeen.push(s.textContent);
+    }).observe(document, { subtree: true, childList: true, characterData: true });
+  });
+  await page.goto('./experiments.html?input=halfsaw');
+  await waitReady(page, watch, 'halfsaw');
+  expect(await page.evaluate(() => window.fourwsExperiments.mode)).toBe('main-thread');
+  await expect(page.getByTestId('exp-status')).toHaveAttribute('data-mode', 'main-thread');
+  expect(await page.evaluate(() => window.__statusSeen)).toContain('computing…');
+  const catalog = await catalogOf(page);
+  await expectFigures(page, catalog, 'halfsaw', 3);
+  await expect(page.getByTestId('exp-timing')).toContainText('on the page');
+  watch.expectClean();
+});
+
+test('controls: speed, amplitude, car preset and an added Kl, by keyboard too; settings in the URL', async ({ page, baseURL }) => {
+  const watch = await watchPage(page, baseURL);
+  await page.goto('./experiments.html?input=saw');
+  await waitReady(page, watch, 'saw');
+  const job = () => page.evaluate(() => window.fourwsExperiments.job);
+
+  await page.getByRole('button', { name: '30', exact: true }).click();
+  await waitReady(page, watch, 'saw');
+  expect((await job()).speed).toBe(30);
+  await page.getByTestId('exp-speed').focus();
+  await page.keyboard.press('ArrowRight');
+  await waitReady(page, watch, 'saw');
+  expect((await job()).speed).toBe(31);
+  await expect(page.getByTestId('exp-speed').locator('..').locator('..')).toContainText('31 m/s');
+
+  await page.getByTestId('exp-amplitude').fill('1');
+  await page.getByTestId('exp-amplitude').press('Tab');
+  await waitReady(page, watch, 'saw');
+  expect((await job()).amplitudeDeg).toBe(1);
+  const steer = await page.evaluate(() => window.fourwsExperiments.figure('steer'));
+  expect(Math.max(...steer.reference.y)).toBeCloseTo(1, 6);
+  await expect(page.getByTestId('exp-checked'), 'settings other than the notes\' say so').toBeVisible();
+
+  await page.getByTestId('exp-preset').selectOption('damped');
+  await waitReady(page, watch, 'saw');
+  expect((await job()).preset).toBe('damped');
+
+  await page.getByTestId('exp-kl-custom').fill('-0.5');
+  await page.getByTestId('exp-kl-custom').press('Enter');
+  await waitReady(page, watch, 'saw');
+  expect((await job()).kls).toEqual([-0.3, 0, 0.3, -0.5]);
+  for (const id of ['yaw-rate', 'path', 'roll-phase']) {
+    await expect(page.getByTestId('fig-' + id)).toHaveAttribute('data-series', '4');
+    await expect(page.getByTestId('fig-' + id).locator('.exp-legend')).toContainText('Kl = −0.5 (negative phase, added)');
+  }
+  const yaw = await page.evaluate(() => window.fourwsExperiments.figure('yaw-rate'));
+  expect(yaw.series.map((s) => s.colour).length, 'four series').toBe(4);
+  expect(new Set(yaw.series.map((s) => s.colour)).size, 'each series its own colour').toBe(4);
+  const url = new URL(page.url());
+  expect(Object.fromEntries(url.searchParams)).toEqual({ input: 'saw', speed: '31', amp: '1', preset: 'damped', kl: '-0.5' });
+
+  // The same view from the URL alone.
+  await page.goto(page.url());
+  await waitReady(page, watch, 'saw');
+  expect(await job()).toMatchObject({ input: 'saw', speed: 31, amplitudeDeg: 1, preset: 'damped', kls: [-0.3, 0, 0.3, -0.5] });
+
+  await page.getByTestId('exp-kl-remove').focus();
+  await page.keyboard.press('Enter');
+  await waitReady(page, watch, 'saw');
+  await expect(page.getByTestId('fig-yaw-rate')).toHaveAttribute('data-series', '3');
+  watch.expectClean();
+});
+
+test('each figure downloads as a PNG', async ({ page, baseURL }) => {
+  const watch = await watchPage(page, baseURL);
+  await page.goto('./experiments.html?input=saw');
+  await waitReady(page, watch, 'saw');
+  for (const id of ['yaw-rate', 'path']) {
+    const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('png-' + id).click()]);
+    expect(download.suggestedFilename()).toBe(`fourws-saw-20mps-${id}.png`);
+    const bytes = readFileSync(await download.path());
+    expect([...bytes.subarray(0, 8)], 'a PNG file').toEqual([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
+    const width = bytes.readUInt32BE(16), height = bytes.readUInt32BE(20);
+    const box = await page.getByTestId('plot-' + id).boundingBox();
+    expect(width, 'the PNG holds the whole plot').toBeGreaterThan(box.width);
+    expect(height, 'the PNG holds the plot, title and legend').toBeGreaterThan(box.height);
+  }
+  watch.expectClean();
+});
+
+test('the experiments page works under a sub-path with the strict CSP, linked from the live page', async ({ page }) => {
+  const server = await startServer({ base: '/course/4ws/', csp: true });
+  try {
+    const watch = await watchPage(page, server.url);
+    await page.goto(server.url);
+    await page.getByTestId('nav-experiments').click();
+    await expect(page).toHaveURL(/\/course\/4ws\/experiments\.html/);
+    await waitReady(page, watch, 'ramp');
+    const head = await page.request.get(server.url + 'experiments.html');
+    expect(head.headers()['content-security-policy']).toContain("script-src 'self' 'wasm-unsafe-eval'");
+    await page.getByTestId('exp-input').selectOption('halfsaw');
+    await waitReady(page, watch, 'halfsaw');
+    expect(await page.evaluate(() => window.fourwsExperiments.mode), 'the worker runs under the strict CSP').toBe('worker');
+    const catalog = await catalogOf(page);
+    await expectFigures(page, catalog, 'halfsaw', 3);
+    await page.getByTestId('nav-live').click();
+    await expect(page).toHaveURL(/\/course\/4ws\/index\.html$/);
+    watch.expectClean('the experiments page under /course/4ws/ with the strict CSP');
+  } finally {
+    await server.close();
+  }
+});

@@ -1,0 +1,472 @@
+// fourws experiments page: the paper's section-6 experiments (ramp, saw, half-saw steering for
+// Kl = −0.3, 0, +0.3 and any added Kl), computed in a worker (engine.js), drawn as the
+// catalog's figures (figures.js) with the catalog's notes.
+//
+// The settings live in the query string (?input=saw&speed=30&amp=2&preset=paper&kl=0.15,-0.5),
+// so a view can be linked to. Every change recomputes, debounced; a result that a newer request
+// replaced is dropped.
+
+import { Engine, StartError } from './engine.js';
+import { FigureView } from './figures.js';
+
+const DEBOUNCE_MS = { select: 50, slider: 220, number: 450 };
+const CUSTOM_COLOURS = ['#6a4c93', '#2b9348', '#e36414', '#3a86ff', '#8d6e63'];
+const MAX_KLS = 8; // the adapter's limit for one runExperiment
+const SPEED = { min: 5, max: 40 };
+const AMPLITUDE = { min: 0.1, max: 5 };
+const KL_LIMIT = 1;
+const MINUS = '−';
+
+function $(id) {
+  const e = document.getElementById(id);
+  if (!e) throw new Error('page element #' + id + ' is missing');
+  return e;
+}
+
+function num(v, digits) {
+  const s = (+v.toFixed(digits)).toString();
+  return s.replace('-', MINUS);
+}
+
+function signedKl(kl) {
+  if (Math.abs(kl) < 1e-12) return '0';
+  return (kl > 0 ? '+' : MINUS) + String(+Math.abs(kl).toFixed(3));
+}
+
+function phase(kl) {
+  return kl < -1e-12 ? 'negative phase' : kl > 1e-12 ? 'positive phase' : '2WS';
+}
+
+function showBootError(title, detail) {
+  const boot = $('boot');
+  boot.hidden = false;
+  boot.className = 'boot boot-error';
+  $('boot-title').textContent = title;
+  $('boot-detail').textContent = detail;
+  $('boot-hint').textContent = 'The live simulator may still work: see the link at the top of the page.';
+  document.body.classList.add('exp-unavailable');
+  $('exp-status').textContent = 'unavailable';
+  $('exp-status').dataset.state = 'error';
+}
+
+async function loadUPlot() {
+  try {
+    return (await import('../../vendor/uPlot.esm.js')).default;
+  } catch (e) {
+    console.warn('fourws: uPlot did not load, plots are off:', e);
+    return null;
+  }
+}
+
+async function main() {
+  const uPlotPromise = loadUPlot();
+  let engine;
+  try {
+    engine = await Engine.start();
+  } catch (e) {
+    if (e instanceof StartError) {
+      showBootError(e.title, e.detail);
+      if (e.cause) console.warn('fourws:', e.cause);
+    } else {
+      showBootError('The experiments could not start.', String(e && e.message ? e.message : e));
+    }
+    return;
+  }
+  try {
+    start(engine, await uPlotPromise);
+    $('boot').hidden = true;
+  } catch (e) {
+    console.warn('fourws: start failed:', e);
+    showBootError('The experiments could not start.', String(e && e.message ? e.message : e) +
+      ' — this page and its WebAssembly model may be from different versions; reload, or rebuild the site.');
+  }
+}
+
+/** Settings from the query string, each checked; anything odd falls back to the default. */
+function settingsFromUrl(catalog) {
+  const q = new URLSearchParams(location.search);
+  const s = {
+    input: catalog.inputs[0].id,
+    speed: catalog.speedMps,
+    amplitudeDeg: catalog.amplitudeDeg,
+    preset: 'paper',
+    custom: [],
+  };
+  const input = q.get('input');
+  if (input && catalog.inputs.some((i) => i.id === input)) s.input = input;
+  const speed = Number(q.get('speed'));
+  if (q.has('speed') && speed >= SPEED.min && speed <= SPEED.max) s.speed = Math.round(speed);
+  const amp = Number(q.get('amp'));
+  if (q.has('amp') && amp >= AMPLITUDE.min && amp <= AMPLITUDE.max) s.amplitudeDeg = +amp.toFixed(2);
+  if (q.get('preset') === 'damped') s.preset = 'damped';
+  for (const part of (q.get('kl') || '').split(',')) {
+    if (part.trim() === '') continue;
+    const kl = Number(part);
+    if (!Number.isFinite(kl) || Math.abs(kl) > KL_LIMIT) continue;
+    const all = catalog.kls.map((k) => k.kl).concat(s.custom);
+    if (all.some((k) => Math.abs(k - kl) < 1e-9)) continue;
+    if (all.length >= MAX_KLS) break;
+    s.custom.push(+kl.toFixed(3));
+  }
+  return s;
+}
+
+function start(engine, uPlot) {
+  const catalog = engine.catalog;
+  const channelIndex = new Map(engine.channels.map((c, i) => [c.name, i]));
+  const nch = engine.channels.length;
+  for (const f of catalog.figures) {
+    for (const ch of [f.x.channel, f.y.channel, f.reference && f.reference.channel]) {
+      if (ch && !channelIndex.has(ch)) throw new Error('the model has no channel ' + ch + ' (figure ' + f.id + ')');
+    }
+  }
+
+  const ui = {
+    input: $('exp-input'),
+    speed: $('exp-speed'),
+    speedValue: $('exp-speed-value'),
+    speedQuick: [...document.querySelectorAll('[data-speed]')],
+    amplitude: $('exp-amplitude'),
+    preset: $('exp-preset'),
+    klCustom: $('exp-kl-custom'),
+    klAdd: $('exp-kl-add'),
+    klList: $('exp-kl-list'),
+    klMsg: $('exp-kl-msg'),
+    status: $('exp-status'),
+    timing: $('exp-timing'),
+    progress: $('exp-progress-bar'),
+    figures: $('exp-figures'),
+    banner: $('exp-banner'),
+    bannerTitle: $('exp-banner-title'),
+    bannerDetail: $('exp-banner-detail'),
+  };
+
+  // The input selector follows the catalog.
+  ui.input.replaceChildren(...catalog.inputs.map((inp) => {
+    const o = document.createElement('option');
+    o.value = inp.id;
+    o.textContent = inp.title + ' (' + inp.paper + ')';
+    return o;
+  }));
+
+  const state = settingsFromUrl(catalog);
+  const views = catalog.figures.map((f) => new FigureView(uPlot, f, ui.figures));
+  let last = null; // {job, out, figures: Map id -> {series, reference}}
+  let timer = 0;
+
+  function klItems() {
+    const base = catalog.kls.map((k) => ({ kl: k.kl, label: k.label, colour: k.colour, custom: false }));
+    const added = state.custom.map((kl, i) => ({
+      kl,
+      label: 'Kl = ' + signedKl(kl) + ' (' + phase(kl) + ', added)',
+      colour: CUSTOM_COLOURS[i % CUSTOM_COLOURS.length],
+      custom: true,
+    }));
+    return base.concat(added);
+  }
+
+  // ---------- controls ----------
+  function showControls() {
+    ui.input.value = state.input;
+    ui.speed.value = String(state.speed);
+    ui.speedValue.textContent = state.speed + ' m/s';
+    ui.speed.setAttribute('aria-valuetext', state.speed + ' metres per second');
+    for (const b of ui.speedQuick) b.setAttribute('aria-pressed', String(Number(b.dataset.speed) === state.speed));
+    ui.amplitude.value = String(state.amplitudeDeg);
+    ui.preset.value = state.preset;
+    const full = klItems().length >= MAX_KLS;
+    ui.klAdd.disabled = full;
+    ui.klCustom.disabled = full;
+  }
+
+  function renderKlList() {
+    ui.klList.replaceChildren(...klItems().map((it, i) => {
+      const li = document.createElement('li');
+      li.className = 'exp-kl-chip' + (it.custom ? ' is-custom' : '');
+      const sw = document.createElement('span');
+      sw.className = 'exp-kl-swatch';
+      sw.setAttribute('aria-hidden', 'true');
+      sw.style.backgroundColor = it.colour;
+      const label = document.createElement('span');
+      label.textContent = it.label;
+      li.append(sw, label);
+      if (it.custom) {
+        const rm = document.createElement('button');
+        rm.type = 'button';
+        rm.className = 'exp-kl-remove';
+        rm.textContent = '×';
+        rm.setAttribute('aria-label', 'Remove ' + it.label);
+        rm.title = 'Remove this Kl';
+        rm.setAttribute('data-testid', 'exp-kl-remove');
+        rm.addEventListener('click', () => {
+          state.custom.splice(i - catalog.kls.length, 1);
+          ui.klMsg.textContent = 'Removed ' + it.label + '.';
+          changed(DEBOUNCE_MS.select);
+          ui.klCustom.focus();
+        });
+        li.append(rm);
+      }
+      return li;
+    }));
+  }
+
+  function addKl() {
+    const raw = ui.klCustom.value.trim().replace(MINUS, '-');
+    const kl = Number(raw);
+    const items = klItems();
+    let msg = '';
+    if (raw === '' || !Number.isFinite(kl)) msg = 'Type a number between −1 and 1.';
+    else if (Math.abs(kl) > KL_LIMIT) msg = 'Kl must lie between −1 and 1 (the model\'s range).';
+    else if (items.some((k) => Math.abs(k.kl - kl) < 1e-9)) msg = 'Kl = ' + signedKl(kl) + ' is already in the set.';
+    else if (items.length >= MAX_KLS) msg = 'At most ' + MAX_KLS + ' ratios at once: remove one first.';
+    ui.klMsg.classList.toggle('is-error', msg !== '');
+    if (msg) {
+      ui.klMsg.textContent = msg;
+      return;
+    }
+    state.custom.push(+kl.toFixed(3));
+    ui.klMsg.textContent = 'Added Kl = ' + signedKl(kl) + '.';
+    changed(DEBOUNCE_MS.select);
+  }
+
+  ui.input.addEventListener('change', () => {
+    state.input = ui.input.value;
+    changed(DEBOUNCE_MS.select);
+  });
+  ui.speed.addEventListener('input', () => {
+    state.speed = Math.round(Number(ui.speed.value));
+    changed(DEBOUNCE_MS.slider);
+  });
+  for (const b of ui.speedQuick) {
+    b.addEventListener('click', () => {
+      state.speed = Number(b.dataset.speed);
+      changed(DEBOUNCE_MS.select);
+    });
+  }
+  const onAmplitude = (delay) => {
+    const v = Number(ui.amplitude.value);
+    if (!Number.isFinite(v) || ui.amplitude.value === '') return;
+    const clamped = Math.min(AMPLITUDE.max, Math.max(AMPLITUDE.min, v));
+    if (clamped !== v && delay === 0) ui.amplitude.value = String(clamped);
+    if (+clamped.toFixed(2) === state.amplitudeDeg) return;
+    state.amplitudeDeg = +clamped.toFixed(2);
+    changed(delay === 0 ? DEBOUNCE_MS.select : delay, { keepAmplitudeField: delay !== 0 });
+  };
+  ui.amplitude.addEventListener('input', () => onAmplitude(DEBOUNCE_MS.number));
+  ui.amplitude.addEventListener('change', () => onAmplitude(0));
+  ui.preset.addEventListener('change', () => {
+    state.preset = ui.preset.value === 'damped' ? 'damped' : 'paper';
+    changed(DEBOUNCE_MS.select);
+  });
+  ui.klAdd.addEventListener('click', addKl);
+  ui.klCustom.addEventListener('keydown', (e) => {
+    if (e.key === 'Enter') {
+      e.preventDefault();
+      addKl();
+    }
+  });
+
+  // ---------- text ----------
+  function inputIndex() {
+    return Math.max(0, catalog.inputs.findIndex((i) => i.id === state.input));
+  }
+
+  function context() {
+    const inp = catalog.inputs[inputIndex()];
+    return `${inp.title}, ${state.speed} m/s, A = ${num(state.amplitudeDeg, 2)}°, ${state.preset} car`;
+  }
+
+  function showText() {
+    const inp = catalog.inputs[inputIndex()];
+    $('exp-input-title').textContent = inp.title;
+    $('exp-input-paper').textContent = '· paper ' + inp.paper;
+    $('exp-input-note').textContent = inp.note;
+    $('exp-setup').textContent =
+      `Each car starts straight at ${state.speed} m/s, which is then held; the front wheels follow the input with ` +
+      `amplitude A = ${num(state.amplitudeDeg, 2)}°; ${num(catalog.durationS, 1)} s simulated with RK4 at ` +
+      `${num(catalog.dtS * 1000, 3)} ms, one point drawn every ${num(catalog.dtS * catalog.plotEvery * 1000, 3)} ms.`;
+    const checked = $('exp-checked');
+    const standard = state.preset === 'paper' && Math.abs(state.amplitudeDeg - catalog.amplitudeDeg) < 1e-9;
+    let hint = '';
+    if (!standard || ![10, 20, 30].includes(state.speed)) {
+      hint = `The notes below were checked with: ${catalog.notesCheckedFor || 'the paper preset at 20 m/s'}. ` +
+        'With these settings the figures still show the model, but the notes may not apply.';
+    } else if (state.speed !== catalog.speedMps) {
+      hint = `The orderings in the notes hold at ${state.speed} m/s too; their numbers are for ${catalog.speedMps} m/s.`;
+    }
+    checked.textContent = hint;
+    checked.hidden = hint === '';
+    const idx = inputIndex();
+    for (const v of views) v.setNote(idx);
+    document.title = `fourws: ${inp.title.toLowerCase()}, 2WS and 4WS compared`;
+  }
+
+  function syncUrl() {
+    const q = new URLSearchParams();
+    q.set('input', state.input);
+    q.set('speed', String(state.speed));
+    q.set('amp', String(state.amplitudeDeg));
+    q.set('preset', state.preset);
+    if (state.custom.length) q.set('kl', state.custom.join(','));
+    try {
+      history.replaceState(null, '', '?' + q.toString());
+    } catch (e) {
+      // file:// or a sandboxed frame: the settings just stay out of the address bar.
+    }
+  }
+
+  // ---------- status ----------
+  function setStatus(kind, text, detail) {
+    ui.status.dataset.state = kind;
+    ui.status.textContent = text;
+    ui.timing.textContent = detail || '';
+    const busy = kind === 'computing';
+    ui.figures.classList.toggle('is-stale', busy && last !== null);
+    ui.figures.setAttribute('aria-busy', String(busy));
+    if (!busy) ui.progress.style.width = '0%';
+  }
+
+  function banner(title, detail) {
+    ui.banner.hidden = !title;
+    ui.bannerTitle.textContent = title || '';
+    ui.bannerDetail.textContent = detail || '';
+  }
+
+  // ---------- computing ----------
+  function changed(delay, opts = {}) {
+    if (!opts.keepAmplitudeField) showControls();
+    else {
+      // Typing in the amplitude field: leave what is being typed alone.
+      const a = ui.amplitude.value;
+      showControls();
+      ui.amplitude.value = a;
+    }
+    renderKlList();
+    showText();
+    syncUrl();
+    setStatus('computing', 'computing…', 'waiting for the settings to settle');
+    clearTimeout(timer);
+    timer = setTimeout(compute, delay);
+  }
+
+  function compute() {
+    const kls = klItems();
+    const job = {
+      input: state.input,
+      kls: kls.map((k) => k.kl),
+      speed: state.speed,
+      amplitudeDeg: state.amplitudeDeg,
+      preset: state.preset,
+      durationS: catalog.durationS,
+      dtS: catalog.dtS,
+      every: catalog.plotEvery,
+    };
+    const where = engine.mode === 'worker' ? 'in a worker' : 'on the page';
+    setStatus('computing', 'computing…', `${job.kls.length} runs × ${num(job.durationS, 1)} s, ${where}`);
+    ui.progress.style.width = '4%';
+    const t0 = performance.now();
+    engine
+      .run(job, (done, total) => {
+        ui.progress.style.width = Math.round((100 * done) / total) + '%';
+        ui.timing.textContent = `${done} of ${total} runs done ${where}`;
+      })
+      .then((out) => {
+        if (out === null) return; // a newer request replaced this one
+        render(job, kls, out, performance.now() - t0);
+      })
+      .catch((e) => {
+        console.warn('fourws: the experiment failed:', e);
+        setStatus('error', 'error', String(e && e.message ? e.message : e));
+        banner('The experiment could not be computed.', String(e && e.message ? e.message : e));
+      });
+  }
+
+  function render(job, kls, out, wallMs) {
+    const t0 = performance.now();
+    const perCar = out.perCar;
+    const samples = perCar / nch;
+    const ran = out.ran.map((i) => kls[i]);
+    const figures = new Map();
+    const column = (car, channel, scale) => {
+      const c = channelIndex.get(channel);
+      const a = new Float64Array(samples);
+      const off = car * perCar + c;
+      for (let i = 0; i < samples; i++) a[i] = out.data[off + i * nch] * scale;
+      return a;
+    };
+    const ctx = context();
+    const stem = `fourws-${job.input}-${job.speed}mps`;
+    const refCar = Math.max(0, ran.findIndex((k) => Math.abs(k.kl) < 1e-12));
+    views.forEach((view) => {
+      const f = view.fig;
+      const series = ran.map((k, car) => ({
+        kl: k.kl,
+        label: k.label,
+        colour: k.colour,
+        x: column(car, f.x.channel, f.x.scale),
+        y: column(car, f.y.channel, f.y.scale),
+      }));
+      const reference = f.reference && ran.length
+        ? { label: f.reference.label, colour: catalog.referenceColour, y: column(refCar, f.reference.channel, f.y.scale) }
+        : null;
+      figures.set(f.id, { series, reference });
+      view.fileName = `${stem}-${f.id}.png`;
+      view.draw(series, reference, ctx, f.x.channel === 't' ? [0, job.durationS] : null);
+    });
+    last = { job, out, figures };
+    const drawMs = performance.now() - t0;
+    ui.status.dataset.ms = String(Math.round(out.ms));
+    ui.status.dataset.drawMs = String(Math.round(drawMs));
+    ui.status.dataset.mode = engine.mode;
+    const where = engine.mode === 'worker' ? 'in a worker' : 'on the page';
+    setStatus('ready', 'ready',
+      `${ran.length} runs × ${num(job.durationS, 1)} s: computed in ${Math.round(out.ms)} ms ${where}, drawn in ${Math.round(drawMs)} ms`);
+    ui.figures.dataset.input = job.input;
+    if (out.failed.length) {
+      banner('Some runs left the model\'s range.',
+        out.failed.map((f) => `Kl = ${signedKl(f.kl)}: ${f.message}`).join(' · ') + ' Their curves are not drawn.');
+    } else {
+      banner('');
+    }
+  }
+
+  // ---------- layout ----------
+  let resizeQueued = false;
+  new ResizeObserver(() => {
+    if (resizeQueued) return;
+    resizeQueued = true;
+    requestAnimationFrame(() => {
+      resizeQueued = false;
+      for (const v of views) v.resize();
+    });
+  }).observe(ui.figures);
+
+  for (const c of [ui.input, ui.speed, ui.amplitude, ui.preset, ui.klCustom, ui.klAdd, ...ui.speedQuick]) c.disabled = false;
+  $('exp-version').textContent = engine.version ? 'fourws ' + engine.version : '';
+
+  // For tests and for the curious: the catalog, the settings and the data of every figure.
+  window.fourwsExperiments = Object.freeze({
+    catalog,
+    mode: engine.mode,
+    stats: engine.stats,
+    get state() {
+      return JSON.parse(JSON.stringify(state));
+    },
+    get job() {
+      return last ? { ...last.job, kls: [...last.job.kls] } : null;
+    },
+    /** {series: [{kl, label, colour, x: number[], y: number[]}], reference: {label, colour, y} | null} */
+    figure(id) {
+      const f = last && last.figures.get(id);
+      if (!f) return null;
+      return {
+        series: f.series.map((s) => ({ kl: s.kl, label: s.label, colour: s.colour, x: [...s.x], y: [...s.y] })),
+        reference: f.reference ? { label: f.reference.label, colour: f.reference.colour, y: [...f.reference.y] } : null,
+      };
+    },
+  });
+
+  changed(0);
+}
+
+main();

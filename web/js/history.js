@@ -1,0 +1,120 @@
+// The whole run, for the CSV export: every channel of every sample of every vehicle, in bounded
+// ring buffers (the last HISTORY_S seconds of simulated time at the sample rate, 100 Hz by default).
+//
+// One Float64Array per vehicle slot, `capacity × channels`, allocated the first time the slot is
+// used (a rare path: start-up or turning compare mode on) and kept; the frame loop only copies
+// numbers into it. A large ArrayBuffer costs address space, not memory, until it is written.
+//
+// CSV ("tidy": one row per vehicle and sample, vehicle by vehicle, time ascending):
+//   vehicle,t_s,x_m,y_m,psi_rad,u_m_s,...,kl,...,radius_m,speed_m_s,model_weight
+// `vehicle` is 1…4 (the legend's order); the other columns are the adapter's channels
+// (channelList(), the CLI's CSV columns) with their SI unit in the name; inf for a straight-line
+// radius.
+
+export const HISTORY_S = 600;
+
+/** Column name with its SI unit: the channel name if it already ends in it, else name_unit. */
+export function columnName(ch) {
+  const suffix = {
+    s: 's', m: 'm', rad: 'rad', 'm/s': 'm_s', 'rad/s': 'rad_s', 'm/s²': 'm_s2', N: 'n', 'N·m': 'nm', '-': '',
+  }[ch.unit];
+  const tail = suffix === undefined ? String(ch.unit).replace(/[^A-Za-z0-9]+/g, '_') : suffix;
+  if (!tail || ch.name.endsWith('_' + tail)) return ch.name;
+  return ch.name + '_' + tail;
+}
+
+function numberText(v) {
+  if (v === Infinity) return 'inf';
+  if (v === -Infinity) return '-inf';
+  return String(v);
+}
+
+export class RunHistory {
+  /** @param nch channels per sample; @param sampleDtS sample period, s */
+  constructor(nch, sampleDtS, seconds = HISTORY_S) {
+    this.nch = nch;
+    this.sampleDtS = sampleDtS;
+    this.capacity = Math.ceil(seconds / sampleDtS);
+    this.buffers = [];
+    this.nveh = 1;
+    this.clear();
+  }
+
+  /** Makes room for `n` vehicles (rare path: allocates the missing slots' buffers). */
+  setVehicles(n) {
+    while (this.buffers.length < n) {
+      let buf;
+      try {
+        buf = new Float64Array(this.capacity * this.nch);
+      } catch (e) {
+        // Not enough memory for the full history: keep a shorter one.
+        console.warn('fourws: run history shortened:', e);
+        this.capacity = Math.max(1000, Math.floor(this.capacity / 4));
+        this.buffers = [];
+        continue;
+      }
+      this.buffers.push(buf);
+    }
+    this.nveh = n;
+    this.clear();
+  }
+
+  clear() {
+    this.start = 0; // ring index of the oldest sample
+    this.length = 0;
+    this.dropped = 0; // samples that fell out of the window
+  }
+
+  /**
+   * Copies `n` samples of `nveh` vehicles from wasm memory `mem` at f64 index `at`
+   * (layout `[sample][vehicle][channel]`).
+   */
+  pushFrom(mem, at, n, nveh) {
+    const nch = this.nch, cap = this.capacity;
+    const m = Math.min(nveh, this.nveh);
+    for (let i = 0; i < n; i++) {
+      let slot;
+      if (this.length < cap) {
+        slot = (this.start + this.length) % cap;
+        this.length++;
+      } else {
+        slot = this.start;
+        this.start = (this.start + 1) % cap;
+        this.dropped++;
+      }
+      const dst0 = slot * nch;
+      for (let v = 0; v < m; v++) {
+        const buf = this.buffers[v];
+        const src = at + (i * nveh + v) * nch;
+        for (let c = 0; c < nch; c++) buf[dst0 + c] = mem[src + c];
+      }
+    }
+  }
+
+  get durationS() {
+    return this.length * this.sampleDtS;
+  }
+
+  /** The CSV as Blob parts (strings of about 1000 rows each), `channels` = channelList(). */
+  csvParts(channels) {
+    const parts = ['vehicle,' + channels.map(columnName).join(',') + '\n'];
+    const nch = this.nch, cap = this.capacity;
+    const row = new Array(nch + 1);
+    let chunk = [];
+    for (let v = 0; v < this.nveh; v++) {
+      const buf = this.buffers[v];
+      row[0] = String(v + 1);
+      for (let k = 0; k < this.length; k++) {
+        const base = ((this.start + k) % cap) * nch;
+        for (let c = 0; c < nch; c++) row[c + 1] = numberText(buf[base + c]);
+        chunk.push(row.join(','));
+        if (chunk.length === 1000) {
+          parts.push(chunk.join('\n') + '\n');
+          chunk = [];
+        }
+      }
+    }
+    if (chunk.length) parts.push(chunk.join('\n') + '\n');
+    return parts;
+  }
+}

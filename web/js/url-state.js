@@ -1,0 +1,263 @@
+// The shareable address: every setting that differs from its default, as query parameters, e.g.
+//   ?steer=2&kl=-0.3&speed=25&preset=saw&amp=3&timescale=2&compare=1&kls=-0.3,0,0.3,0.19&vis=1,0,1,1
+//    &p.mass_sprung_kg=1300&p.tyre_model=saturate
+// (parameters and the three model options by their schema names). The page rewrites the address
+// with history.replaceState, at most a few times a second, whenever a setting changes; opening such
+// an address restores the settings.
+//
+// Parsing never trusts the address: each value is checked against the schemas (inputSchema,
+// paramSchema / optionSchema ranges, then validateParams on the whole parameter set for the
+// cross-field rules). A bad value is dropped with a message naming it, e.g.
+//   URL: kl=5 is outside [−1, 1]; using 0
+// The messages are plain text (the page shows them with textContent only).
+
+import { numText } from './vehicles.js';
+
+const MINUS = '−';
+const SHOW_MAX = 40; // characters of a bad value quoted in a message
+
+function quote(raw) {
+  const s = String(raw);
+  return s.length > SHOW_MAX ? s.slice(0, SHOW_MAX - 1) + '…' : s;
+}
+
+function rangeText(min, max, unit) {
+  const f = (x) => String(x).replace('-', MINUS);
+  return '[' + f(min) + ', ' + f(max) + ']' + (unit ? ' ' + unit : '');
+}
+
+/** Names every parameter message refers to, in the order they appear (first = the culprit). */
+export function fieldsNamed(message, names) {
+  const hits = [];
+  for (const n of names) {
+    const re = new RegExp('(^|[^A-Za-z0-9_])' + n.replace(/[.*+?^${}()|[\]\\]/g, '\\$&') + '(?![A-Za-z0-9_])');
+    const m = re.exec(message);
+    if (m) hits.push([m.index + m[1].length, n]);
+  }
+  hits.sort((a, b) => a[0] - b[0]);
+  return hits.map((h) => h[1]);
+}
+
+/** Message of a thrown adapter error. */
+export function errorText(e) {
+  return String(e && e.message ? e.message : e);
+}
+
+/**
+ * Reads the settings from a query string.
+ * @param search location.search
+ * @param ctx {defaults, ranges: {steer, kl, speed, amp} as {min, max, step, unit}, presets: [..],
+ *             timeScales: [..], paramSchema, optionSchema, paper (params), validateParams}
+ * @returns {settings, messages} — `settings` holds only the keys the address set validly.
+ */
+export function parseQuery(search, ctx) {
+  const q = new URLSearchParams(search);
+  const settings = {};
+  const messages = [];
+  const d = ctx.defaults;
+  const say = (text) => messages.push('URL: ' + text);
+
+  const number = (key, range, fallback) => {
+    if (!q.has(key)) return undefined;
+    const raw = q.get(key);
+    const x = raw.trim() === '' ? NaN : Number(raw);
+    if (!Number.isFinite(x)) {
+      say(key + '=' + quote(raw) + ' is not a number; using ' + numText(fallback));
+      return undefined;
+    }
+    if (x < range.min || x > range.max) {
+      say(key + '=' + quote(raw) + ' is outside ' + rangeText(range.min, range.max, range.unit) + '; using ' + numText(fallback));
+      return undefined;
+    }
+    if (range.step > 0) {
+      const snapped = +(Math.round((x - range.min) / range.step) * range.step + range.min).toFixed(6);
+      if (Math.abs(snapped - x) > 1e-9) {
+        say(key + '=' + quote(raw) + ' rounded to ' + numText(snapped) + ' (the control\'s step is ' + range.step + ')');
+        return snapped;
+      }
+    }
+    return x;
+  };
+
+  const steer = number('steer', ctx.ranges.steer, d.steer);
+  if (steer !== undefined) settings.steer = steer;
+  const kl = number('kl', ctx.ranges.kl, d.kl);
+  if (kl !== undefined) settings.kl = kl;
+  const speed = number('speed', ctx.ranges.speed, d.speed);
+  if (speed !== undefined) settings.speed = speed;
+  const amp = number('amp', ctx.ranges.amp, d.amp);
+  if (amp !== undefined) settings.amp = amp;
+
+  if (q.has('preset')) {
+    const raw = q.get('preset');
+    if (ctx.presets.includes(raw)) settings.preset = raw;
+    else say('preset=' + quote(raw) + ' is not one of ' + ctx.presets.join(', ') + '; using ' + d.preset);
+  }
+  if (q.has('timescale')) {
+    const raw = q.get('timescale');
+    const x = Number(raw);
+    if (raw.trim() !== '' && ctx.timeScales.includes(x)) settings.timeScale = x;
+    else say('timescale=' + quote(raw) + ' is not one of ' + ctx.timeScales.join(', ') + '; using ' + d.timeScale);
+  }
+  if (q.has('compare')) {
+    const raw = q.get('compare').toLowerCase();
+    if (raw === '1' || raw === 'true' || raw === 'on') settings.compare = true;
+    else if (raw === '0' || raw === 'false' || raw === 'off') settings.compare = false;
+    else say('compare=' + quote(q.get('compare')) + ' is not 1 or 0; compare mode stays off');
+  }
+  if (q.has('kls')) {
+    const raw = q.get('kls');
+    const parts = raw.split(',');
+    if (parts.length < 3 || parts.length > 4) {
+      say('kls=' + quote(raw) + ' must list 3 or 4 ratios; using ' + d.kls.map(numText).join(','));
+    } else {
+      const kls = [];
+      parts.forEach((p, i) => {
+        const x = p.trim() === '' ? NaN : Number(p);
+        const fallback = i < d.kls.length ? d.kls[i] : ctx.fourthKl;
+        if (!Number.isFinite(x) || x < ctx.ranges.kl.min || x > ctx.ranges.kl.max) {
+          say('kls entry ' + (i + 1) + ' = ' + quote(p) + ' is ' + (Number.isFinite(x) ? 'outside ' + rangeText(ctx.ranges.kl.min, ctx.ranges.kl.max) : 'not a number') +
+            '; using ' + numText(fallback));
+          kls.push(fallback);
+        } else {
+          kls.push(x);
+        }
+      });
+      settings.kls = kls;
+    }
+  }
+  if (q.has('vis')) {
+    const raw = q.get('vis');
+    const parts = raw.split(',');
+    if (parts.length > 4 || parts.some((p) => p !== '0' && p !== '1')) {
+      say('vis=' + quote(raw) + ' must be up to four 1s and 0s (shown / hidden); every car is shown');
+    } else {
+      settings.visible = parts.map((p) => p === '1');
+    }
+  }
+
+  // Parameters: range and type per field first, then the whole set (cross-field rules).
+  const specs = new Map(ctx.paramSchema.map((s) => [s.name, s]));
+  const options = new Map(ctx.optionSchema.map((o) => [o.name, o]));
+  const names = [...specs.keys(), ...options.keys()];
+  const params = {};
+  const rawOf = {};
+  for (const [key, raw] of q) {
+    if (!key.startsWith('p.')) continue;
+    const name = key.slice(2);
+    const spec = specs.get(name);
+    const opt = options.get(name);
+    if (!spec && !opt) {
+      say(quote(key) + '=' + quote(raw) + ': unknown parameter \'' + quote(name) + '\'; ignored');
+      continue;
+    }
+    if (spec) {
+      const x = raw.trim() === '' ? NaN : Number(raw);
+      const paper = numText(ctx.paper[name]);
+      if (!Number.isFinite(x)) {
+        say(key + '=' + quote(raw) + ': parameter ' + name + ' must be a number; using the paper\'s ' + paper);
+        continue;
+      }
+      if (x < spec.min || x > spec.max) {
+        say(key + '=' + quote(raw) + ': parameter ' + name + ' = ' + numText(x) + ' is outside its allowed range ' +
+          rangeText(spec.min, spec.max, spec.unit === '-' ? '' : spec.unit) + '; using the paper\'s ' + paper);
+        continue;
+      }
+      params[name] = x;
+    } else {
+      if (!opt.values.includes(raw)) {
+        say(key + '=' + quote(raw) + ': option ' + name + ' must be one of ' + opt.values.join(', ') + '; using ' + ctx.paper[name]);
+        continue;
+      }
+      params[name] = raw;
+    }
+    rawOf[name] = raw;
+  }
+  for (let guard = 0; guard < 64 && Object.keys(params).length; guard++) {
+    try {
+      ctx.validateParams({ ...ctx.paper, ...params });
+      break;
+    } catch (e) {
+      const msg = errorText(e);
+      // Drop the field the message is about (or, if it names only unset fields, the last one set).
+      const named = fieldsNamed(msg, names).filter((n) => n in params);
+      const drop = named.length ? named[0] : Object.keys(params).pop();
+      say('p.' + drop + '=' + quote(rawOf[drop]) + ': ' + msg + '; using the paper\'s ' + (typeof ctx.paper[drop] === 'number' ? numText(ctx.paper[drop]) : ctx.paper[drop]));
+      delete params[drop];
+    }
+  }
+  if (Object.keys(params).length) settings.params = params;
+
+  const known = new Set(['steer', 'kl', 'speed', 'amp', 'preset', 'timescale', 'compare', 'kls', 'vis']);
+  for (const key of new Set(q.keys())) {
+    if (!known.has(key) && !key.startsWith('p.')) say(quote(key) + ' is not a setting of this page; ignored');
+  }
+  return { settings, messages };
+}
+
+/**
+ * The query string ('' or '?…') of `s` (the page's full current settings), listing what differs
+ * from `ctx.defaults` and the paper's parameters.
+ */
+export function buildQuery(s, ctx) {
+  const d = ctx.defaults;
+  const q = [];
+  const put = (k, v) => q.push(k + '=' + encodeURIComponent(v).replace(/%2C/g, ','));
+  if (s.preset === 'manual' && s.steer !== d.steer) put('steer', numText(s.steer));
+  if (s.kl !== d.kl) put('kl', numText(s.kl));
+  if (s.speed !== d.speed) put('speed', numText(s.speed));
+  if (s.preset !== d.preset) put('preset', s.preset);
+  if (s.amp !== d.amp) put('amp', numText(s.amp));
+  if (s.timeScale !== d.timeScale) put('timescale', numText(s.timeScale));
+  if (s.compare) put('compare', '1');
+  const klsDefault = s.kls.length === d.kls.length && s.kls.every((k, i) => k === d.kls[i]);
+  if (!klsDefault) put('kls', s.kls.map(numText).join(','));
+  const vis = s.visible.slice(0, s.kls.length);
+  if (vis.some((x) => !x)) put('vis', vis.map((x) => (x ? '1' : '0')).join(','));
+  for (const spec of ctx.paramSchema) {
+    const v = s.params[spec.name];
+    if (typeof v === 'number' && v !== ctx.paper[spec.name]) put('p.' + spec.name, numText(v));
+  }
+  for (const o of ctx.optionSchema) {
+    const v = s.params[o.name];
+    if (typeof v === 'string' && v !== ctx.paper[o.name]) put('p.' + o.name, v);
+  }
+  return q.length ? '?' + q.join('&') : '';
+}
+
+/** Rewrites the address (history.replaceState) at most every `everyMs`, with the latest query. */
+export class AddressWriter {
+  constructor(build, everyMs = 250) {
+    this.build = build;
+    this.everyMs = everyMs;
+    this.timer = 0;
+    this.lastWrite = 0;
+  }
+
+  schedule() {
+    if (this.timer) return;
+    const wait = Math.max(0, this.lastWrite + this.everyMs - performance.now());
+    this.timer = setTimeout(() => this.flush(), wait);
+  }
+
+  flush() {
+    if (this.timer) clearTimeout(this.timer);
+    this.timer = 0;
+    this.lastWrite = performance.now();
+    let query;
+    try {
+      query = this.build();
+    } catch (e) {
+      console.warn('fourws: could not build the address:', e);
+      return;
+    }
+    const url = location.pathname + query + location.hash;
+    if (url !== location.pathname + location.search + location.hash) {
+      try {
+        history.replaceState(history.state, '', url);
+      } catch (e) {
+        console.warn('fourws: could not update the address:', e);
+      }
+    }
+  }
+}
