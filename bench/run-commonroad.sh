@@ -8,12 +8,13 @@
 # bench/commonroad_compare.py, which builds and times the Rust example
 # crates/fourws-core/examples/bench_ramp.rs (cargo, release) and the Python side in the same
 # invocation, and writes bench/results/commonroad.{md,json}.
+# Env: BENCH_VENV (virtualenv path, default .cache/bench-venv), PYTHON, CARGO.
 # Needs: python3 (>= 3.11, for the pinned numpy/scipy) with venv, cargo; network: PyPI, crates.io.
 # A benchmark, not a test: not part of the test suite.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-VENV="$ROOT/.cache/bench-venv"
+VENV="${BENCH_VENV:-$ROOT/.cache/bench-venv}"
 REQ="$ROOT/bench/requirements.txt"
 PYTHON="${PYTHON:-python3}"
 

@@ -16,12 +16,14 @@ import { TopView } from './top-view.js';
 import { PlotBuffer, Plots } from './plots.js';
 import { Readouts } from './readouts.js';
 import { Controls } from './controls.js';
-import { StatusBanner } from './status-banner.js';
+import { StatusBanner, BEYOND } from './status-banner.js';
 import { DEG_PER_RAD, fixed, signed } from './format.js';
-import { CompareReadouts } from './readouts.js';
+import { CompareReadouts, beyondRange, PLAUSIBLE } from './readouts.js';
 import { CompareBar } from './compare.js';
 import { RunHistory } from './history.js';
 import { ParamsPanel } from './params-panel.js';
+import { WideRange } from './wide-range.js';
+import { makeFastForward } from './fast-forward.js';
 import { parseQuery, buildQuery, AddressWriter, errorText } from './url-state.js';
 import { download, composePng, scenarioConfig, fileNum } from './export.js';
 import {
@@ -157,6 +159,8 @@ function start(bridge, uPlot) {
       changed();
     },
   });
+
+  const wide = new WideRange($('sliders'), bridge, sliders, () => changed());
 
   const controls = new Controls(bridge, {
     play: (on) => setRunning(on),
@@ -308,9 +312,12 @@ function start(bridge, uPlot) {
     state.running = on;
     controls.showRunning(on);
     state.readoutsDue = true;
+    // While running the status is read every few frames; paused, the banner shows the state as it is.
+    if (!on && !state.crashed) checkStatus();
   }
 
   function reset() {
+    if (state.crashed && !recover()) return;
     const n = bridge.nveh;
     guard(() => {
       for (let v = 0; v < n; v++) bridge.setKl(state.compare ? state.kls[v] : sliders.kl.value, v);
@@ -385,18 +392,31 @@ function start(bridge, uPlot) {
         who = v;
       }
     }
+    let modelCode = code;
+    if (code < 2) {
+      // The model may still say 0 or 1 when its numbers are no longer a car's: the page says so.
+      for (let v = 0; v < n; v++) {
+        if (beyondRange('speed', bridge.latest(ch.speed, v)) || beyondRange('r', bridge.latest(ch.r, v)) ||
+          beyondRange('ay', bridge.latest(ch.ay, v)) || beyondRange('phi', bridge.latest(ch.phi, v))) {
+          modelCode = bridge.status(v);
+          code = BEYOND;
+          who = v;
+          break;
+        }
+      }
+    }
     const same = code === banner.code && who === state.statusVehicle;
     if (same) return; // nothing new (and nothing to allocate)
     let msg = '';
     try {
-      msg = code ? bridge.statusMessage(who) : '';
+      msg = modelCode ? bridge.statusMessage(who) : '';
     } catch (e) {
       crash(e);
       return;
     }
     state.statusVehicle = who;
     banner.show(code, msg, state.compare && code ? 'Car ' + (who + 1) + ' (' + klLabel(state.kls[who]) + ')' : '');
-    // Spun or stopped: the model is past its range, so freeze the moment once (Play goes on).
+    // Spun, stopped or beyond a car's numbers: the model is past its range, so freeze the moment once (Play goes on).
     if (code >= 2 && state.autoPausedFor !== code) {
       state.autoPausedFor = code;
       if (state.running) setRunning(false);
@@ -411,7 +431,27 @@ function start(bridge, uPlot) {
     controls.disable();
     compareBar.enable(false);
     banner.error('The simulation stopped with an internal error.',
-      errorText(e) + ' — reload the page to start again.');
+      errorText(e) + ' — press Reset to start again with a fresh simulator (your settings are kept), or reload the page.');
+  }
+
+  /** After a crash: a fresh Simulator with the settings in force (Reset); false if that failed. */
+  function recover() {
+    try {
+      bridge.rebuild();
+    } catch (e) {
+      console.warn('fourws: could not make a fresh simulator:', e);
+      banner.error('The simulator could not be restarted.', errorText(e) + ' — reload the page to start again.');
+      return false;
+    }
+    state.crashed = false;
+    state.autoPausedFor = 0;
+    banner.show(0, '');
+    state.statusVehicle = -1;
+    controls.enable();
+    compareBar.enable(true);
+    sliders.kl.enable(!state.compare);
+    if (state.preset !== 'manual') guard(() => bridge.setPreset(state.preset, controls.amplitudeDeg));
+    return true;
   }
 
   const canvas = $('top-view');
@@ -428,8 +468,11 @@ function start(bridge, uPlot) {
     simTimeText.textContent = fixed(t, 2);
     const r = bridge.latest(ch.r) * DEG_PER_RAD;
     const ay = bridge.latest(ch.ay);
-    yawNow.textContent = (Number.isFinite(r) ? fixed(r, 2) : '—') + ' deg/s';
-    ayNow.textContent = Number.isFinite(ay) ? fixed(ay, 2) + ' m/s² · ' + fixed(ay / 9.80665, 3) + ' g' : '— m/s²';
+    const beyond = (v, lim) => (v > 0 ? '> +' : '< −') + fixed(lim, 0);
+    yawNow.textContent = beyondRange('r', r / DEG_PER_RAD) ? beyond(r, PLAUSIBLE.r * DEG_PER_RAD) + ' deg/s (beyond the model\'s range)' :
+      (Number.isFinite(r) ? fixed(r, 2) : '—') + ' deg/s';
+    ayNow.textContent = beyondRange('ay', ay) ? beyond(ay, PLAUSIBLE.ay) + ' m/s² (beyond the model\'s range)' :
+      Number.isFinite(ay) ? fixed(ay, 2) + ' m/s² · ' + fixed(ay / 9.80665, 3) + ' g' : '— m/s²';
   }
 
   // ---------- the address ----------
@@ -450,6 +493,11 @@ function start(bridge, uPlot) {
       kl: { min: sliders.kl.cfg.min, max: sliders.kl.cfg.max, step: sliders.kl.cfg.step, unit: '' },
       speed: { min: sliders.speed.cfg.min, max: sliders.speed.cfg.max, step: sliders.speed.cfg.step, unit: 'm/s' },
       amp: { min: Number(controls.amplitude.min), max: Number(controls.amplitude.max), step: 0, unit: '°' },
+    },
+    // With wide=1 in the address (wide-range.js): the model's hard limits.
+    wideRanges: {
+      steer: { ...wide.wideRangeOf(sliders.steer), step: sliders.steer.cfg.step, unit: '°' },
+      speed: { ...wide.wideRangeOf(sliders.speed), step: sliders.speed.cfg.step, unit: 'm/s' },
     },
     presets,
     timeScales,
@@ -473,6 +521,7 @@ function start(bridge, uPlot) {
       kls: state.kls.slice(0, state.n),
       visible: state.shown.slice(0, state.n),
       params: bridge.params,
+      wide: wide.wide,
     };
   }
   const address = new AddressWriter(() => buildQuery(settings(), urlCtx));
@@ -518,6 +567,7 @@ function start(bridge, uPlot) {
         messages.push('URL: the parameters were refused (' + errorText(e) + '); using the paper\'s values');
       }
     }
+    if (s.wide) wide.set(true); // before the values: the sliders' ranges must hold them
     if (s.steer !== undefined) sliders.steer.set(s.steer);
     if (s.kl !== undefined) {
       sliders.kl.set(s.kl);
@@ -687,6 +737,11 @@ function start(bridge, uPlot) {
     last = now;
     if (!(dt >= 0)) dt = 0;
     if (dt > MAX_WALL_DT_S) dt = MAX_WALL_DT_S;
+    tick(dt);
+  }
+
+  /** One frame's update for `dt` s of wall time: the frame loop's, and fastForward's (fast-forward.js). */
+  function tick(dt) {
     state.frame++;
     if (state.running && dt > 0) simulate(dt * state.timeScale);
     view.draw();
@@ -702,6 +757,7 @@ function start(bridge, uPlot) {
   applyAddress();
   applyVehicles();
   for (const s of [sliders.steer, sliders.speed]) s.enable(true);
+  wide.enable(true);
   sliders.kl.enable(!state.compare);
   controls.enable();
   compareBar.enable(true);
@@ -714,7 +770,13 @@ function start(bridge, uPlot) {
   address.flush();
   requestAnimationFrame(frame);
 
-  window.fourws = Object.freeze({ sim: bridge.sim, wasm: bridge.wasm, api: bridge.api, bridge, settings });
+  const fastForward = makeFastForward({ tick, running: () => state.running, timeScale: () => state.timeScale });
+  window.fourws = Object.freeze({
+    get sim() {
+      return bridge.sim; // a getter: Reset after a crash makes a fresh one
+    },
+    wasm: bridge.wasm, api: bridge.api, bridge, settings, fastForward,
+  });
 }
 
 /** Stand-in when uPlot could not load: keeps the point counters, says why there is no plot. */

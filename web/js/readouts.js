@@ -15,6 +15,37 @@ function el(tag, cls, text) {
   return e;
 }
 
+/**
+ * Magnitudes (SI, by channel key) beyond which a value is no longer a car's: the model is far past
+ * its range (a tyre way beyond its peak, a spin). Such a readout shows the bound ("> 360 km/h",
+ * "beyond the model's range") instead of the number, and carries data-range="beyond"; its
+ * data-value keeps the raw number. 100 m/s is well above the 60 m/s hard limit of the target speed;
+ * 2π rad/s is a full turn per second; 50 m/s² five times the grip of a road tyre; 45° of roll a car
+ * that would have rolled over.
+ */
+export const PLAUSIBLE = { speed: 100, r: 2 * Math.PI, ay: 50, phi: Math.PI / 4 };
+
+/** Whether `v` of channel key `ch` lies beyond PLAUSIBLE (never for a non-finite value). */
+export function beyondRange(ch, v) {
+  const lim = PLAUSIBLE[ch];
+  return lim !== undefined && Number.isFinite(v) && Math.abs(v) > lim;
+}
+
+/** The bound as the readout shows it, short: "> 360", "< −50". */
+function boundText(d, v) {
+  const lim = PLAUSIBLE[d.ch];
+  return (v > 0 ? '> ' : '< ') + d.main(v > 0 ? lim : -lim).replace(/\.0+$/, '');
+}
+
+/** An angle in (−π, π]. */
+function wrapAngle(a) {
+  if (!Number.isFinite(a) || (a > -Math.PI && a <= Math.PI)) return a;
+  const w = a - 2 * Math.PI * Math.floor((a + Math.PI) / (2 * Math.PI));
+  return w <= -Math.PI ? w + 2 * Math.PI : w;
+}
+
+const BEYOND = 'beyond the model\'s range';
+
 const phaseWord = (kl) => side(kl, 1e-9, 'same phase as front', 'opposite to front', '2WS: rear fixed');
 
 /** Readout definitions: channel key (SimBridge.ch), label, SI unit, and the human formatting. */
@@ -62,9 +93,14 @@ const DEFS = [
     sub: (v) => side(v, 1e-6, 'leans right', 'leans left', 'level'),
   },
   {
+    // Shown within ±180° (where the car points), with the whole turns made; data-value keeps ψ itself.
     testid: 'heading', ch: 'psi', label: 'Heading ψ', si: 'rad',
-    main: (v) => signed(v * DEG_PER_RAD, 1), unit: '°',
-    sub: (v) => side(v, 1e-6, 'right of start', 'left of start', 'as at start'),
+    main: (v) => signed(wrapAngle(v) * DEG_PER_RAD, 1), unit: '°',
+    sub: (v) => {
+      const turns = Math.floor(Math.abs(v) / (2 * Math.PI));
+      const where = side(wrapAngle(v), 1e-6, 'right of start', 'left of start', 'as at start');
+      return turns ? where + ' · ' + turns + (turns === 1 ? ' turn ' : ' turns ') + (v > 0 ? 'right' : 'left') : where;
+    },
   },
   {
     testid: 'rear-steer', ch: 'deltaR', label: 'Rear steer δr', si: 'rad',
@@ -103,15 +139,19 @@ export class Readouts {
       if (Object.is(v, it.last.v) && d.testid !== 'rear-steer') continue;
       it.last.v = v;
       it.root.dataset.value = String(v);
-      const main = d.main(v);
+      const beyond = beyondRange(d.ch, v);
+      if (beyond !== (it.root.dataset.range === 'beyond')) it.root.dataset.range = beyond ? 'beyond' : '';
+      const main = beyond ? boundText(d, v) : d.main(v);
       this._text(it, 'value', 'main', main);
       const unit = ' ' + (typeof d.unit === 'function' ? d.unit(v) : d.unit);
       this._text(it, 'unit', 'unit', unit);
       let sub;
-      let tone = d.tone ? d.tone(v) : '';
+      let tone = d.tone && !beyond ? d.tone(v) : '';
       if (d.testid === 'rear-steer') {
         sub = phaseWord(kl);
         tone = side(kl, 1e-9, 'tone-pos', 'tone-neg', '');
+      } else if (beyond) {
+        sub = BEYOND;
       } else {
         sub = Number.isFinite(v) || v === Infinity || v === -Infinity ? d.sub(v) : '';
       }
@@ -228,7 +268,12 @@ export class CompareReadouts {
       if (Object.is(v, c.last)) continue;
       c.last = v;
       c.td.dataset.value = String(v);
-      let text = c.def.main(v);
+      const beyond = beyondRange(c.def.ch, v);
+      if (beyond !== (c.td.dataset.range === 'beyond')) {
+        c.td.dataset.range = beyond ? 'beyond' : '';
+        c.td.title = beyond ? BEYOND : '';
+      }
+      let text = beyond ? boundText(c.def, v) : c.def.main(v);
       if (c.def.testid === 'radius' && Number.isFinite(v) && Math.abs(v) >= 10000) text += ' km';
       if (text !== c.text) {
         c.text = text;

@@ -178,6 +178,26 @@ export class SimBridge {
     this._refreshLatest();
   }
 
+  /**
+   * A fresh Simulator with the parameters and vehicle count in force (rare path: after the old one
+   * threw, so that Reset can start again). Throws if the adapter cannot make one.
+   */
+  rebuild() {
+    const old = this.sim;
+    const sim = new this.api.Simulator(this.params, this.nveh);
+    sim.sampleEvery = this.sampleEvery;
+    this.sim = sim;
+    this.count = 0;
+    this._buffer = null; // the views and pointers are rebuilt from the new Simulator
+    void this.mem;
+    this._refreshLatest();
+    try {
+      old.free();
+    } catch (e) {
+      console.warn('fourws: the old simulator could not be freed:', e);
+    }
+  }
+
   /** Schema entry of the slider input `name` (steer_deg, kl, speed_target_m_s, time_scale). */
   input(name) {
     return this.inputs.find((s) => s.name === name) || null;

@@ -51,6 +51,7 @@ class Slider {
     const ticks = el('div', 'slider-ticks');
     ticks.setAttribute('aria-hidden', 'true');
     for (const [text, cls] of cfg.ticks) ticks.append(el('span', cls || '', text));
+    this.ticksEl = ticks;
     this.noteEl = el('div', 'slider-note', '');
     this.noteEl.setAttribute('aria-live', 'polite');
 
@@ -99,6 +100,28 @@ class Slider {
     this.input.disabled = !on;
   }
 
+  /**
+   * Changes the slider's range (the wide-range option, wide-range.js). A value outside the new
+   * range is clamped by the browser; that change is passed on like a user's move (cfg.onInput).
+   */
+  setRange(min, max) {
+    const before = this.value;
+    this.cfg.min = min;
+    this.cfg.max = max;
+    this.input.min = String(min);
+    this.input.max = String(max);
+    if (this.cfg.ticksFor) {
+      const spans = this.ticksEl.children;
+      this.cfg.ticksFor(min, max).forEach(([text], i) => {
+        if (spans[i]) spans[i].textContent = text;
+      });
+    }
+    const after = this.value;
+    this._shown = NaN;
+    this._show(after);
+    if (after !== before && this.cfg.onInput) this.cfg.onInput(after);
+  }
+
   note(text) {
     if (this.noteEl.textContent !== text) this.noteEl.textContent = text;
   }
@@ -111,7 +134,11 @@ export function buildSliders(container, bridge, on) {
   const steerSpec = spec('steer_deg', { min: -10, max: 10, default: 0, step: 0.1, unit: 'deg', doc: '' });
   const steerStep = Math.min(steerSpec.step || 0.1, 0.1);
   const steerDigits = Math.max(1, decimalsOf(steerStep));
-  const steerMax = Math.max(Math.abs(steerSpec.min), Math.abs(steerSpec.max));
+  const steerTicks = (min, max) => {
+    const m = Math.max(Math.abs(min), Math.abs(max));
+    const d = Number.isInteger(m) ? 0 : decimalsOf(+m.toFixed(6));
+    return [[fixed(-m, d) + '° left'], ['straight'], [fixed(m, d) + '° right']];
+  };
   const steer = new Slider(container, steerSpec, {
     testid: 'steer',
     cls: 'slider-steer',
@@ -121,11 +148,8 @@ export function buildSliders(container, bridge, on) {
     max: steerSpec.max,
     step: steerStep,
     initial: steerSpec.default,
-    ticks: [
-      [fixed(-steerMax, 0) + '° left'],
-      ['straight'],
-      [fixed(steerMax, 0) + '° right'],
-    ],
+    ticks: steerTicks(steerSpec.min, steerSpec.max),
+    ticksFor: steerTicks,
     format: (v) => ({
       main: signed(v, steerDigits),
       sub: side(v, 1e-9, 'right', 'left', 'straight'),
@@ -167,7 +191,14 @@ export function buildSliders(container, bridge, on) {
   const speedStep = speedSpec.step && speedSpec.step <= 1 ? speedSpec.step : 0.5;
   const speedDigits = Math.max(1, decimalsOf(speedStep));
   const kmh = (v) => fixed(v * 3.6, 0) + ' km/h';
-  const speedMid = (speedSpec.min + speedSpec.max) / 2;
+  const speedTicks = (min, max) => {
+    const mid = (min + max) / 2;
+    return [
+      [fixed(min, 0) + ' m/s'],
+      [fixed(mid, 0) + ' m/s (' + kmh(mid) + ')'],
+      [fixed(max, 0) + ' m/s (' + kmh(max) + ')'],
+    ];
+  };
   speedSpec.doc = speedSpec.doc || 'The speed the car drives to, through its own drive and brake torques (never set directly).';
   const speed = new Slider(container, speedSpec, {
     testid: 'speed-target',
@@ -178,11 +209,8 @@ export function buildSliders(container, bridge, on) {
     max: speedSpec.max,
     step: speedStep,
     initial: speedSpec.default,
-    ticks: [
-      [fixed(speedSpec.min, 0) + ' m/s'],
-      [fixed(speedMid, 0) + ' m/s (' + kmh(speedMid) + ')'],
-      [fixed(speedSpec.max, 0) + ' m/s (' + kmh(speedSpec.max) + ')'],
-    ],
+    ticks: speedTicks(speedSpec.min, speedSpec.max),
+    ticksFor: speedTicks,
     format: (v) => ({
       main: fixed(v, speedDigits),
       sub: kmh(v),

@@ -1,4 +1,5 @@
-// The banner shown when the adapter reports a status other than 0 (MODEL.md §7, API.md status()).
+// The banner shown when the adapter reports a status other than 0 (MODEL.md §7, API.md status()),
+// or when the page finds a readout beyond what a car can do (code BEYOND, readouts.js PLAUSIBLE).
 
 const TEXT = {
   1: ['Outside the model\'s range: tyre slip past its peak.',
@@ -9,7 +10,14 @@ const TEXT = {
       'Press Reset to start again (or Play to watch what the equations do next).'],
   3: ['Stopped: the state became non-finite — press Reset.',
     'The numbers of the simulation overflowed, so the car is frozen where it was. Press Reset to start again.'],
+  4: ['Outside the model\'s range: the numbers are no longer physical.',
+    'A value is beyond what a car can do (over 360 km/h, more than a turn a second, 5 g, or 45° of roll): the ' +
+      'equations have left the range where they describe a car, so the run is paused and such readouts show their bound. ' +
+      'Press Reset to start again (your settings are kept), or Play to watch what the equations do next.'],
 };
+
+/** The page's own code (after the adapter's 0…3): a readout beyond PLAUSIBLE while the model reports 0 or 1. */
+export const BEYOND = 4;
 
 export class StatusBanner {
   constructor(root, titleEl, detailEl) {
@@ -38,7 +46,9 @@ export class StatusBanner {
     }
     const [title, detail] = TEXT[code] || ['The simulation reports a problem (status ' + code + ').', ''];
     this.titleEl.textContent = (who ? who + ': ' : '') + title;
-    this.detailEl.textContent = detail + (msg && msg !== title ? ' (Model: ' + msg + ')' : '');
+    // The model's own words; long decimals ("t = 21.814500000003676 s") cut to three places.
+    const said = msg.replace(/(\d\.\d{3})\d+/g, '$1');
+    this.detailEl.textContent = detail + (said && said !== title ? ' (Model: ' + said + ')' : '');
     this.root.classList.toggle('is-error', code >= 2);
     this.root.dataset.status = String(code);
     this.root.hidden = false;

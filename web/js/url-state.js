@@ -79,11 +79,22 @@ export function parseQuery(search, ctx) {
     return x;
   };
 
-  const steer = number('steer', ctx.ranges.steer, d.steer);
+  // wide=1: the steering and speed sliders reach the model's hard limits (wide-range.js).
+  let ranges = ctx.ranges;
+  if (q.has('wide')) {
+    const raw = q.get('wide').toLowerCase();
+    if (raw === '1' || raw === 'true' || raw === 'on') {
+      settings.wide = true;
+      if (ctx.wideRanges) ranges = { ...ctx.ranges, ...ctx.wideRanges };
+    } else if (raw !== '0' && raw !== 'false' && raw !== 'off') {
+      say('wide=' + quote(q.get('wide')) + ' is not 1 or 0; the sliders keep their normal range');
+    }
+  }
+  const steer = number('steer', ranges.steer, d.steer);
   if (steer !== undefined) settings.steer = steer;
   const kl = number('kl', ctx.ranges.kl, d.kl);
   if (kl !== undefined) settings.kl = kl;
-  const speed = number('speed', ctx.ranges.speed, d.speed);
+  const speed = number('speed', ranges.speed, d.speed);
   if (speed !== undefined) settings.speed = speed;
   const amp = number('amp', ctx.ranges.amp, d.amp);
   if (amp !== undefined) settings.amp = amp;
@@ -188,7 +199,7 @@ export function parseQuery(search, ctx) {
   }
   if (Object.keys(params).length) settings.params = params;
 
-  const known = new Set(['steer', 'kl', 'speed', 'amp', 'preset', 'timescale', 'compare', 'kls', 'vis']);
+  const known = new Set(['steer', 'kl', 'speed', 'amp', 'preset', 'timescale', 'compare', 'kls', 'vis', 'wide']);
   for (const key of new Set(q.keys())) {
     if (!known.has(key) && !key.startsWith('p.')) say(quote(key) + ' is not a setting of this page; ignored');
   }
@@ -210,6 +221,7 @@ export function buildQuery(s, ctx) {
   if (s.amp !== d.amp) put('amp', numText(s.amp));
   if (s.timeScale !== d.timeScale) put('timescale', numText(s.timeScale));
   if (s.compare) put('compare', '1');
+  if (s.wide) put('wide', '1');
   const klsDefault = s.kls.length === d.kls.length && s.kls.every((k, i) => k === d.kls[i]);
   if (!klsDefault) put('kls', s.kls.map(numText).join(','));
   const vis = s.visible.slice(0, s.kls.length);

@@ -72,7 +72,8 @@ pub enum Error {
         /// Why the result was rejected.
         reason: &'static str,
     },
-    /// The adaptive integrator could not meet its tolerance with a step above its floor.
+    /// The adaptive integrator could not meet its tolerance with a step above its floor, or
+    /// within its step budget.
     StepTooSmall {
         /// Simulated time, s.
         t_s: f64,
@@ -104,7 +105,7 @@ impl fmt::Display for Error {
             }
             Error::NoSteadyState { reason } => write!(f, "no steady turn found: {reason}"),
             Error::StepTooSmall { t_s } => {
-                write!(f, "the adaptive step fell below its floor at t = {t_s} s (loosen rtol/atol)")
+                write!(f, "the adaptive integrator gave up at t = {t_s} s: its step fell below its floor or it used up its step budget (loosen rtol/atol, or bring the parameters back into a vehicle's range)")
             }
         }
     }

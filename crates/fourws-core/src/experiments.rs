@@ -16,6 +16,12 @@
 //! by `tests/experiments.rs`: orderings at 10, 20 and 30 m/s, numbers at 20 m/s
 //! ([`NOTES_CHECKED_FOR`]). With other settings the figures still show the model; the notes
 //! may then not apply.
+//!
+//! `fourws figures` and the tests run RK4 at 1 ms ([`experiment_run`]). The page recomputes the
+//! figures while a setting changes, so it uses [`experiment_run_dense`]: Dormand–Prince 5(4) at
+//! [`DENSE_RTOL`]/[`DENSE_ATOL`] with the plotted samples taken from its continuous extension,
+//! about 13 times fewer evaluations; its curves agree with RK4's to well below plotting accuracy
+//! (yaw rate within 1e-6 of its peak, `tests/experiments_dense.rs`).
 
 use crate::channels::index_of;
 use crate::error::Error;
@@ -23,7 +29,7 @@ use crate::inputs::{Inputs, Longitudinal, RearSteer};
 use crate::integrate::Method;
 use crate::math::PI;
 use crate::params::Params;
-use crate::run::{run, RunConfig, RunSummary};
+use crate::run::{run, run_dense, RunConfig, RunSummary};
 use crate::scenario::{Scenario, ScenarioKind};
 use crate::state::State;
 use crate::Sample;
@@ -569,6 +575,32 @@ pub fn experiment_run<F: FnMut(&Sample)>(
 ) -> Result<RunSummary, Error> {
     let drive = input.scenario().drive(base_inputs(kl));
     run(params, &State::straight(speed_m_s), &drive, &run_config(every), emit)
+}
+
+/// Relative tolerance of [`experiment_run_dense`].
+pub const DENSE_RTOL: f64 = 1.0e-8;
+/// Absolute tolerance of [`experiment_run_dense`]. The paper's car has no suspension damping,
+/// so the roll keeps ringing for the whole run: its small states need a tight absolute tolerance
+/// for the phase of that ringing (and through it the yaw rate) to stay within 1e-6 of RK4's.
+pub const DENSE_ATOL: f64 = 1.0e-8;
+
+/// The page's integrator, in words.
+pub const DENSE_METHOD: &str = "Dormand–Prince 5(4) at rtol = atol = 1e-8, samples from its continuous extension";
+
+/// [`experiment_run`] with Dormand–Prince 5(4) at [`DENSE_RTOL`], [`DENSE_ATOL`] and dense
+/// output ([`crate::run_dense`]): the same sample times, the same samples to within the
+/// integration error, at a fraction of the cost. For the page, which recomputes the figures
+/// while a setting changes; the checked notes and `fourws figures` use RK4.
+pub fn experiment_run_dense<F: FnMut(&Sample)>(
+    input: &Input,
+    kl: f64,
+    speed_m_s: f64,
+    params: &Params,
+    every: usize,
+    emit: F,
+) -> Result<RunSummary, Error> {
+    let drive = input.scenario().drive(base_inputs(kl));
+    run_dense(params, &State::straight(speed_m_s), &drive, &run_config(every), DENSE_RTOL, DENSE_ATOL, emit)
 }
 
 #[cfg(all(test, feature = "std"))]

@@ -311,6 +311,16 @@ impl Params {
                 limit: msgh,
             });
         }
+        // Yaw and roll share Isxz: their inertia matrix must stay positive definite.
+        let ixz_limit = sqrt(self.iz_kgm2 * (self.ix_sprung_kgm2 + self.mass_sprung_kg * self.h_m * self.h_m));
+        if self.ixz_sprung_kgm2.abs() >= ixz_limit {
+            return Err(Error::ParamConstraint {
+                name: "ixz_sprung_kgm2",
+                value: self.ixz_sprung_kgm2,
+                rule: "must be smaller in size than √(iz_kgm2·(ix_sprung_kgm2 + mass_sprung_kg·h_m²))",
+                limit: ixz_limit,
+            });
+        }
         if self.standstill_friction_m_s >= self.standstill_blend_m_s {
             return Err(Error::ParamConstraint {
                 name: "standstill_friction_m_s",

@@ -3,8 +3,9 @@
 //! [`step`] / [`step_with`] take one RK4 step (MODEL.md §7: inputs at the stage times) and
 //! return the outputs at the state the step started from — the first stage's evaluation, so a
 //! sampled stream costs no extra evaluation. [`run`] integrates a scenario with RK4 or
-//! Dormand–Prince and hands each kept sample to a callback. Every step checks the state: a
-//! non-finite value ends the run with [`Error::NonFinite`] naming the time.
+//! Dormand–Prince and hands each kept sample to a callback; [`run_dense`] lets Dormand–Prince
+//! take its own steps and interpolates the kept samples from its continuous extension. Every
+//! step checks the state: a non-finite value ends the run with [`Error::NonFinite`] naming the time.
 
 use crate::channels::{self, Sample};
 use crate::dynamics::{evaluate, Outputs};
@@ -209,4 +210,91 @@ pub fn run<D: Drive, F: FnMut(&Sample)>(
             })
         }
     }
+}
+
+/// Longest step of [`run_dense`], s.
+pub const DENSE_H_MAX_S: f64 = 0.1;
+
+/// Runs `drive` like [`run`] — same checks, same kept sample times (`t0 + i·dt_s` for every
+/// `every`-th i, and the end when it is one of them), same samples up to the integration
+/// error — but with Dormand–Prince 5(4) at `rtol`, `atol` taking its own steps (at most
+/// [`DENSE_H_MAX_S`], landing on every kink of the inputs and on the end, never on the samples):
+/// each kept sample's state comes from the fourth-order continuous extension of the step that
+/// contains it ([`Dopri5::dense_output`]), and its outputs from one evaluation. Far fewer
+/// evaluations than RK4 at `dt_s` when samples are sparse (every 10 ms: about 1/15 for the paper's
+/// experiments). `cfg.method` is ignored.
+pub fn run_dense<D: Drive, F: FnMut(&Sample)>(
+    params: &Params,
+    initial: &State,
+    drive: &D,
+    cfg: &RunConfig,
+    rtol: f64,
+    atol: f64,
+    mut user_emit: F,
+) -> Result<RunSummary, Error> {
+    let mut emit = |s: &Sample| -> Result<(), Error> {
+        match channels::first_non_finite(s) {
+            Some(name) => Err(Error::NonFinite { t_s: s[0], state: name }),
+            None => {
+                user_emit(s);
+                Ok(())
+            }
+        }
+    };
+    params.validate()?;
+    RunConfig { method: Method::Dopri5 { rtol, atol }, ..*cfg }.validate()?;
+    drive.inputs_at(initial.t_s).validate()?;
+    if let Some(name) = initial.first_non_finite() {
+        return Err(Error::NonFinite { t_s: initial.t_s, state: name });
+    }
+    let n = cfg.steps();
+    let every = cfg.every as u64;
+    let t_start = initial.t_s;
+    let t_end = t_start + n as f64 * cfg.dt_s;
+    let mut dp = Dopri5::<N_STATES>::new(rtol, atol);
+    dp.h_max = DENSE_H_MAX_S;
+    let mut sys = VehicleSystem { params, drive };
+    let mut y = initial.vector();
+    let mut t = t_start;
+    let mut evaluations = 0u64;
+    let mut at = [0.0; N_STATES];
+    let mut i = 0u64;
+    while i <= n {
+        // Fixed output grid: t = t0 + i·dt exactly, as in `run`.
+        let ts = t_start + i as f64 * cfg.dt_s;
+        while t < ts {
+            t = dp.step(&mut sys, t, &mut y, t_end)?;
+            if let Some(name) = State::from_vector(t, &y).first_non_finite() {
+                return Err(Error::NonFinite { t_s: t, state: name });
+            }
+        }
+        if ts == t {
+            at = y;
+        } else {
+            dp.dense_output(ts, &mut at);
+        }
+        let s = State::from_vector(ts, &at);
+        if let Some(name) = s.first_non_finite() {
+            return Err(Error::NonFinite { t_s: ts, state: name });
+        }
+        let out = outputs_at(params, &s, drive)?;
+        evaluations += 1;
+        emit(&channels::sample(&s, &out))?;
+        i += every;
+    }
+    while t < t_end {
+        t = dp.step(&mut sys, t, &mut y, t_end)?;
+    }
+    let st = dp.stats();
+    let final_state = State::from_vector(t_end, &y);
+    if let Some(name) = final_state.first_non_finite() {
+        return Err(Error::NonFinite { t_s: t_end, state: name });
+    }
+    Ok(RunSummary {
+        final_state,
+        steps: n,
+        evaluations: evaluations + st.evaluations,
+        accepted: st.accepted,
+        rejected: st.rejected,
+    })
 }

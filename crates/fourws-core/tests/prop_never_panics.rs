@@ -23,7 +23,7 @@ use fourws_core::run::{DT_MAX_S, DT_MIN_S};
 use fourws_core::scenario::{ScenarioDrive, SteerTable, AMPLITUDE_MAX_DEG};
 use fourws_core::steady::steady_state;
 use fourws_core::{
-    evaluate, run, step, AeroModel, EngineModel, Inputs, KlTable, Longitudinal, Method, Params, Preset, RearSteer,
+    evaluate, run, run_dense, step, AeroModel, EngineModel, Inputs, KlTable, Longitudinal, Method, Params, Preset, RearSteer,
     RunConfig, Scenario, ScenarioKind, State, TyreModel, PARAM_SPECS,
 };
 use proptest::prelude::*;
@@ -326,16 +326,36 @@ fn sample_ok(s: &[f64]) -> Result<(), String> {
     Ok(())
 }
 
-/// Runs one case and checks its outcome; `Err` describes what is wrong.
+/// Runs one case with `run` and checks its outcome; `Err` describes what is wrong.
 fn check_run(p: Params, init: State, drive: ScenarioDrive, cfg: RunConfig) -> Result<Result<(), Error>, String> {
+    check_run_with(p, init, drive, cfg, None)
+}
+
+/// The same with `run_dense` at `(rtol, atol)` when `dense` is given.
+fn check_run_with(
+    p: Params,
+    init: State,
+    drive: ScenarioDrive,
+    cfg: RunConfig,
+    dense: Option<(f64, f64)>,
+) -> Result<Result<(), Error>, String> {
     let mut bad_sample: Option<String> = None;
     let mut rows = 0u64;
-    let result = run(&p, &init, &drive, &cfg, |s| {
+    let emit = |s: &fourws_core::Sample| {
         rows += 1;
         if bad_sample.is_none() {
             bad_sample = sample_ok(s).err();
         }
-    });
+    };
+    let result = match dense {
+        None => run(&p, &init, &drive, &cfg, emit),
+        Some((rtol, atol)) => run_dense(&p, &init, &drive, &cfg, rtol, atol, emit),
+    };
+    // What the settings are validated as: `run_dense` runs Dormand–Prince whatever cfg.method says.
+    let cfg = match dense {
+        None => cfg,
+        Some((rtol, atol)) => RunConfig { method: Method::Dopri5 { rtol, atol }, ..cfg },
+    };
     if let Some(m) = bad_sample {
         return Err(format!("emitted a non-finite sample: {m} (run result {result:?})"));
     }
@@ -344,11 +364,10 @@ fn check_run(p: Params, init: State, drive: ScenarioDrive, cfg: RunConfig) -> Re
             if let Some(name) = summary.final_state.first_non_finite() {
                 return Err(format!("completed with a non-finite final state ({name})"));
             }
-            if cfg.method == Method::Rk4 {
-                let want = summary.steps / cfg.every as u64 + 1;
-                if rows != want {
-                    return Err(format!("emitted {rows} samples, expected {want}"));
-                }
+            // Samples at i = 0, every, 2·every, … ≤ steps, whatever the method.
+            let want = summary.steps / cfg.every as u64 + 1;
+            if rows != want {
+                return Err(format!("emitted {rows} samples, expected {want}"));
             }
             Ok(Ok(()))
         }
@@ -389,6 +408,30 @@ proptest! {
     ) {
         let label = format!("run(params {p:?}, initial {init:?}, scenario {sc:?}, inputs {base:?}, cfg {cfg:?})");
         let outcome = guarded(label.clone(), move || check_run(p, init, sc.drive(base), cfg));
+        if let Err(m) = outcome {
+            prop_assert!(false, "{m}\n  case: {label}");
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(config(200))]
+
+    /// `run_dense` (Dormand–Prince with dense output) with anything, tolerances included.
+    #[test]
+    fn run_dense_with_arbitrary_everything_completes_finite_or_names_the_cause(
+        p in prop_oneof![1 => params_anything(), 2 => params(2), 3 => params(0)],
+        init in initial_state(),
+        sc in scenario(),
+        base in inputs(),
+        cfg in run_config(),
+        rtol in prop_oneof![3 => 1e-8..1e-2f64, 1 => any_f64()],
+        atol in prop_oneof![3 => 1e-8..1e-2f64, 1 => any_f64()],
+    ) {
+        // Adaptive steps per output are unbounded: keep the span short.
+        let cfg = RunConfig { duration_s: cfg.duration_s.min(0.2), ..cfg };
+        let label = format!("run_dense(params {p:?}, initial {init:?}, scenario {sc:?}, inputs {base:?}, cfg {cfg:?}, rtol {rtol}, atol {atol})");
+        let outcome = guarded(label.clone(), move || check_run_with(p, init, sc.drive(base), cfg, Some((rtol, atol))));
         if let Err(m) = outcome {
             prop_assert!(false, "{m}\n  case: {label}");
         }
@@ -552,8 +595,19 @@ fn the_corners_of_the_models_range_complete() {
                             let base = Inputs { steer_front_rad: 0.0, rear_steer: RearSteer::Ratio(kl), longitudinal: lon };
                             let cfg = RunConfig { duration_s: 2.0, dt_s: 2e-3, ..RunConfig::default() };
                             runs += 1;
+                            // Hold mode is the paper's u̇ ≡ 0 with no torque limit: where the turn
+                            // asks for more than the tyres give (here 40 m/s, Kl = −1, 10°: a steady
+                            // ay of 2.5 g by the bicycle model) the car spins, holding u needs an
+                            // unbounded torque and the run must END with an error naming the time.
+                            // Everywhere else in the grid the run must complete.
+                            let demand_g = (steer_deg as f64).to_radians().abs()
+                                * fourws_core::bicycle::yaw_rate_gain_per_s(&p, u0, kl)
+                                * u0
+                                / 9.81;
+                            let may_blow_up = matches!(lon, Longitudinal::Hold) && demand_g > 1.5;
                             match check_run(p, State::straight(u0), sc.drive(base), cfg) {
                                 Ok(Ok(())) => {}
+                                Ok(Err(fourws_core::Error::NonFinite { t_s, .. })) if may_blow_up && t_s > 0.0 => {}
                                 Ok(Err(e)) => failures.push(format!("{preset:?} {tyre:?} {lon:?} u0 {u0} Kl {kl} δf {steer_deg}°: {e}")),
                                 Err(m) => failures.push(format!("{preset:?} {tyre:?} {lon:?} u0 {u0} Kl {kl} δf {steer_deg}°: {m}")),
                             }

@@ -85,7 +85,7 @@ fn json_value() -> impl Strategy<Value = Json> {
     prop_oneof![
         4 => any_f64().prop_filter("finite", |x| x.is_finite()).prop_map(|x| Json::Number(format!("{x:?}"), x)),
         2 => any::<i64>().prop_map(|i| Json::Number(i.to_string(), i as f64)),
-        1 => prop::sample::select(vec!["1e400", "-1e999", "123456789e300"]).prop_map(|t| Json::Huge(t.to_string())),
+        1 => prop::sample::select(vec!["1e400", "-1e999", "123456789e310"]).prop_map(|t| Json::Huge(t.to_string())),
         3 => prop::sample::select(option_values).prop_map(|s| Json::Text(s.to_string())),
         1 => "\\PC{0,10}".prop_map(Json::Text),
         1 => prop::sample::select(vec!["null", "true", "false", "[]", "[1, 2]", "{}", "{\"h_m\": 0.3}", "\"0.3\""])

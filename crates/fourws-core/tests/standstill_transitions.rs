@@ -115,7 +115,7 @@ fn local_changes(run: &[Sample], lo: f64, hi: f64, skip: impl Fn(f64) -> bool) -
     let (u, v, r, ax, ay) = (ch("u"), ch("v"), ch("r"), ch("ax_m_s2"), ch("ay"));
     let mut m = [(0.0f64, 0.0f64); 5];
     let mut seen = false;
-    let mut keep = |slot: &mut (f64, f64), x: f64, t: f64| {
+    let keep = |slot: &mut (f64, f64), x: f64, t: f64| {
         if x > slot.0 {
             *slot = (x, t);
         }

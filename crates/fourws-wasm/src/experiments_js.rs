@@ -17,6 +17,7 @@ pub(crate) struct Catalog {
     duration_s: f64,
     dt_s: f64,
     plot_every: usize,
+    page_method: &'static str,
     notes_checked_for: &'static str,
     kls: Vec<KlJs>,
     reference_colour: &'static str,
@@ -110,6 +111,7 @@ pub(crate) fn catalog() -> Catalog {
         duration_s: experiments::DURATION_S,
         dt_s: experiments::DT_S,
         plot_every: experiments::PLOT_EVERY,
+        page_method: experiments::DENSE_METHOD,
         notes_checked_for: experiments::NOTES_CHECKED_FOR,
         kls: KL_CASES.iter().map(kl).collect(),
         reference_colour: experiments::REFERENCE_COLOUR,
@@ -119,7 +121,7 @@ pub(crate) fn catalog() -> Catalog {
 }
 
 /// The paper's section-6 experiments: `{speedMps, amplitudeDeg, durationS, dtS, plotEvery,
-/// notesCheckedFor, kls: [{kl, label, colour}], referenceColour, inputs: [{id, title, paper, note}],
+/// pageMethod (how `runExperiment` integrates by default, in words), notesCheckedFor, kls: [{kl, label, colour}], referenceColour, inputs: [{id, title, paper, note}],
 /// figures: [{id, title, x: {channel, label, unit, scale}, y: {..}, reference: {channel, label} | null,
 /// notes: [{paperFigure, paper, model}] (one per input, in inputs order)}]}`.
 #[wasm_bindgen(js_name = experimentCatalog)]

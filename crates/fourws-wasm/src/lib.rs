@@ -7,15 +7,18 @@
 //! (schemas, parameters, experiments). JS must call `free()` on a `Simulator` it discards.
 #![warn(missing_docs)]
 
+mod bench_js;
 mod experiments_js;
 mod live;
 mod params_js;
 mod schema;
 
+pub use bench_js::{bench_evaluate, bench_experiment, bench_ramp, bench_step};
 pub use experiments_js::experiment_catalog;
 pub use live::Simulator;
 
-use fourws_core::{channels, csv, run, Inputs, Longitudinal, Method, RearSteer, RunConfig, Scenario, ScenarioKind, State};
+use fourws_core::experiments::{DENSE_ATOL, DENSE_RTOL};
+use fourws_core::{channels, csv, run, run_dense, Inputs, Longitudinal, Method, RearSteer, RunConfig, Scenario, ScenarioKind, State};
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
 
@@ -58,6 +61,9 @@ struct RunRequest {
     every: usize,
     #[serde(default)]
     params: Option<JsValueHolder>,
+    /// `runExperiment` only: `'dense'` (default) or `'rk4'`.
+    #[serde(default)]
+    method: Option<String>,
 }
 
 /// Params arrive as an arbitrary JS object; they are decoded field by field (see params_js).
@@ -136,6 +142,9 @@ fn check_speed(speed: f64) -> Result<(), JsError> {
 #[wasm_bindgen(js_name = scenarioCsv)]
 pub fn scenario_csv(config: JsValue) -> Result<String, JsError> {
     let req = RunRequest::parse(config)?;
+    if req.method.as_deref().is_some_and(|m| m != "rk4") {
+        return Err(JsError::new("scenarioCsv runs RK4 only (as fourws simulate): method must be 'rk4' or absent"));
+    }
     let params = req.params()?;
     let sc = req.scenario()?;
     check_speed(req.speed)?;
@@ -157,7 +166,10 @@ pub fn scenario_csv(config: JsValue) -> Result<String, JsError> {
 }
 
 /// The paper's experiments: one scenario in hold mode for several Kl at once.
-/// Returns `[vehicle][sample][channel]` as a fresh Float64Array.
+/// Returns `[vehicle][sample][channel]` as a fresh Float64Array. `method: 'dense'` (default):
+/// Dormand–Prince 5(4) with the samples from its continuous extension (fourws-core
+/// `run_dense`, the page's tolerances), about 13× cheaper than `'rk4'` (RK4 at `dt`, as the CLI),
+/// with curves that agree with it to well within plotting accuracy.
 #[wasm_bindgen(js_name = runExperiment)]
 pub fn run_experiment(config: JsValue) -> Result<Vec<f64>, JsError> {
     let req = RunRequest::parse(config)?;
@@ -167,13 +179,23 @@ pub fn run_experiment(config: JsValue) -> Result<Vec<f64>, JsError> {
     if req.kls.is_empty() || req.kls.len() > 8 {
         return Err(JsError::new("kls must hold 1 to 8 ratios"));
     }
+    let dense = match req.method.as_deref() {
+        None | Some("dense") => true,
+        Some("rk4") => false,
+        Some(other) => return Err(JsError::new(&format!("method '{other}' is not one of: dense, rk4"))),
+    };
     let cfg = req.config();
     let per_vehicle = (cfg.steps() as usize / cfg.every.max(1) + 1) * channels::N_CHANNELS;
     let mut out = Vec::with_capacity(per_vehicle * req.kls.len());
     for &kl in &req.kls {
         let base = Inputs { steer_front_rad: 0.0, rear_steer: RearSteer::Ratio(kl), longitudinal: req.longitudinal()? };
         let drive = sc.drive(base);
-        run(&params, &State::straight(req.speed), &drive, &cfg, |s| out.extend_from_slice(s)).map_err(js_err)?;
+        let start = State::straight(req.speed);
+        if dense {
+            run_dense(&params, &start, &drive, &cfg, DENSE_RTOL, DENSE_ATOL, |s| out.extend_from_slice(s)).map_err(js_err)?;
+        } else {
+            run(&params, &start, &drive, &cfg, |s| out.extend_from_slice(s)).map_err(js_err)?;
+        }
     }
     Ok(out)
 }

@@ -1,6 +1,11 @@
 //! Dormand–Prince 5(4) with local error control (Hairer, Nørsett & Wanner, *Solving ODEs I*,
 //! §II.4–II.5): FSAL stages, the standard step-size controller, steps clipped to land exactly
 //! on the caller's target time and on every kink the system reports.
+//!
+//! Dense output (§II.6): every accepted step also keeps the coefficients of the method's
+//! fourth-order continuous extension (the `dense` coefficients of Hairer's `dopri5.f`,
+//! routine `CONTD5`), so [`Dopri5::dense_output`] gives the solution anywhere inside the last
+//! step at the cost of a few multiplications and no derivative evaluation.
 
 use super::System;
 use crate::error::Error;
@@ -37,6 +42,14 @@ const E4: f64 = 71.0 / 1920.0;
 const E5: f64 = -17253.0 / 339200.0;
 const E6: f64 = 22.0 / 525.0;
 const E7: f64 = -1.0 / 40.0;
+// Dense output: the fourth-order continuous extension of Dormand & Prince (1980) as in
+// `dopri5.f` (Hairer & Wanner), coefficient of each stage in the θ²(1−θ)² term.
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
 
 /// Counters of an adaptive run.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -60,16 +73,61 @@ pub struct Dopri5<const N: usize> {
     pub h_max: f64,
     /// Smallest step before giving up, s.
     pub h_min: f64,
+    /// Most steps (accepted and rejected) before giving up: a run never hangs.
+    pub max_steps: u64,
     h: f64,
     k1: [f64; N],
     k1_valid: bool,
     stats: Dopri5Stats,
+    /// Continuous extension of the last accepted step, `dopri5.f`'s `RCONT1..5`.
+    dense: [[f64; N]; 5],
+    /// Start time and length of the last accepted step (length 0: none yet).
+    dense_t0: f64,
+    dense_h: f64,
 }
 
 impl<const N: usize> Dopri5<N> {
     /// A fresh integrator with tolerances `rtol`, `atol` (the first step is chosen automatically).
     pub fn new(rtol: f64, atol: f64) -> Self {
-        Dopri5 { rtol, atol, h_max: 0.1, h_min: 1e-12, h: 0.0, k1: [0.0; N], k1_valid: false, stats: Dopri5Stats::default() }
+        Dopri5 {
+            rtol,
+            atol,
+            h_max: 0.1,
+            h_min: 1e-12,
+            max_steps: 1_000_000,
+            h: 0.0,
+            k1: [0.0; N],
+            k1_valid: false,
+            stats: Dopri5Stats::default(),
+            dense: [[0.0; N]; 5],
+            dense_t0: 0.0,
+            dense_h: 0.0,
+        }
+    }
+
+    /// The interval `(t_old, t_new)` of the last accepted step, over which
+    /// [`dense_output`](Self::dense_output) interpolates; `None` before the first step.
+    pub fn last_step(&self) -> Option<(f64, f64)> {
+        (self.dense_h > 0.0).then_some((self.dense_t0, self.dense_t0 + self.dense_h))
+    }
+
+    /// The solution at time `t` from the continuous extension of the last accepted step
+    /// (Hairer, Nørsett & Wanner II.6, `CONTD5` of `dopri5.f`): fourth-order accurate inside
+    /// the step, equal to its start and end values at its ends (to rounding). Meant for
+    /// `t` in [`last_step`](Self::last_step); outside it, it extrapolates. Costs no evaluation.
+    /// Before the first step it writes zeros.
+    #[allow(clippy::needless_range_loop)]
+    pub fn dense_output(&self, t: f64, out: &mut [f64; N]) {
+        if self.dense_h <= 0.0 {
+            *out = [0.0; N];
+            return;
+        }
+        let theta = (t - self.dense_t0) / self.dense_h;
+        let theta1 = 1.0 - theta;
+        let [r1, r2, r3, r4, r5] = &self.dense;
+        for i in 0..N {
+            out[i] = r1[i] + theta * (r2[i] + theta1 * (r3[i] + theta * (r4[i] + theta1 * r5[i])));
+        }
     }
 
     /// Counters so far.
@@ -133,6 +191,9 @@ impl<const N: usize> Dopri5<N> {
             }
         }
         loop {
+            if self.stats.accepted + self.stats.rejected >= self.max_steps {
+                return Err(Error::StepTooSmall { t_s: t });
+            }
             let mut h = self.h.min(self.h_max);
             let mut last = false;
             // Stretch by up to 1 % rather than leave a sliver before the limit.
@@ -203,6 +264,19 @@ impl<const N: usize> Dopri5<N> {
             let factor = if err == 0.0 { 5.0 } else { (0.9 * pow(err, -0.2)).clamp(0.2, 5.0) };
             if err <= 1.0 {
                 self.stats.accepted += 1;
+                // Continuous extension (dopri5.f: RCONT1..5) before y is overwritten.
+                for i in 0..N {
+                    let ydiff = y_new[i] - y[i];
+                    let bspl = h * k1[i] - ydiff;
+                    self.dense[0][i] = y[i];
+                    self.dense[1][i] = ydiff;
+                    self.dense[2][i] = bspl;
+                    self.dense[3][i] = ydiff - h * k7[i] - bspl;
+                    self.dense[4][i] =
+                        h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+                }
+                self.dense_t0 = t;
+                self.dense_h = t_new - t;
                 *y = y_new;
                 self.k1 = k7;
                 // At a kink the right-hand side changes: the FSAL stage belongs to the old piece.

@@ -1,0 +1,179 @@
+#!/usr/bin/env node
+// The in-browser half of `npm run bench` (scripts/bench.sh): times the release wasm in Debian's
+// Chromium (Playwright, /usr/bin/chromium) and measures the main page's frame work.
+//
+//   node bench/wasm-bench.mjs [--root dist] [--runs N] [--frames-s S] [--no-frames] [--no-wasm]
+//                             [--out FILE.json]
+//
+// 1. wasm: a blank page on the served site imports pkg/fourws_wasm.js and times, with
+//    performance.now() around each call, the adapter's timing exports (bench_js.rs: the same
+//    fourws_core::workloads as examples/bench_native.rs) and the real runExperiment the
+//    experiments page calls (three cars, 10 s, a sample every 10 ms; in one call, and one call
+//    per car as web/js/experiments/compute.js does). Median and fastest of N runs after a warm-up.
+// 2. frames: the main page in compare mode with four cars (?compare=1&kls=-0.3,0,0.3,0.19),
+//    running, for S seconds each with the prediction off, on while the steering is dragged
+//    (the default; the steering moves every frame) and always on; the page's own per-frame
+//    main-thread times (window.fourws.frameStats(): physics, prediction, top view and plots,
+//    performance.now() around the frame callback's work).
+// Prints one JSON object (and writes it to --out).
+import { chromium } from '@playwright/test';
+import { spawn } from 'node:child_process';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
+const args = process.argv.slice(2);
+const opt = (name, fallback) => {
+  const i = args.indexOf(name);
+  return i >= 0 && i + 1 < args.length ? args[i + 1] : fallback;
+};
+const siteDir = resolve(root, opt('--root', 'dist'));
+const runs = Math.max(3, Number(opt('--runs', '11')));
+const frameSeconds = Math.max(2, Number(opt('--frames-s', '10')));
+const out = opt('--out', '');
+const doFrames = !args.includes('--no-frames');
+const doWasm = !args.includes('--no-wasm');
+
+const CHROMIUM_ARGS = [
+  '--no-sandbox', '--headless', '--disable-gpu', '--disable-dev-shm-usage', '--disable-background-networking',
+  '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',
+  // Keep the timer of a headless, never-focused page at full rate.
+  '--disable-background-timer-throttling', '--disable-renderer-backgrounding', '--disable-backgrounding-occluded-windows',
+];
+
+function serve(dir) {
+  const child = spawn(process.execPath, [join(root, 'scripts', 'serve.mjs'), '--root', dir, '--port', '0'], {
+    cwd: root,
+    stdio: ['ignore', 'pipe', 'pipe'],
+  });
+  return new Promise((resolveUrl, reject) => {
+    let text = '';
+    const timer = setTimeout(() => reject(new Error('serve.mjs did not start:\n' + text)), 10_000);
+    const onData = (d) => {
+      text += d;
+      const m = /http:\/\/127\.0\.0\.1:\d+\//.exec(text);
+      if (m) {
+        clearTimeout(timer);
+        resolveUrl({ url: m[0], close: () => child.kill('SIGTERM') });
+      }
+    };
+    child.stdout.on('data', onData);
+    child.stderr.on('data', onData);
+    child.on('exit', (code) => reject(new Error('serve.mjs exited with ' + code + ':\n' + text)));
+  });
+}
+
+async function wasmTimings(browser, url) {
+  const page = await browser.newPage();
+  // A blank page of the site's own origin: nothing else runs while the wasm is timed.
+  await page.route('**/__fourws-bench.html', (r) =>
+    r.fulfill({ contentType: 'text/html; charset=utf-8', body: '<!doctype html><meta charset="utf-8"><title>fourws bench</title>' }));
+  await page.goto(url + '__fourws-bench.html');
+  const res = await page.evaluate(async (runs) => {
+    const api = await import(new URL('pkg/fourws_wasm.js', document.baseURI).href);
+    await api.default();
+    const median = (v) => {
+      const s = [...v].sort((a, b) => a - b);
+      const n = s.length;
+      return n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
+    };
+    const time = (per, fn, n = runs) => {
+      let last = fn(); // warm-up (compiles the tiers)
+      const ms = [];
+      for (let i = 0; i < n; i++) {
+        const t0 = performance.now();
+        last = fn();
+        ms.push(performance.now() - t0);
+      }
+      return { per_call: per, s_median: median(ms) / 1e3, s_min: Math.min(...ms) / 1e3, s_all: ms.map((x) => x / 1e3), last };
+    };
+    const rows = {};
+    const N_EVAL = 20000, N_STEP = 5000;
+    rows.evaluate = time(N_EVAL, () => api.benchEvaluate(N_EVAL));
+    rows.rk4_step = time(N_STEP, () => api.benchStep(N_STEP));
+    for (const m of ['rk4', 'dopri5', 'dense']) {
+      const r = time(1, () => api.benchRamp(m));
+      const [evaluations, accepted, rejected, rFinal] = r.last;
+      rows['ramp_' + m] = { ...r, evaluations, accepted, rejected, r_final_rad_s: rFinal };
+    }
+    for (const [name, dense] of [['experiment3_dense', true], ['experiment3_rk4', false]]) {
+      const r = time(1, () => api.benchExperiment(dense), Math.min(runs, 7));
+      rows[name] = { ...r, evaluations: r.last[0], cars: 3 };
+    }
+    // The real API call of the experiments page (serde in, Float64Array out).
+    const params = api.presetParams('paper');
+    const cfg = { input: 'ramp', speed: 20, duration: 10, dt: 0.001, amplitudeDeg: 2, every: 10, params };
+    const kls = [-0.3, 0, 0.3];
+    const one = time(1, () => api.runExperiment({ ...cfg, kls }).length);
+    const perCar = time(1, () => kls.reduce((n, kl) => n + api.runExperiment({ ...cfg, kls: [kl] }).length, 0));
+    const rk4 = time(1, () => api.runExperiment({ ...cfg, kls, method: 'rk4' }).length, Math.min(runs, 5));
+    const api_rows = {
+      runExperiment_3cars_dense: { ...one, values: one.last },
+      runExperiment_3calls_dense: { ...perCar, values: perCar.last },
+      runExperiment_3cars_rk4: { ...rk4, values: rk4.last },
+    };
+    for (const r of [...Object.values(rows), ...Object.values(api_rows)]) delete r.last;
+    return { rows, api: api_rows, userAgent: navigator.userAgent, crossOriginIsolated: self.crossOriginIsolated === true };
+  }, runs);
+  await page.close();
+  return res;
+}
+
+async function frameTimings(browser, url) {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(url + '?compare=1&kls=-0.3,0,0.3,0.19');
+  await page.getByTestId('play').waitFor();
+  await page.waitForFunction(() => window.fourws && typeof window.fourws.frameStats === 'function' &&
+    document.querySelector('[data-testid="play"]').getAttribute('aria-pressed') === 'true', null, { timeout: 30_000 });
+  const hasPredict = (await page.getByTestId('predict').count()) > 0;
+  const modes = hasPredict ? ['off', 'drag', 'always'] : ['none'];
+  const result = {};
+  for (const mode of modes) {
+    await page.evaluate((m) => window.fourws.setPrediction && window.fourws.setPrediction(m), mode);
+    await page.getByTestId('reset').click();
+    await page.waitForTimeout(300);
+    await page.evaluate(() => window.fourws.frameStats({ reset: true }));
+    if (mode === 'drag') {
+      // Drag the steering slider back and forth for the whole time, as a user would.
+      const box = await page.getByTestId('steer').boundingBox();
+      const y = box.y + box.height / 2;
+      const x0 = box.x + box.width * 0.5, amp = box.width * 0.08;
+      await page.mouse.move(x0, y);
+      await page.mouse.down();
+      const t0 = Date.now();
+      let k = 0;
+      while (Date.now() - t0 < frameSeconds * 1000) {
+        await page.mouse.move(x0 + amp * Math.sin(k++ / 10), y);
+        await page.waitForTimeout(16);
+      }
+      await page.mouse.up();
+    } else {
+      await page.waitForTimeout(frameSeconds * 1000);
+    }
+    result[mode] = await page.evaluate(() => window.fourws.frameStats());
+    delete result[mode].samples;
+  }
+  const vehicles = await page.evaluate(() => window.fourws.bridge.nveh);
+  await page.close();
+  return { vehicles, seconds: frameSeconds, modes: result, errors };
+}
+
+const server = await serve(siteDir);
+const browser = await chromium.launch({ executablePath: process.env.FOURWS_CHROMIUM || '/usr/bin/chromium', args: CHROMIUM_ARGS });
+const report = { chromium: browser.version(), site: siteDir };
+try {
+  if (doWasm) report.wasm = await wasmTimings(browser, server.url);
+  if (doFrames) report.frames = await frameTimings(browser, server.url);
+} finally {
+  await browser.close();
+  server.close();
+}
+const text = JSON.stringify(report, null, 2);
+if (out) {
+  mkdirSync(dirname(resolve(out)), { recursive: true });
+  writeFileSync(out, text + '\n');
+}
+console.log(text);

@@ -1,0 +1,145 @@
+//! Native timings for `npm run bench` (scripts/bench.sh): the workloads of
+//! `fourws_core::workloads`, which the wasm adapter's `bench*` exports run too, so that
+//! bench/wasm-bench.mjs can report a wasm/native ratio of the same code.
+//!
+//! ```text
+//! cargo run --release --example bench_native -p fourws-core -- [--json] [--runs N]
+//! ```
+//!
+//! Rows: one derivative evaluation; one library RK4 step of 1 ms; the 10 s ramp with RK4 at
+//! 1 ms, with Dormand–Prince at rtol = atol = 1e-6 (landing on 10 ms outputs) and with the
+//! page's dense Dormand–Prince; the page's experiment (ramp, three cars) dense and with RK4.
+//! Each row: median and fastest wall-clock time over `--runs` repetitions after a warm-up, and
+//! the median CPU time of the thread (Linux), which leaves out time lost to other load.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use fourws_core::experiments::{Input, INPUTS, KL_CASES};
+use fourws_core::workloads::{self, RampMethod};
+use fourws_core::Params;
+
+const N_EVAL: u32 = 20_000;
+const N_STEP: u32 = 5_000;
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(|a, b| a.total_cmp(b));
+    let n = v.len();
+    if n == 0 {
+        return f64::NAN;
+    }
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
+/// CPU time of the calling thread, s (Linux 64-bit; `None` elsewhere).
+#[cfg(all(target_os = "linux", target_pointer_width = "64"))]
+fn thread_cpu_s() -> Option<f64> {
+    #[repr(C)]
+    struct Timespec {
+        tv_sec: i64,
+        tv_nsec: i64,
+    }
+    extern "C" {
+        fn clock_gettime(clock_id: i32, tp: *mut Timespec) -> i32;
+    }
+    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
+    let mut ts = Timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: `ts` is a valid, writable timespec (two 64-bit fields on 64-bit Linux) and the
+    // call only writes it; std links the C library that provides clock_gettime.
+    let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    (rc == 0).then_some(ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9)
+}
+
+#[cfg(not(all(target_os = "linux", target_pointer_width = "64")))]
+fn thread_cpu_s() -> Option<f64> {
+    None
+}
+
+struct Row {
+    name: &'static str,
+    /// Units of work per call (evaluations, steps or runs) for the per-unit figures.
+    per: f64,
+    wall: Vec<f64>,
+    cpu: Vec<f64>,
+    extra: String,
+}
+
+impl Row {
+    fn json(&self) -> String {
+        let list = |v: &[f64]| v.iter().map(|x| format!("{x:e}")).collect::<Vec<_>>().join(",");
+        let min = self.wall.iter().copied().fold(f64::INFINITY, f64::min);
+        let cpu = if self.cpu.is_empty() { "null".into() } else { format!("{:e}", median(self.cpu.clone())) };
+        format!(
+            "\"{}\":{{\"per_call\":{},\"s_median\":{:e},\"s_min\":{:e},\"cpu_s_median\":{},\"s_all\":[{}]{}}}",
+            self.name,
+            self.per,
+            median(self.wall.clone()),
+            min,
+            cpu,
+            list(&self.wall),
+            self.extra
+        )
+    }
+}
+
+fn time<T>(name: &'static str, per: f64, runs: usize, mut body: impl FnMut() -> T) -> (Row, T) {
+    let mut last = black_box(body());
+    let mut row = Row { name, per, wall: Vec::with_capacity(runs), cpu: Vec::with_capacity(runs), extra: String::new() };
+    for _ in 0..runs {
+        let c0 = thread_cpu_s();
+        let t0 = Instant::now();
+        last = black_box(body());
+        row.wall.push(t0.elapsed().as_secs_f64());
+        if let (Some(a), Some(b)) = (c0, thread_cpu_s()) {
+            row.cpu.push(b - a);
+        }
+    }
+    (row, last)
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let json = args.iter().any(|a| a == "--json");
+    let runs: usize =
+        args.iter().position(|a| a == "--runs").and_then(|i| args.get(i + 1)).and_then(|s| s.parse().ok()).unwrap_or(15).max(1);
+
+    let p = black_box(Params::paper());
+    let ramp_input: &Input = &INPUTS[0];
+    let kls = KL_CASES.map(|k| k.kl);
+    let mut rows = Vec::new();
+
+    let (row, _) = time("evaluate", N_EVAL as f64, runs, || workloads::evaluations(&p, black_box(N_EVAL)));
+    rows.push(row);
+    let (row, _) = time("rk4_step", N_STEP as f64, runs, || workloads::rk4_steps(&p, black_box(N_STEP)));
+    rows.push(row);
+    for (name, method) in [("ramp_rk4", RampMethod::Rk4), ("ramp_dopri5", RampMethod::Dopri5), ("ramp_dense", RampMethod::Dense)] {
+        let mut sum = 0.0;
+        let (mut row, s) = time(name, 1.0, runs, || workloads::ramp(&p, black_box(method), &mut sum).expect("ramp"));
+        row.extra = format!(
+            ",\"evaluations\":{},\"accepted\":{},\"rejected\":{},\"output_steps\":{},\"r_final_rad_s\":{:e}",
+            s.evaluations, s.accepted, s.rejected, s.steps, s.final_state.r_rad_s
+        );
+        rows.push(row);
+    }
+    for (name, dense) in [("experiment3_dense", true), ("experiment3_rk4", false)] {
+        let mut sum = 0.0;
+        let (mut row, ev) =
+            time(name, 1.0, runs.min(7), || workloads::experiment(&p, ramp_input, &kls, black_box(dense), &mut sum).expect("experiment"));
+        row.extra = format!(",\"evaluations\":{ev},\"cars\":{}", kls.len());
+        rows.push(row);
+    }
+
+    if json {
+        let body = rows.iter().map(Row::json).collect::<Vec<_>>().join(",");
+        println!("{{\"runs\":{runs},\"rows\":{{{body}}}}}");
+    } else {
+        for r in &rows {
+            let med = median(r.wall.clone());
+            println!("{:<20} {:>12.3} ms per call  {:>10.1} ns per unit  {}", r.name, med * 1e3, med / r.per * 1e9, r.extra);
+        }
+    }
+}

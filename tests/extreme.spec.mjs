@@ -1,0 +1,292 @@
+// The extremes, through the page: steering ±40° and up to the hard limit ±68.75° (the "wide range"
+// option: the sliders' default ranges are ±10° and 0…40 m/s), Kl ±1, 60 m/s, spin-outs past the
+// tyre's peak, with both tyre laws of the parameter panel. Whatever the model does, the page shows
+// a clear state (the banner: tyre slip past its peak / vehicle spun / numbers no longer physical /
+// stopped) and never garbage: no NaN, no "—", no absurd number on a readout (a value beyond what a
+// car can do shows its bound, "> 360 km/h", marked "beyond the model's range"). Reset always
+// recovers: time 0, status ok, no banner, sane readouts, and every setting kept.
+//
+// The runs go through the page's own frame update, time-accelerated (window.fourws.fastForward,
+// web/js/fast-forward.js), and through real frames for one case.
+import { test, expect } from '@playwright/test';
+import { watchPage } from './helpers/page-watch.mjs';
+import {
+  openPage, simTime, setRunning, pauseAndSettle, state, readouts, expectSaneReadouts, bannerState, setSlider,
+} from './helpers/sim-page.mjs';
+
+const TITLES = {
+  1: /tyre slip past its peak/,
+  2: /Vehicle spun/,
+  3: /Stopped: the state became non-finite.*press Reset/,
+  4: /no longer physical/,
+};
+
+async function setWide(page, on) {
+  const box = page.getByTestId('wide-range');
+  if ((await box.isChecked()) !== on) await box.click();
+  await expect(box).toBeChecked({ checked: on });
+}
+
+async function setTyre(page, model) {
+  await page.getByTestId('params-open').click();
+  const panel = page.getByTestId('params-panel');
+  await expect(panel).toBeVisible();
+  await page.getByTestId('param-tyre_model').selectOption(model);
+  await expect.poll(() => page.evaluate(() => window.fourws.bridge.params.tyre_model)).toBe(model);
+  await page.getByTestId('params-close').click();
+  await expect(panel).toBeHidden();
+}
+
+/** Paused, the inputs set with the sliders, reset: the start of a run. */
+async function startRun(page, { steer, kl, speed }) {
+  await setRunning(page, false);
+  if (kl !== undefined) await setSlider(page, 'kl', kl); // (compare mode: each car's own Kl)
+  await setSlider(page, 'steer', steer);
+  await setSlider(page, 'speed-target', speed);
+  await page.getByTestId('reset').click();
+  await expect.poll(() => simTime(page)).toBe(0);
+}
+
+/** The banner agrees with the model's status (or the page's BEYOND), and names it clearly. */
+async function expectBannerMatches(page, what) {
+  const b = await bannerState(page);
+  const s = await state(page);
+  if (b.hidden) {
+    expect(s.status, `${what}: no banner, so the model says ok`).toBe(0);
+    return 0;
+  }
+  const code = Number(b.status);
+  expect(TITLES[code], `${what}: banner status ${b.status} (${b.title})`).toBeDefined();
+  expect(b.title, `${what}: banner title for status ${code}`).toMatch(TITLES[code]);
+  if (code === 4) expect(s.status, `${what}: the page's "no longer physical" only while the model says 0 or 1`).toBeLessThan(2);
+  else expect(code, `${what}: banner status = the model's`).toBe(s.status);
+  expect(b.detail.length, `${what}: the banner explains`).toBeGreaterThan(20);
+  return code;
+}
+
+/**
+ * Runs `seconds` of simulated time through the page's frame update, in chunks; after each chunk it
+ * pauses (the banner then shows the state as it is) and checks the readouts and the banner. When
+ * the page pauses itself (spun, stopped, beyond) it goes on, up to `resumes` times, pressing Play as
+ * a curious user would. Returns the banner codes seen.
+ */
+async function runChecked(page, what, seconds, { chunk = 2, resumes = 2 } = {}) {
+  const seen = new Set();
+  let done = 0;
+  let resumed = 0;
+  while (done < seconds - 1e-9) {
+    await setRunning(page, true, { strict: false });
+    const want = Math.min(chunk, seconds - done);
+    const r = await page.evaluate((h) => window.fourws.fastForward(h), want);
+    done += r.advancedS;
+    const selfPaused = r.advancedS < want - 1e-9;
+    await setRunning(page, false);
+    const t = await simTime(page);
+    const where = `${what} at t = ${t.toFixed(2)} s`;
+    seen.add(await expectBannerMatches(page, where));
+    expectSaneReadouts(await readouts(page), where);
+    if (selfPaused) {
+      if (resumed >= resumes || (await bannerState(page)).status === '3') break; // stopped: frozen until Reset
+      resumed++;
+    }
+  }
+  return seen;
+}
+
+/** Reset recovers: time 0, status ok, banner gone, sane readouts, at the origin; the settings kept. */
+async function expectResetRecovers(page, what, inputs) {
+  await setRunning(page, false); // reset keeps play or pause: paused, t = 0 stays to be seen
+  await page.getByTestId('reset').click();
+  await expect.poll(() => simTime(page), { message: `${what}: reset to t = 0` }).toBe(0);
+  await pauseAndSettle(page);
+  await expect(page.locator('#status-banner'), `${what}: no banner after reset`).toBeHidden();
+  const s = await state(page);
+  expect(s.status, `${what}: status after reset`).toBe(0);
+  for (const k of ['x', 'y', 'psi', 'r']) expect(Math.abs(s[k]), `${what}: ${k} after reset`).toBe(0);
+  expect(s.speed_m_s).toBeCloseTo(inputs.speed, 6);
+  expectSaneReadouts(await readouts(page), `${what}, after reset`);
+  expect(Number(await page.getByTestId('top-view').getAttribute('data-trail-points'))).toBeLessThanOrEqual(1);
+  // Nothing the user set is lost.
+  await expect(page.getByTestId('steer')).toHaveValue(String(inputs.steer));
+  await expect(page.getByTestId('kl')).toHaveValue(String(inputs.kl));
+  await expect(page.getByTestId('speed-target')).toHaveValue(String(inputs.speed));
+  await expect(page.getByTestId('wide-range')).toBeChecked();
+  await expect(page.getByTestId('play')).toBeEnabled();
+  // And it runs again.
+  await setRunning(page, true, { strict: false });
+  const r = await page.evaluate(() => window.fourws.fastForward(0.1));
+  expect(r.advancedS, `${what}: runs again after reset`).toBeGreaterThan(0);
+  await setRunning(page, false);
+}
+
+test.describe('the extremes', () => {
+  test('the wide-range option: the sliders reach the hard limits (keyboard, address) and come back', async ({ page, baseURL }, testInfo) => {
+    const watch = await watchPage(page, baseURL);
+    await openPage(page);
+    const steer = page.getByTestId('steer');
+    const speed = page.getByTestId('speed-target');
+    const box = page.getByTestId('wide-range');
+    await expect(box).not.toBeChecked();
+    await expect(steer).toHaveAttribute('max', '10');
+    await expect(speed).toHaveAttribute('max', '40');
+    // The option has a name, and the keyboard works it.
+    await expect(page.getByRole('checkbox', { name: /Wide range/ })).toBeVisible();
+    await box.focus();
+    await page.keyboard.press('Space');
+    await expect(box).toBeChecked();
+    await expect(steer).toHaveAttribute('max', '68.75');
+    await expect(steer).toHaveAttribute('min', '-68.75');
+    await expect(speed).toHaveAttribute('max', '60');
+    await expect(page.locator('.slider-steer .slider-ticks')).toContainText('68.75° right');
+    await expect(page.locator('.slider-speed .slider-ticks')).toContainText('60 m/s');
+    // The keyboard reaches the hard limit, and the model gets it.
+    await steer.focus();
+    await page.keyboard.press('End');
+    await expect(steer).toHaveValue('68.75');
+    expect((await state(page)).delta_f_rad * 180 / Math.PI).toBeCloseTo(68.75, 6);
+    await speed.focus();
+    await page.keyboard.press('End');
+    await expect(speed).toHaveValue('60');
+    await setSlider(page, 'steer', -40);
+    expect((await state(page)).delta_f_rad * 180 / Math.PI).toBeCloseTo(-40, 6);
+    await page.screenshot({ path: testInfo.outputPath('wide-range.png') });
+    // The address keeps it: opened again, the same settings.
+    await expect.poll(() => new URL(page.url()).searchParams.get('wide')).toBe('1');
+    await expect.poll(() => new URL(page.url()).searchParams.get('steer')).toBe('-40');
+    expect(new URL(page.url()).searchParams.get('speed')).toBe('60');
+    watch.expectClean('the wide-range option');
+    const page2 = await page.context().newPage();
+    const watch2 = await watchPage(page2, baseURL);
+    await openPage(page2, new URL(page.url()).search);
+    const steer2 = page2.getByTestId('steer');
+    const speed2 = page2.getByTestId('speed-target');
+    await expect(page2.getByTestId('wide-range')).toBeChecked();
+    await expect(steer2).toHaveValue('-40');
+    await expect(speed2).toHaveValue('60');
+    await expect(page2.getByTestId('url-messages')).toBeHidden();
+    expect((await state(page2)).delta_f_rad * 180 / Math.PI).toBeCloseTo(-40, 6);
+    // Unticked: the values come back into the normal range, applied to the model.
+    await page2.getByTestId('wide-range').click();
+    await expect(steer2).toHaveValue('-10');
+    await expect(speed2).toHaveValue('40');
+    await expect(steer2).toHaveAttribute('min', '-10');
+    await expect(page2.locator('.slider-steer .slider-ticks')).toContainText('10° right');
+    expect((await state(page2)).delta_f_rad * 180 / Math.PI).toBeCloseTo(-10, 6);
+    await expect.poll(() => new URL(page2.url()).searchParams.get('wide')).toBeNull();
+    watch2.expectClean('the page opened with wide=1');
+    // Without wide=1 the address keeps the normal range and says so.
+    const page3 = await page.context().newPage();
+    await openPage(page3, '?steer=40');
+    await expect(page3.getByTestId('url-messages')).toContainText('steer=40');
+    await expect(page3.getByTestId('steer')).toHaveValue('0');
+  });
+
+  for (const tyre of ['paper', 'saturate']) {
+    test(`steer ±40° and ±68.75°, Kl ±1, 60 m/s with the ${tyre} tyre: clear states, sane readouts, reset recovers`, async ({ page, baseURL }, testInfo) => {
+      test.setTimeout(120_000);
+      const watch = await watchPage(page, baseURL);
+      await openPage(page);
+      await setRunning(page, false);
+      await setWide(page, true);
+      if (tyre !== 'paper') await setTyre(page, tyre);
+      const cases = [
+        // [inputs, seconds, a banner that must appear]
+        [{ steer: 40, kl: 0, speed: 20 }, 6, 1],
+        [{ steer: -40, kl: 0, speed: 60 }, 6, 1],
+        [{ steer: 40, kl: -1, speed: 60 }, 6, 2],
+        [{ steer: -40, kl: 1, speed: 60 }, 6, 2],
+        [{ steer: 40, kl: 1, speed: 20 }, 6, 2],
+        [{ steer: 68.75, kl: 0, speed: 60 }, 20, null],
+        [{ steer: -68.75, kl: -1, speed: 20 }, 20, 2],
+        [{ steer: 68.75, kl: 1, speed: 60 }, 20, 2],
+      ];
+      const shots = new Set();
+      for (const [inputs, seconds, must] of cases) {
+        const what = `${tyre} tyre, steer ${inputs.steer}°, Kl ${inputs.kl}, ${inputs.speed} m/s`;
+        await startRun(page, inputs);
+        // The first frame, stepped: the state at once past the tyre's peak is named.
+        await page.getByTestId('step').click();
+        await expect.poll(() => simTime(page)).toBeGreaterThan(0);
+        const first = await expectBannerMatches(page, what + ', first step');
+        const seen = await runChecked(page, what, seconds);
+        seen.add(first);
+        if (must !== null) expect([...seen], `${what}: banner states seen`).toContain(must);
+        else expect([...seen].some((c) => c > 0), `${what}: some out-of-range state is named`).toBe(true);
+        for (const c of seen) {
+          if (c > 0 && !shots.has(c)) {
+            shots.add(c);
+            await page.screenshot({ path: testInfo.outputPath(`${tyre}-banner-${c}.png`) });
+          }
+        }
+        expect(await page.locator('body').innerText()).not.toContain('NaN');
+        await expectResetRecovers(page, what, inputs);
+      }
+      // Back to a normal drive: no banner at all.
+      const normal = { steer: 2, kl: 0.3, speed: 20 };
+      await startRun(page, normal);
+      const seen = await runChecked(page, `${tyre} tyre, back to normal`, 4);
+      expect([...seen]).toEqual([0]);
+      watch.expectClean(`the extremes with the ${tyre} tyre`);
+    });
+  }
+
+  test('a spin-out in real frames at 2×: the page pauses with the banner, readouts sane; Play and Reset work', async ({ page, baseURL }, testInfo) => {
+    const watch = await watchPage(page, baseURL);
+    await openPage(page);
+    await setRunning(page, false);
+    await setWide(page, true);
+    await page.getByTestId('time-scale').selectOption('2');
+    const inputs = { steer: 40, kl: -1, speed: 60 };
+    await startRun(page, inputs);
+    await setRunning(page, true, { strict: false });
+    await expect(page.locator('#status-banner')).toBeVisible({ timeout: 10_000 });
+    await expect(page.locator('#status-title')).toHaveText(TITLES[2]);
+    await expect(page.getByTestId('play'), 'a spin pauses the run').toHaveAttribute('aria-pressed', 'false');
+    expectSaneReadouts(await readouts(page), 'spun');
+    await page.screenshot({ path: testInfo.outputPath('spun-real-frames.png') });
+    // Play goes on ("watch what the equations do next"), the readouts stay sane.
+    await setRunning(page, true, { strict: false });
+    const t0 = await simTime(page);
+    for (let k = 0; k < 10; k++) {
+      await page.waitForTimeout(300);
+      expectSaneReadouts(await readouts(page), `spun, playing on, t = ${(await simTime(page)).toFixed(2)}`);
+      await expectBannerMatches(page, 'spun, playing on');
+    }
+    expect(await simTime(page)).toBeGreaterThan(t0);
+    await expectResetRecovers(page, 'spun in real frames', inputs);
+    watch.expectClean('a spin-out in real frames');
+  });
+
+  test('compare mode at the extremes: the banner names the car, the table stays sane', async ({ page, baseURL }, testInfo) => {
+    const watch = await watchPage(page, baseURL);
+    await openPage(page, '?compare=1&kls=-1,0,1&wide=1&steer=2');
+    await expect(page.getByTestId('compare')).toHaveAttribute('aria-pressed', 'true');
+    await expect(page.getByTestId('wide-range')).toBeChecked();
+    await setRunning(page, false);
+    await startRun(page, { steer: 40, speed: 60 });
+    await setRunning(page, true, { strict: false });
+    const seen = new Set();
+    for (let k = 0; k < 8; k++) {
+      await page.evaluate(() => window.fourws.fastForward(1));
+      const b = await bannerState(page);
+      if (!b.hidden) {
+        seen.add(b.status);
+        expect(b.title, 'compare mode: the banner names the car').toMatch(/^Car [1-4] \(Kl /);
+      }
+      const cells = await page.locator('[data-testid="compare-readouts"] td:not([hidden])').allInnerTexts();
+      expect(cells.length).toBeGreaterThanOrEqual(3 * 8);
+      for (const c of cells) expect(c).not.toMatch(/NaN|undefined|—/);
+      const speeds = await page.evaluate(() => [0, 1, 2].map((v) => document.querySelector(`[data-testid="speed-${v}"]`).textContent));
+      for (const s of speeds) expect(Math.abs(Number(s.replace(/^[<>]\s*/, '').replace('−', '-')))).toBeLessThanOrEqual(360);
+      if ((await page.getByTestId('play').getAttribute('aria-pressed')) === 'false') await setRunning(page, true, { strict: false });
+    }
+    expect(seen.size, 'some car leaves the model\'s range').toBeGreaterThan(0);
+    await page.screenshot({ path: testInfo.outputPath('compare-extreme.png') });
+    await setRunning(page, false);
+    await page.getByTestId('reset').click();
+    await expect.poll(() => simTime(page)).toBe(0);
+    await expect(page.locator('#status-banner')).toBeHidden();
+    expect(await page.evaluate(() => [0, 1, 2].map((v) => window.fourws.bridge.status(v)))).toEqual([0, 0, 0]);
+    watch.expectClean('compare mode at the extremes');
+  });
+});
