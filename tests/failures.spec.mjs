@@ -158,12 +158,19 @@ test.describe('failures a user can cause', () => {
     await setRunning(page, false);
     expect((await state(page)).status).toBe(3);
     expectSaneReadouts(await readouts(page), 'stopped, after Play');
-    // Reset: time 0, status ok, banner gone; the sliders and the parameters kept.
+    // Reset: time 0, status ok, the "stopped" banner gone; the sliders and the parameters kept. (With
+    // these parameters the 1° of steering already asks ~500 m/s² of the 70 kg car at t = 0, so the
+    // page may say at once that the numbers are no longer physical: status 4, never 3.)
     await page.getByTestId('reset').click();
     await expect.poll(() => simTime(page)).toBe(0);
-    await expect(page.locator('#status-banner')).toBeHidden();
     expect((await state(page)).status).toBe(0);
+    const b = await bannerState(page);
+    expect(b.hidden || b.status === '4', `after reset: ${JSON.stringify(b)}`).toBe(true);
     expectSaneReadouts(await readouts(page), 'after reset');
+    await setSlider(page, 'steer', 0);
+    await page.getByTestId('reset').click();
+    await expect(page.locator('#status-banner'), 'straight ahead: no banner').toBeHidden();
+    await setSlider(page, 'steer', 1);
     await expect(page.getByTestId('steer')).toHaveValue('1');
     await expect(page.getByTestId('kl')).toHaveValue('0.2');
     expect(await page.evaluate(() => window.fourws.bridge.params.iz_kgm2)).toBe(50);

@@ -88,7 +88,6 @@ export class WideRange {
       const r = rangeOf(spec, s.cfg.step, wide);
       s.setRange(r.min, r.max);
     }
-    document.body.classList.toggle('is-wide-range', wide);
     this.noteEl.textContent = wide ? 'Beyond ±10° or 40 m/s the banner says when the model leaves its range; Reset always starts again.' : '';
     if (this.onChange) this.onChange(wide);
   }

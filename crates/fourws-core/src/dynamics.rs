@@ -116,7 +116,15 @@ pub fn evaluate(p: &Params, t_s: f64, s: &[f64; N_STATES], inputs: &Inputs) -> R
     let (udot, drive, xi, brake_nm) = match inputs.longitudinal {
         Longitudinal::Hold => (Aff::constant(0.0), Aff::unknown(0), 1.0, 0.0),
         Longitudinal::Track { target_m_s } => {
-            let a = limit((target_m_s - u) / p.track_tau_s, -p.track_decel_max_m_s2, p.track_accel_max_m_s2);
+            let mut a = limit((target_m_s - u) / p.track_tau_s, -p.track_decel_max_m_s2, p.track_accel_max_m_s2);
+            if target_m_s < p.standstill_friction_m_s && u > target_m_s {
+                // Stopping: the tracker's exponential would creep for ever. Decelerate at least
+                // at a_stop down to u_fric, then in proportion to u (continuous at u_fric), so
+                // the car is at rest within seconds and u never changes sign.
+                let a_stop = p.track_stop_decel_m_s2.min(p.track_decel_max_m_s2);
+                let floor = if u >= p.standstill_friction_m_s { a_stop } else { a_stop * u / p.standstill_friction_m_s };
+                a = a.min(-floor);
+            }
             (Aff::constant(a), Aff::unknown(0), 1.0, 0.0)
         }
         Longitudinal::Throttle { throttle } => {

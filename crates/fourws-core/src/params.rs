@@ -264,6 +264,8 @@ define_params! {
     track_accel_max_m_s2 ["a_drive", "m/s²"] = 3.0, [0.0, 20.0];
     /// Largest deceleration the speed tracker asks for. Typ. 4–8 m/s².
     track_decel_max_m_s2 ["a_brake", "m/s²"] = 6.0, [0.0, 30.0];
+    /// Smallest deceleration of the speed tracker when it brings the car to rest (target below the static-friction band, §9 extension). Typ. 0.3–1 m/s².
+    track_stop_decel_m_s2 ["a_stop", "m/s²"] = 0.5, [0.0, 10.0];
     /// Largest retarding torque per rear wheel the speed tracker may use (its drive side is limited by the engine at full throttle). Typ. 1 000–3 000 N·m.
     track_retard_torque_nm ["T_retard", "N·m"] = 2000.0, [0.0, 20000.0];
 }

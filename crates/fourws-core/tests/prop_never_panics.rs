@@ -70,7 +70,7 @@ unchecked_setter!(
     i_wheel_front_kgm2, i_driveline_kgm2, wheel_radius_m, rr_offset_m, brake_front_share, krsf, engine_torque_nm,
     gear_ratio, final_drive_ratio, driveline_efficiency, gravity_m_s2, engine_pmax_kw, engine_np_rpm, engine_c1,
     engine_c2, u_floor_m_s, standstill_blend_m_s, standstill_friction_m_s, kinematic_relax_s,
-    track_tau_s, track_accel_max_m_s2, track_decel_max_m_s2, track_retard_torque_nm,
+    track_tau_s, track_accel_max_m_s2, track_decel_max_m_s2, track_stop_decel_m_s2, track_retard_torque_nm,
 );
 
 /// `base` with its numeric fields set to `values` (in `PARAM_SPECS` order, by name), unchecked.
