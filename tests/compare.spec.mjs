@@ -7,42 +7,12 @@ import { existsSync, readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { watchPage } from './helpers/page-watch.mjs';
+import { openPage as open, pauseAndSettle, setRunning, simTime, value } from './helpers/sim-page.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const LOAD_TIMEOUT = 30_000;
 const DEG = Math.PI / 180;
 const PNG_MAGIC = [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a];
-
-async function open(page, query = '') {
-  await page.goto('./' + query);
-  await expect(page.getByTestId('play')).toBeEnabled({ timeout: LOAD_TIMEOUT });
-  await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'true');
-}
-
-async function value(page, testid) {
-  return Number(await page.getByTestId(testid).getAttribute('data-value'));
-}
-
-const simTime = (page) => value(page, 'sim-time');
-
-async function setRunning(page, on) {
-  const play = page.getByTestId('play');
-  if ((await play.getAttribute('aria-pressed')) !== String(on)) await play.click();
-  await expect(play).toHaveAttribute('aria-pressed', String(on));
-}
-
-async function pauseAndSettle(page) {
-  await setRunning(page, false);
-  let last = NaN;
-  await expect
-    .poll(async () => {
-      const t = await simTime(page);
-      const same = t === last;
-      last = t;
-      return same;
-    }, { intervals: [100, 100, 200] })
-    .toBe(true);
-}
 
 /** Reset, run at the current time scale until `until` s of simulated time, pause. */
 async function runFromReset(page, until) {

@@ -3,45 +3,9 @@
 // values are read from the readouts' data-value (SI units) and from the canvas pixels.
 import { test, expect } from '@playwright/test';
 import { watchPage } from './helpers/page-watch.mjs';
+import { openPage as open, pauseAndSettle, setRunning, simTime, value } from './helpers/sim-page.mjs';
 
-const LOAD_TIMEOUT = 30_000;
 const DEG = Math.PI / 180;
-
-/** Opens the page and waits until the simulation runs. */
-async function open(page) {
-  await page.goto('./');
-  await expect(page.getByTestId('play')).toBeEnabled({ timeout: LOAD_TIMEOUT });
-  await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'true');
-}
-
-async function value(page, testid) {
-  const v = await page.getByTestId(testid).getAttribute('data-value');
-  return Number(v);
-}
-
-async function simTime(page) {
-  return value(page, 'sim-time');
-}
-
-async function setRunning(page, on) {
-  const play = page.getByTestId('play');
-  if ((await play.getAttribute('aria-pressed')) !== String(on)) await play.click();
-  await expect(play).toHaveAttribute('aria-pressed', String(on));
-}
-
-/** Pauses and waits until the readouts show the paused state (two equal reads of sim-time). */
-async function pauseAndSettle(page) {
-  await setRunning(page, false);
-  let last = NaN;
-  await expect
-    .poll(async () => {
-      const t = await simTime(page);
-      const same = t === last;
-      last = t;
-      return same;
-    }, { intervals: [100, 100, 200] })
-    .toBe(true);
-}
 
 /**
  * Sets the inputs while paused, resets, runs at 2× until `until` s of simulated time, pauses and
