@@ -190,6 +190,15 @@ test('the page stays responsive while an experiment computes, and drops stale re
   await expect(page.getByTestId('exp-timing')).toContainText('of 8 runs done');
   await page.getByTestId('exp-input').selectOption('halfsaw');
   await page.getByTestId('exp-speed').fill('30');
+  // The speed change is debounced: the half-saw at the old speed may be ready first. Wait for
+  // the job with both changes, then check it.
+  await expect
+    .poll(() => page.evaluate(() => {
+      const j = window.fourwsExperiments.job;
+      const ready = document.querySelector('[data-testid="exp-status"]').textContent === 'ready';
+      return ready && j && j.input === 'halfsaw' ? j.speed : null;
+    }), { timeout: 60_000, message: 'the half-saw at 30 m/s is computed' })
+    .toBe(30);
   await waitReady(page, watch, 'halfsaw');
   const job = await page.evaluate(() => window.fourwsExperiments.job);
   expect(job.input).toBe('halfsaw');
