@@ -64,11 +64,29 @@ function serve(dir) {
   });
 }
 
+// Cross-origin isolation (COOP + COEP on every response) gives performance.now() Chromium's fine
+// resolution (5 µs instead of 100 µs); the page works the same with or without it.
+const ISOLATION = { 'cross-origin-opener-policy': 'same-origin', 'cross-origin-embedder-policy': 'require-corp' };
+
+async function isolated(browser, options = {}) {
+  const context = await browser.newContext(options);
+  await context.route('**/*', async (route) => {
+    const response = await route.fetch();
+    await route.fulfill({ response, headers: { ...response.headers(), ...ISOLATION } });
+  });
+  return context;
+}
+
 async function wasmTimings(browser, url) {
-  const page = await browser.newPage();
+  const context = await isolated(browser);
+  const page = await context.newPage();
   // A blank page of the site's own origin: nothing else runs while the wasm is timed.
   await page.route('**/__fourws-bench.html', (r) =>
-    r.fulfill({ contentType: 'text/html; charset=utf-8', body: '<!doctype html><meta charset="utf-8"><title>fourws bench</title>' }));
+    r.fulfill({
+      contentType: 'text/html; charset=utf-8',
+      headers: ISOLATION,
+      body: '<!doctype html><meta charset="utf-8"><title>fourws bench</title>',
+    }));
   await page.goto(url + '__fourws-bench.html');
   const res = await page.evaluate(async (runs) => {
     const api = await import(new URL('pkg/fourws_wasm.js', document.baseURI).href);
@@ -79,7 +97,11 @@ async function wasmTimings(browser, url) {
       return n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
     };
     const time = (per, fn, n = runs) => {
-      let last = fn(); // warm-up (compiles the tiers)
+      // Warm-up for 400 ms at least: V8 first runs wasm from its baseline compiler and swaps in
+      // the optimised code of a function once it is hot (dynamic tiering), in the background.
+      let last;
+      const until = performance.now() + 400;
+      do last = fn(); while (performance.now() < until);
       const ms = [];
       for (let i = 0; i < n; i++) {
         const t0 = performance.now();
@@ -116,12 +138,13 @@ async function wasmTimings(browser, url) {
     for (const r of [...Object.values(rows), ...Object.values(api_rows)]) delete r.last;
     return { rows, api: api_rows, userAgent: navigator.userAgent, crossOriginIsolated: self.crossOriginIsolated === true };
   }, runs);
-  await page.close();
+  await context.close();
   return res;
 }
 
 async function frameTimings(browser, url) {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+  const context = await isolated(browser, { viewport: { width: 1280, height: 900 } });
+  const page = await context.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   await page.goto(url + '?compare=1&kls=-0.3,0,0.3,0.19');
@@ -130,6 +153,9 @@ async function frameTimings(browser, url) {
     document.querySelector('[data-testid="play"]').getAttribute('aria-pressed') === 'true', null, { timeout: 30_000 });
   const hasPredict = (await page.getByTestId('predict').count()) > 0;
   const modes = hasPredict ? ['off', 'drag', 'always'] : ['none'];
+  // Warm-up, every path once hot (V8 swaps in optimised wasm and JS as functions get hot).
+  await page.evaluate(() => window.fourws.setPrediction && window.fourws.setPrediction('always'));
+  await page.waitForTimeout(3000);
   const result = {};
   for (const mode of modes) {
     await page.evaluate((m) => window.fourws.setPrediction && window.fourws.setPrediction(m), mode);
@@ -157,8 +183,9 @@ async function frameTimings(browser, url) {
     delete result[mode].samples;
   }
   const vehicles = await page.evaluate(() => window.fourws.bridge.nveh);
-  await page.close();
-  return { vehicles, seconds: frameSeconds, modes: result, errors };
+  const isolatedPage = await page.evaluate(() => self.crossOriginIsolated === true);
+  await context.close();
+  return { vehicles, seconds: frameSeconds, crossOriginIsolated: isolatedPage, modes: result, errors };
 }
 
 const server = await serve(siteDir);

@@ -7,12 +7,13 @@
 # 2. cargo build -p fourws-wasm --release --target wasm32-unknown-unknown
 # 3. wasm-bindgen --target web  -> web/pkg/   (fourws_wasm.js, fourws_wasm_bg.wasm)
 # 4. wasm-opt -O3 (binaryen from npm) on the .wasm, then a validation by Node's V8
-# 5. uPlot from node_modules -> web/vendor/ (uPlot.esm.js, uPlot.min.css)
+# 5. the experiments catalog -> web/experiments-catalog.json (examples/experiment_catalog.rs);
+#    uPlot from node_modules -> web/vendor/ (uPlot.esm.js, uPlot.min.css)
 # 6. web/ (+ pkg/ + vendor/) -> dist/, checked to be self-contained: relative
 #    paths only, nothing from another origin, nothing the strict CSP would block.
 # Prints the raw and gzipped size of the wasm.
 #
-# web/pkg and web/vendor are generated (git-ignored); dist/ likewise.
+# web/pkg, web/vendor and web/experiments-catalog.json are generated (git-ignored); dist/ likewise.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
 
@@ -64,6 +65,12 @@ rm -rf web/pkg
 mkdir -p web
 cp -R "$stage" web/pkg
 chmod 755 web/pkg
+
+# The experiments page's catalog (figures, labels, notes) from the core, as a static file: its text
+# stays out of the wasm the main page loads (git-ignored, like web/pkg).
+fourws_say "experiments-catalog.json (cargo run -p fourws-core --example experiment_catalog)"
+cargo run -q -p fourws-core --example experiment_catalog -- web/experiments-catalog.json \
+  || fourws_die "could not write web/experiments-catalog.json"
 
 mkdir -p web/vendor
 cp node_modules/uplot/dist/uPlot.esm.js node_modules/uplot/dist/uPlot.min.css web/vendor/

@@ -141,8 +141,9 @@ test('the figures agree with the model\'s claims (MODEL.md §8 e) and with a dir
 
 test('the page stays responsive while an experiment computes, and drops stale results', async ({ page, baseURL }) => {
   const watch = await watchPage(page, baseURL);
-  // Eight cars: the longest run the page makes.
-  await page.goto('./experiments.html?input=ramp&kl=0.1,0.2,-0.1,-0.2,0.5');
+  // Eight cars with RK4 at 1 ms (?method=rk4): the longest run the page makes. (The default, dense
+  // Dormand–Prince, computes eight cars in a few tens of ms: too fast to interrupt or to watch.)
+  await page.goto('./experiments.html?input=ramp&kl=0.1,0.2,-0.1,-0.2,0.5&method=rk4');
   await waitReady(page, watch, 'ramp');
   await expect(page.getByTestId('fig-yaw-rate')).toHaveAttribute('data-series', '8');
   await page.evaluate(() => {
@@ -192,10 +193,25 @@ test('the page stays responsive while an experiment computes, and drops stale re
   // A new request while one is running: the running one stops, only the new one is drawn.
   const before = await page.evaluate(() => ({ ...window.fourwsExperiments.stats }));
   await page.getByTestId('exp-input').selectOption('ramp');
-  // On a quiet machine the ramp may finish before the next request lands: only a request that
-  // found a run in progress can supersede it.
-  const running = await page.evaluate(() => document.querySelector('[data-testid="exp-status"]').textContent !== 'ready');
-  await page.getByTestId('exp-input').selectOption('halfsaw');
+  // Change the input from inside the page the moment the ramp has finished its first car with
+  // at least two to go: the change cancels the run at once (no race with its end), and the
+  // worker, on the next car, must see the cancel and stop.
+  const superseded = await page.evaluate(() => new Promise((resolve, reject) => {
+    const api = window.fourwsExperiments;
+    const t0 = performance.now();
+    const look = () => {
+      const c = api.computing;
+      if (c && c.input === 'ramp' && c.done >= 1 && c.done <= c.total - 2) {
+        const select = document.querySelector('[data-testid="exp-input"]');
+        select.value = 'halfsaw';
+        select.dispatchEvent(new Event('change', { bubbles: true }));
+        resolve({ at: c, computingAfter: api.computing });
+      } else if (performance.now() - t0 > 60_000) reject(new Error('the ramp never ran: ' + JSON.stringify(c)));
+      else setTimeout(look, 0);
+    };
+    look();
+  }));
+  expect(superseded.computingAfter, 'the change stopped the running ramp at once').toBeNull();
   await page.getByTestId('exp-speed').fill('30');
   // The speed change is debounced: the half-saw at the old speed may be ready first. Wait for
   // the job with both changes, then check it.
@@ -211,10 +227,9 @@ test('the page stays responsive while an experiment computes, and drops stale re
   expect(job.input).toBe('halfsaw');
   expect(job.speed).toBe(30);
   const after = await page.evaluate(() => ({ ...window.fourwsExperiments.stats }));
-  if (running) {
-    expect(after.superseded, 'the running request was superseded').toBeGreaterThan(before.superseded);
-    expect(after.cancelledInWorker, 'the worker stopped the stale run').toBeGreaterThan(before.cancelledInWorker);
-  }
+  expect(after.superseded, 'the running request was superseded').toBeGreaterThan(before.superseded);
+  expect(after.cancelledInWorker, `the worker stopped the stale ramp (cancelled after car ${superseded.at.done} of ${superseded.at.total})`)
+    .toBeGreaterThan(before.cancelledInWorker);
   const steer = await page.evaluate(() => window.fourwsExperiments.figure('steer'));
   expect(steer.series[0].x[200]).toBeCloseTo(2.0, 9);
   expect(steer.reference.y[200], 'the half-saw input (0 at 2.0 s) is drawn, not the ramp (2°)').toBeCloseTo(0, 9);

@@ -24,6 +24,8 @@ import { RunHistory } from './history.js';
 import { ParamsPanel } from './params-panel.js';
 import { WideRange } from './wide-range.js';
 import { makeFastForward } from './fast-forward.js';
+import { FrameStats } from './frame-stats.js';
+import { Prediction } from './prediction.js';
 import { parseQuery, buildQuery, AddressWriter, errorText } from './url-state.js';
 import { download, composePng, scenarioConfig, fileNum } from './export.js';
 import {
@@ -731,21 +733,39 @@ function start(bridge, uPlot) {
   });
 
   let last = -1;
+  // The predicted paths (prediction.js) and the frame loop's own timing (frame-stats.js).
+  const prediction = new Prediction(bridge, view, document.querySelector('.view-tools'), $('sliders'));
+  view.overlay = prediction;
+  const frameStats = new FrameStats();
+
   function frame(now) {
     requestAnimationFrame(frame);
     let dt = last < 0 ? 0 : (now - last) / 1000;
     last = now;
     if (!(dt >= 0)) dt = 0;
     if (dt > MAX_WALL_DT_S) dt = MAX_WALL_DT_S;
+    frameStats.begin();
     tick(dt);
+    frameStats.lap(4);
+    // uPlot draws in a microtask queued by plots.render(): end the frame's timing after it.
+    queueMicrotask(endFrame);
   }
+  const endFrame = () => {
+    frameStats.lap(3);
+    frameStats.end();
+  };
 
   /** One frame's update for `dt` s of wall time: the frame loop's, and fastForward's (fast-forward.js). */
   function tick(dt) {
     state.frame++;
     if (state.running && dt > 0) simulate(dt * state.timeScale);
+    frameStats.lap(0);
+    prediction.update();
+    frameStats.lap(1);
     view.draw();
+    frameStats.lap(2);
     plots.render();
+    frameStats.lap(3);
     if (state.readoutsDue && (!state.running || state.frame % READOUT_EVERY_FRAMES === 0)) {
       state.readoutsDue = false;
       updateReadouts();
@@ -776,6 +796,12 @@ function start(bridge, uPlot) {
       return bridge.sim; // a getter: Reset after a crash makes a fresh one
     },
     wasm: bridge.wasm, api: bridge.api, bridge, settings, fastForward,
+    prediction: () => prediction.snapshot(),
+    setPrediction: (mode) => prediction.setMode(mode),
+    frameStats: (opts) => {
+      if (opts && opts.reset) frameStats.reset();
+      return frameStats.summary();
+    },
   });
 }
 

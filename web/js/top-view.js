@@ -70,6 +70,7 @@ export class TopView {
     this.cssH = 1;
     this.dpr = 1;
     this.dirty = true;
+    this.overlay = null; // {draw(ctx, view)} drawn in world coordinates after the paths (prediction.js)
     this.camera = new Camera(this);
 
     // The cars' current pose and motion, set by update(); `car` is the first.
@@ -287,6 +288,7 @@ export class TopView {
     for (let v = 0; v < this.nveh; v++) {
       if (this.isShown(v)) this._drawTrail(ctx, this.trails[v], this.cars[v], this.trailColour(v));
     }
+    if (this.overlay) this.overlay.draw(ctx, this); // the predicted paths (prediction.js), under the cars
     for (let v = 0; v < this.nveh; v++) {
       if (this.isShown(v) && this.finite(this.cars[v])) this._drawTurnCentre(ctx, this.cars[v]);
     }
@@ -384,10 +386,21 @@ export class TopView {
     ctx.strokeStyle = colour;
     ctx.beginPath();
     let i = t.index(0);
-    ctx.moveTo(t.x[i], t.y[i]);
-    for (let k = 1; k < t.length; k++) {
+    let lx = t.x[i], ly = t.y[i];
+    ctx.moveTo(lx, ly);
+    // Points closer than a pixel and a half on screen to the last one drawn are skipped (the
+    // path's sagitta over such a chord is far below a pixel): zoomed out, a long run draws a
+    // fraction of its points, and the frame stays cheap (bench/results/bench.md).
+    const skip = 1.5 / this.camera.scale, skip2 = skip * skip;
+    const lastK = t.length - 1;
+    for (let k = 1; k <= lastK; k++) {
       i = t.index(k);
-      ctx.lineTo(t.x[i], t.y[i]);
+      const x = t.x[i], y = t.y[i];
+      const dx = x - lx, dy = y - ly;
+      if (k < lastK && dx * dx + dy * dy < skip2) continue;
+      ctx.lineTo(x, y);
+      lx = x;
+      ly = y;
     }
     // Join the last stored point to the car, so the path ends under it.
     if (this.finite(car)) ctx.lineTo(car.x, car.y);

@@ -16,7 +16,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use fourws_core::experiments::{Input, INPUTS, KL_CASES};
-use fourws_core::workloads::{self, RampMethod};
+use fourws_core::workloads::{self, Checksum, RampMethod};
 use fourws_core::Params;
 
 const N_EVAL: u32 = 20_000;
@@ -117,8 +117,8 @@ fn main() {
     let (row, _) = time("rk4_step", N_STEP as f64, runs, || workloads::rk4_steps(&p, black_box(N_STEP)));
     rows.push(row);
     for (name, method) in [("ramp_rk4", RampMethod::Rk4), ("ramp_dopri5", RampMethod::Dopri5), ("ramp_dense", RampMethod::Dense)] {
-        let mut sum = 0.0;
-        let (mut row, s) = time(name, 1.0, runs, || workloads::ramp(&p, black_box(method), &mut sum).expect("ramp"));
+        let mut sum = Checksum::yaw_rate();
+        let (mut row, s) = time(name, 1.0, runs, || workloads::ramp(&p, black_box(method), &mut |s| sum.add(s)).expect("ramp"));
         row.extra = format!(
             ",\"evaluations\":{},\"accepted\":{},\"rejected\":{},\"output_steps\":{},\"r_final_rad_s\":{:e}",
             s.evaluations, s.accepted, s.rejected, s.steps, s.final_state.r_rad_s
@@ -126,9 +126,10 @@ fn main() {
         rows.push(row);
     }
     for (name, dense) in [("experiment3_dense", true), ("experiment3_rk4", false)] {
-        let mut sum = 0.0;
-        let (mut row, ev) =
-            time(name, 1.0, runs.min(7), || workloads::experiment(&p, ramp_input, &kls, black_box(dense), &mut sum).expect("experiment"));
+        let mut sum = Checksum::yaw_rate();
+        let (mut row, ev) = time(name, 1.0, runs.min(7), || {
+            workloads::experiment(&p, ramp_input, &kls, black_box(dense), &mut |s| sum.add(s)).expect("experiment")
+        });
         row.extra = format!(",\"evaluations\":{ev},\"cars\":{}", kls.len());
         rows.push(row);
     }

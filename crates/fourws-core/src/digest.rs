@@ -38,14 +38,15 @@ pub fn golden_run_digest() -> u64 {
     use crate::inputs::{Inputs, Longitudinal, RearSteer};
     use crate::integrate::Method;
     use crate::params::Params;
-    use crate::run::{run, RunConfig};
+    use crate::run::{run_scenario, RunConfig};
     use crate::scenario::{Scenario, ScenarioKind};
 
     let params = Params::paper();
     let base = Inputs { steer_front_rad: 0.0, rear_steer: RearSteer::Ratio(0.3), longitudinal: Longitudinal::Hold };
     let drive = Scenario::new(ScenarioKind::Saw).with_amplitude_deg(2.0).drive(base);
     let cfg = RunConfig { duration_s: 3.0, dt_s: 1.0e-3, method: Method::Rk4, every: 1 };
-    match run(&params, &State::straight(20.0), &drive, &cfg, |_| {}) {
+    // Through the non-generic `run_scenario`: the same RK4 run, one compiled copy in the wasm.
+    match run_scenario(&params, &State::straight(20.0), &drive, &cfg, None, &mut |_| {}) {
         Ok(summary) => state_digest(&summary.final_state),
         // The golden run is inside every range; an error here is itself a change of results.
         Err(_) => 0,

@@ -80,34 +80,45 @@ pub enum Error {
     },
 }
 
-impl fmt::Display for Error {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl Error {
+    /// Writes the message of [`Display`](fmt::Display) with every number written as `num(x)`
+    /// displays (Display itself passes the f64 through: Rust's `{}`). For a caller that formats
+    /// numbers its own way — the wasm adapter formats them through JS, which leaves the core
+    /// formatter's float code out of its binary — and must print the very same text.
+    pub fn write_message<W: fmt::Write + ?Sized, N: fmt::Display>(&self, f: &mut W, num: impl Fn(f64) -> N) -> fmt::Result {
         match *self {
             Error::ParamOutOfRange { name, value, min, max } => {
-                write!(f, "parameter {name} = {value} is outside its allowed range [{min}, {max}]")
+                write!(f, "parameter {name} = {} is outside its allowed range [{}, {}]", num(value), num(min), num(max))
             }
             Error::ParamConstraint { name, value, rule, limit } => {
-                write!(f, "parameter {name} = {value} {rule} (= {limit})")
+                write!(f, "parameter {name} = {} {rule} (= {})", num(value), num(limit))
             }
             Error::BadOption { name, allowed } => write!(f, "option {name} must be one of: {allowed}"),
             Error::UnknownParameter => write!(f, "unknown parameter"),
             Error::InputOutOfRange { name, value, min, max } => {
-                write!(f, "input {name} = {value} is outside its allowed range [{min}, {max}]")
+                write!(f, "input {name} = {} is outside its allowed range [{}, {}]", num(value), num(min), num(max))
             }
             Error::BadTable { name, reason } => write!(f, "table {name}: {reason}"),
             Error::NonFinite { t_s, state } => write!(
                 f,
-                "the state became non-finite ({state}) at t = {t_s} s: the run was stopped; \
-                 reduce the step or bring the inputs back into the model's range"
+                "the state became non-finite ({state}) at t = {} s: the run was stopped; \
+                 reduce the step or bring the inputs back into the model's range",
+                num(t_s)
             ),
             Error::Singular { t_s } => {
-                write!(f, "the acceleration system became singular at t = {t_s} s (check the masses and inertias)")
+                write!(f, "the acceleration system became singular at t = {} s (check the masses and inertias)", num(t_s))
             }
             Error::NoSteadyState { reason } => write!(f, "no steady turn found: {reason}"),
             Error::StepTooSmall { t_s } => {
-                write!(f, "the adaptive integrator gave up at t = {t_s} s: its step fell below its floor or it used up its step budget (loosen rtol/atol, or bring the parameters back into a vehicle's range)")
+                write!(f, "the adaptive integrator gave up at t = {} s: its step fell below its floor or it used up its step budget (loosen rtol/atol, or bring the parameters back into a vehicle's range)", num(t_s))
             }
         }
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.write_message(f, |x| x)
     }
 }
 

@@ -603,6 +603,116 @@ pub fn experiment_run_dense<F: FnMut(&Sample)>(
     run_dense(params, &State::straight(speed_m_s), &drive, &run_config(every), DENSE_RTOL, DENSE_ATOL, emit)
 }
 
+/// The whole catalog as JSON, for the page's experiments view (`web/experiments.html`): scripts/
+/// build.sh writes it to `experiments-catalog.json` beside the page (examples/
+/// experiment_catalog.rs), so that the text stays out of the wasm the main page loads. Keys are
+/// camelCase: `{speedMps, amplitudeDeg, durationS, dtS, plotEvery, pageMethod, notesCheckedFor,
+/// kls: [{kl, label, colour}], referenceColour, inputs: [{id, title, paper, note}], figures: [{id,
+/// title, x: {channel, label, unit, scale}, y: {…}, reference: {channel, label} | null, notes:
+/// [{paperFigure, paper, model}] (one per input, in inputs order)}]}`; display value = channel
+/// value × scale.
+pub fn write_catalog_json<W: core::fmt::Write>(w: &mut W) -> core::fmt::Result {
+    fn s<W: core::fmt::Write>(w: &mut W, text: &str) -> core::fmt::Result {
+        w.write_char('"')?;
+        for c in text.chars() {
+            match c {
+                '"' => w.write_str("\\\"")?,
+                '\\' => w.write_str("\\\\")?,
+                '\n' => w.write_str("\\n")?,
+                c if (c as u32) < 0x20 => write!(w, "\\u{:04x}", c as u32)?,
+                c => w.write_char(c)?,
+            }
+        }
+        w.write_char('"')
+    }
+    fn axis<W: core::fmt::Write>(w: &mut W, a: &Axis) -> core::fmt::Result {
+        w.write_str("{\"channel\":")?;
+        s(w, a.channel)?;
+        w.write_str(",\"label\":")?;
+        s(w, a.label)?;
+        w.write_str(",\"unit\":")?;
+        s(w, a.unit)?;
+        write!(w, ",\"scale\":{}}}", a.scale)
+    }
+    write!(
+        w,
+        "{{\"speedMps\":{},\"amplitudeDeg\":{},\"durationS\":{},\"dtS\":{},\"plotEvery\":{},\"pageMethod\":",
+        SPEED_M_S, AMPLITUDE_DEG, DURATION_S, DT_S, PLOT_EVERY
+    )?;
+    s(w, DENSE_METHOD)?;
+    w.write_str(",\"notesCheckedFor\":")?;
+    s(w, NOTES_CHECKED_FOR)?;
+    w.write_str(",\"kls\":[")?;
+    for (i, k) in KL_CASES.iter().enumerate() {
+        if i > 0 {
+            w.write_char(',')?;
+        }
+        write!(w, "{{\"kl\":{},\"label\":", k.kl)?;
+        s(w, k.label)?;
+        w.write_str(",\"colour\":")?;
+        s(w, k.colour)?;
+        w.write_char('}')?;
+    }
+    w.write_str("],\"referenceColour\":")?;
+    s(w, REFERENCE_COLOUR)?;
+    w.write_str(",\"inputs\":[")?;
+    for (i, input) in INPUTS.iter().enumerate() {
+        if i > 0 {
+            w.write_char(',')?;
+        }
+        w.write_str("{\"id\":")?;
+        s(w, input.id)?;
+        w.write_str(",\"title\":")?;
+        s(w, input.title)?;
+        w.write_str(",\"paper\":")?;
+        s(w, input.paper)?;
+        w.write_str(",\"note\":")?;
+        s(w, input.note)?;
+        w.write_char('}')?;
+    }
+    w.write_str("],\"figures\":[")?;
+    for (i, f) in FIGURES.iter().enumerate() {
+        if i > 0 {
+            w.write_char(',')?;
+        }
+        w.write_str("{\"id\":")?;
+        s(w, f.id)?;
+        w.write_str(",\"title\":")?;
+        s(w, f.title)?;
+        w.write_str(",\"x\":")?;
+        axis(w, &f.x)?;
+        w.write_str(",\"y\":")?;
+        axis(w, &f.y)?;
+        w.write_str(",\"reference\":")?;
+        match &f.reference {
+            Some(r) => {
+                w.write_str("{\"channel\":")?;
+                s(w, r.channel)?;
+                w.write_str(",\"label\":")?;
+                s(w, r.label)?;
+                w.write_char('}')?;
+            }
+            None => w.write_str("null")?,
+        }
+        w.write_str(",\"notes\":[")?;
+        for (j, n) in f.notes.iter().enumerate() {
+            if j > 0 {
+                w.write_char(',')?;
+            }
+            match n.paper_figure {
+                Some(x) => write!(w, "{{\"paperFigure\":{x},\"paper\":")?,
+                None => w.write_str("{\"paperFigure\":null,\"paper\":")?,
+            }
+            s(w, n.paper)?;
+            w.write_str(",\"model\":")?;
+            s(w, n.model)?;
+            w.write_char('}')?;
+        }
+        w.write_str("]}")?;
+    }
+    w.write_str("]}\n")
+}
+
 #[cfg(all(test, feature = "std"))]
 mod tests {
     use super::*;

@@ -47,6 +47,6 @@ pub use error::Error;
 pub use inputs::{Inputs, KlTable, Longitudinal, RearSteer};
 pub use integrate::{Dopri5, Method, Rk4};
 pub use params::{AeroModel, EngineModel, ParamSpec, Params, Preset, TyreModel, PARAM_SPECS};
-pub use run::{run, run_dense, step, step_with, RunConfig, RunSummary};
+pub use run::{run, run_dense, run_scenario, step, step_with, RunConfig, RunSummary};
 pub use scenario::{Scenario, ScenarioKind, SteerTable};
 pub use state::State;

@@ -12,7 +12,7 @@ use crate::dynamics::{evaluate, Outputs};
 use crate::error::{check_input, Error};
 use crate::integrate::{Dopri5, Method, Rk4, System};
 use crate::params::Params;
-use crate::scenario::Drive;
+use crate::scenario::{Drive, ScenarioDrive};
 use crate::state::{State, N_STATES};
 
 /// Largest fixed step accepted, s.
@@ -31,6 +31,9 @@ pub struct VehicleSystem<'a, D: Drive> {
 }
 
 impl<D: Drive> System<N_STATES> for VehicleSystem<'_, D> {
+    // Not inlined: the integrators call it at several stages, and one copy keeps the wasm small
+    // (the call costs nothing next to the evaluation).
+    #[inline(never)]
     fn derivative(&mut self, t: f64, y: &[f64; N_STATES], dy: &mut [f64; N_STATES]) -> Result<(), Error> {
         *dy = evaluate(self.params, t, y, &self.drive.inputs_at(t))?.derivative;
         Ok(())
@@ -297,4 +300,22 @@ pub fn run_dense<D: Drive, F: FnMut(&Sample)>(
         accepted: st.accepted,
         rejected: st.rejected,
     })
+}
+
+/// [`run`] (RK4 or Dormand–Prince as `cfg.method` says) or, with `dense = Some((rtol, atol))`,
+/// [`run_dense`], for a scenario, the samples going to a `dyn` sink. Not generic: every caller
+/// shares one compiled instance of each integrator (the wasm adapter's runs and its timing
+/// exports, `fourws_core::workloads`), which keeps the adapter's wasm small.
+pub fn run_scenario(
+    params: &Params,
+    initial: &State,
+    drive: &ScenarioDrive,
+    cfg: &RunConfig,
+    dense: Option<(f64, f64)>,
+    emit: &mut dyn FnMut(&Sample),
+) -> Result<RunSummary, Error> {
+    match dense {
+        Some((rtol, atol)) => run_dense(params, initial, drive, cfg, rtol, atol, emit),
+        None => run(params, initial, drive, cfg, emit),
+    }
 }

@@ -2,6 +2,9 @@
 //! the wasm adapter's timing exports (`fourws-wasm` `bench_js.rs`) run exactly the same code,
 //! and a wasm/native ratio compares like with like. Nothing here measures time: callers time
 //! the calls. Each returns a checksum (or the run's summary) so the work cannot be optimised away.
+//! Runs go through [`run_scenario`] and the RK4 steps use a [`ScenarioDrive`]: the very
+//! compiled instances that the adapter's `runExperiment` and `scenarioCsv` use, so its timing
+//! exports add next to nothing to its wasm.
 
 use crate::dynamics::evaluate;
 use crate::error::Error;
@@ -9,9 +12,10 @@ use crate::experiments::{base_inputs, Input, DENSE_ATOL, DENSE_RTOL, DURATION_S,
 use crate::inputs::{Inputs, Longitudinal, RearSteer};
 use crate::integrate::Method;
 use crate::params::Params;
-use crate::run::{run, run_dense, step, RunConfig, RunSummary};
-use crate::scenario::{Scenario, ScenarioKind};
+use crate::run::{run_scenario, step_with, RunConfig, RunSummary};
+use crate::scenario::{Scenario, ScenarioDrive, ScenarioKind};
 use crate::state::State;
+use crate::Sample;
 
 /// A state in the middle of a turn (20 m/s, 2° steer, Kl = 0.3): X, Y, ψ, u, v, r, φ, p, θ, q.
 pub const MID_STATE: [f64; 10] = [12.0, 0.4, 0.05, 20.0, -0.04, 0.034, -0.0024, 0.001, 0.0002, 0.0001];
@@ -39,14 +43,14 @@ pub fn evaluations(p: &Params, n: u32) -> f64 {
     acc
 }
 
-/// `n` library RK4 steps of 1 ms ([`crate::step`], outputs returned) from [`MID_STATE`] with
-/// [`mid_inputs`]; returns the final yaw rate plus the sum of the lateral accelerations.
+/// `n` library RK4 steps of 1 ms ([`crate::step_with`], outputs returned) from [`MID_STATE`]
+/// with [`mid_inputs`] held; returns the final yaw rate plus the sum of the lateral accelerations.
 pub fn rk4_steps(p: &Params, n: u32) -> f64 {
-    let inputs = mid_inputs();
+    let drive: ScenarioDrive = Scenario::new(ScenarioKind::Constant).with_amplitude_deg(2.0).drive(mid_inputs());
     let mut st = State::from_vector(0.0, &MID_STATE);
     let mut acc = 0.0;
     for _ in 0..n {
-        match step(p, &mut st, &inputs, 1.0e-3) {
+        match step_with(p, &mut st, &drive, 1.0e-3) {
             Ok(out) => acc += out.ay_m_s2,
             Err(_) => return f64::NAN,
         }
@@ -78,22 +82,18 @@ impl RampMethod {
 }
 
 /// The paper's 10 s ramp (MODEL.md §6: 0 until 0.5 s, to 2° over 1 s, held) at 20 m/s, hold
-/// mode, Kl = 0; `checksum` receives the sum of every emitted yaw rate.
-pub fn ramp(p: &Params, method: RampMethod, checksum: &mut f64) -> Result<RunSummary, Error> {
+/// mode, Kl = 0; every kept sample goes to `emit`.
+pub fn ramp(p: &Params, method: RampMethod, emit: &mut dyn FnMut(&Sample)) -> Result<RunSummary, Error> {
     let drive = Scenario::new(ScenarioKind::Ramp).drive(Inputs::default());
     let start = State::straight(SPEED_M_S);
-    let r = crate::channels::index_of("r").unwrap_or(0);
-    let mut acc = 0.0;
-    let out = match method {
-        RampMethod::Rk4 => run(p, &start, &drive, &RunConfig::default(), |s| acc += s[r]),
+    match method {
+        RampMethod::Rk4 => run_scenario(p, &start, &drive, &RunConfig::default(), None, emit),
         RampMethod::Dopri5 => {
             let cfg = RunConfig { dt_s: 0.01, method: Method::Dopri5 { rtol: 1e-6, atol: 1e-6 }, ..RunConfig::default() };
-            run(p, &start, &drive, &cfg, |s| acc += s[r])
+            run_scenario(p, &start, &drive, &cfg, None, emit)
         }
-        RampMethod::Dense => run_dense(p, &start, &drive, &experiment_config(), DENSE_RTOL, DENSE_ATOL, |s| acc += s[r]),
-    };
-    *checksum += acc;
-    out
+        RampMethod::Dense => run_scenario(p, &start, &drive, &experiment_config(), Some((DENSE_RTOL, DENSE_ATOL)), emit),
+    }
 }
 
 fn experiment_config() -> RunConfig {
@@ -101,24 +101,36 @@ fn experiment_config() -> RunConfig {
 }
 
 /// The page's experiment: `input` for every Kl in `kls`, 10 s at 20 m/s in hold mode, a sample
-/// every 10 ms (as `runExperiment` computes it, without collecting the samples), with dense
-/// Dormand–Prince (`dense`) or RK4 at 1 ms. Returns the evaluations; `checksum` receives the
-/// sum of every emitted yaw rate.
-pub fn experiment(p: &Params, input: &Input, kls: &[f64], dense: bool, checksum: &mut f64) -> Result<u64, Error> {
-    let r = crate::channels::index_of("r").unwrap_or(0);
+/// every 10 ms to `emit` (as `runExperiment` computes it), with dense Dormand–Prince (`dense`)
+/// or RK4 at 1 ms. Returns the evaluations.
+pub fn experiment(p: &Params, input: &Input, kls: &[f64], dense: bool, emit: &mut dyn FnMut(&Sample)) -> Result<u64, Error> {
     let mut evaluations = 0;
     for &kl in kls {
         let drive = input.scenario().drive(base_inputs(kl));
         let start = State::straight(SPEED_M_S);
         let cfg = experiment_config();
-        let mut acc = 0.0;
-        let s = if dense {
-            run_dense(p, &start, &drive, &cfg, DENSE_RTOL, DENSE_ATOL, |s| acc += s[r])?
-        } else {
-            run(p, &start, &drive, &cfg, |s| acc += s[r])?
-        };
+        let s = run_scenario(p, &start, &drive, &cfg, dense.then_some((DENSE_RTOL, DENSE_ATOL)), &mut *emit)?;
         evaluations += s.evaluations;
-        *checksum += acc;
     }
     Ok(evaluations)
+}
+
+/// A sink for [`ramp`] and [`experiment`]: adds up one channel of every sample.
+pub struct Checksum {
+    /// The channel added up.
+    pub channel: usize,
+    /// The sum so far.
+    pub sum: f64,
+}
+
+impl Checksum {
+    /// Adds up the yaw rate.
+    pub fn yaw_rate() -> Checksum {
+        Checksum { channel: crate::channels::index_of("r").unwrap_or(0), sum: 0.0 }
+    }
+
+    /// Adds `s`.
+    pub fn add(&mut self, s: &Sample) {
+        self.sum += s[self.channel];
+    }
 }

@@ -5,7 +5,7 @@
 //! code the page runs anyway).
 
 use fourws_core::experiments::{INPUTS, KL_CASES};
-use fourws_core::workloads::{self, RampMethod};
+use fourws_core::workloads::{self, Checksum, RampMethod};
 use fourws_core::Params;
 use wasm_bindgen::prelude::*;
 
@@ -27,9 +27,9 @@ pub fn bench_step(n: u32) -> f64 {
 #[wasm_bindgen(js_name = benchRamp)]
 pub fn bench_ramp(method: &str) -> Result<Vec<f64>, JsError> {
     let m = RampMethod::from_name(method).ok_or_else(|| JsError::new("method must be rk4, dopri5 or dense"))?;
-    let mut sum = 0.0;
-    let s = workloads::ramp(&Params::paper(), m, &mut sum).map_err(crate::js_err)?;
-    Ok(vec![s.evaluations as f64, s.accepted as f64, s.rejected as f64, s.final_state.r_rad_s, sum])
+    let mut sum = Checksum::yaw_rate();
+    let s = workloads::ramp(&Params::paper(), m, &mut |s| sum.add(s)).map_err(crate::js_err)?;
+    Ok(vec![s.evaluations as f64, s.accepted as f64, s.rejected as f64, s.final_state.r_rad_s, sum.sum])
 }
 
 /// The page's experiment computed in the core only (no samples collected): the ramp for the
@@ -37,8 +37,8 @@ pub fn bench_ramp(method: &str) -> Result<Vec<f64>, JsError> {
 /// `[evaluations, checksum]`.
 #[wasm_bindgen(js_name = benchExperiment)]
 pub fn bench_experiment(dense: bool) -> Result<Vec<f64>, JsError> {
-    let mut sum = 0.0;
+    let mut sum = Checksum::yaw_rate();
     let kls = KL_CASES.map(|k| k.kl);
-    let ev = workloads::experiment(&Params::paper(), &INPUTS[0], &kls, dense, &mut sum).map_err(crate::js_err)?;
-    Ok(vec![ev as f64, sum])
+    let ev = workloads::experiment(&Params::paper(), &INPUTS[0], &kls, dense, &mut |s| sum.add(s)).map_err(crate::js_err)?;
+    Ok(vec![ev as f64, sum.sum])
 }

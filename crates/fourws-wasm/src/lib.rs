@@ -3,23 +3,35 @@
 //! A thin wasm-bindgen adapter over `fourws-core` for the page (see `API.md` beside this
 //! crate). The per-frame path is one call: [`Simulator::advance`] steps every vehicle in
 //! 1 ms RK4 substeps and writes samples into a buffer allocated once, which JS reads through
-//! a `Float64Array` view of wasm memory. serde-wasm-bindgen is used only on rare paths
-//! (schemas, parameters, experiments). JS must call `free()` on a `Simulator` it discards.
+//! a `Float64Array` view of wasm memory. Plain JS objects (schemas, parameters, run settings,
+//! the experiments catalog) are read and built with `js_sys::Reflect` on those rare paths
+//! (js.rs), not serde, which keeps the wasm small. JS must call `free()` on a `Simulator` it
+//! discards.
 #![warn(missing_docs)]
 
 mod bench_js;
-mod experiments_js;
+mod js;
 mod live;
+#[doc(hidden)]
+pub mod num;
 mod params_js;
 mod schema;
+#[cfg(target_arch = "wasm32")]
+mod small_alloc;
+
+#[cfg(target_arch = "wasm32")]
+#[global_allocator]
+static ALLOC: small_alloc::SmallAlloc = small_alloc::SmallAlloc::new();
 
 pub use bench_js::{bench_evaluate, bench_experiment, bench_ramp, bench_step};
-pub use experiments_js::experiment_catalog;
 pub use live::Simulator;
 
 use fourws_core::experiments::{DENSE_ATOL, DENSE_RTOL};
-use fourws_core::{channels, csv, run, run_dense, Inputs, Longitudinal, Method, RearSteer, RunConfig, Scenario, ScenarioKind, State};
-use serde::Deserialize;
+use fourws_core::scenario::ScenarioDrive;
+use fourws_core::{
+    channels, csv, Inputs, Longitudinal, Method, Params, RearSteer, RunConfig, Sample, Scenario, ScenarioKind,
+    State,
+};
 use wasm_bindgen::prelude::*;
 
 /// Version of this build (the crate version).
@@ -35,73 +47,61 @@ pub fn golden_digest() -> Result<String, JsError> {
 }
 
 /// Settings of a scripted scenario run (`scenarioCsv`, `runExperiment`).
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase")]
 struct RunRequest {
     input: String,
-    #[serde(default)]
     kl: f64,
-    #[serde(default)]
     kls: Vec<f64>,
-    #[serde(default = "default_speed")]
     speed: f64,
-    #[serde(default = "default_duration")]
     duration: f64,
-    #[serde(default = "default_dt")]
     dt: f64,
-    #[serde(default = "default_amplitude")]
     amplitude_deg: f64,
-    #[serde(default = "default_mode")]
     mode: String,
-    #[serde(default)]
     throttle: f64,
-    #[serde(default)]
     brake_torque: f64,
-    #[serde(default = "default_every")]
     every: usize,
-    #[serde(default)]
-    params: Option<JsValueHolder>,
+    /// Params arrive as an arbitrary JS object; they are decoded field by field (see params_js).
+    params: Option<JsValue>,
     /// `runExperiment` only: `'dense'` (default) or `'rk4'`.
-    #[serde(default)]
     method: Option<String>,
 }
 
-/// Params arrive as an arbitrary JS object; they are decoded field by field (see params_js).
-#[derive(Deserialize)]
-#[serde(transparent)]
-struct JsValueHolder(#[serde(with = "serde_wasm_bindgen::preserve")] JsValue);
+const RUN_FIELDS: [&str; 13] = [
+    "input", "kl", "kls", "speed", "duration", "dt", "amplitudeDeg", "mode", "throttle", "brakeTorque", "every", "params",
+    "method",
+];
 
-fn default_speed() -> f64 {
-    20.0
-}
-fn default_duration() -> f64 {
-    10.0
-}
-fn default_dt() -> f64 {
-    1.0e-3
-}
-fn default_amplitude() -> f64 {
-    2.0
-}
-fn default_mode() -> String {
-    "hold".to_string()
-}
-fn default_every() -> usize {
-    1
+/// A core error as a JS Error, with the CLI's text (numbers formatted through JS: num.rs).
+fn js_err(e: fourws_core::Error) -> JsError {
+    JsError::new(&num::error_text(&e))
 }
 
-fn js_err(e: impl core::fmt::Display) -> JsError {
-    JsError::new(&e.to_string())
+fn fmt_err(_: core::fmt::Error) -> JsError {
+    JsError::new("the CSV text could not be written")
 }
 
 impl RunRequest {
     fn parse(config: JsValue) -> Result<RunRequest, JsError> {
-        serde_wasm_bindgen::from_value(config).map_err(|e| JsError::new(&format!("run settings: {e}")))
+        let f = js::Fields::new(&config, "run settings", &RUN_FIELDS)?;
+        Ok(RunRequest {
+            input: f.required_string("input")?,
+            kl: f.num("kl", 0.0)?,
+            kls: f.numbers("kls")?,
+            speed: f.num("speed", 20.0)?,
+            duration: f.num("duration", 10.0)?,
+            dt: f.num("dt", 1.0e-3)?,
+            amplitude_deg: f.num("amplitudeDeg", 2.0)?,
+            mode: f.string("mode")?.unwrap_or_else(|| "hold".to_string()),
+            throttle: f.num("throttle", 0.0)?,
+            brake_torque: f.num("brakeTorque", 0.0)?,
+            every: f.whole("every", 1)?,
+            params: f.value("params"),
+            method: f.string("method")?,
+        })
     }
 
     fn params(&self) -> Result<fourws_core::Params, JsError> {
         match &self.params {
-            Some(p) => params_js::params_from_js(&p.0),
+            Some(p) => params_js::params_from_js(p),
             None => Ok(fourws_core::Params::paper()),
         }
     }
@@ -134,7 +134,7 @@ fn check_speed(speed: f64) -> Result<(), JsError> {
     if speed.is_finite() && (0.0..=fourws_core::inputs::SPEED_MAX_M_S).contains(&speed) {
         Ok(())
     } else {
-        Err(JsError::new(&format!("speed = {speed} is outside its allowed range [0, 60] m/s")))
+        Err(JsError::new(&format!("speed = {} is outside its allowed range [0, 60] m/s", num::Disp(speed))))
     }
 }
 
@@ -151,17 +151,8 @@ pub fn scenario_csv(config: JsValue) -> Result<String, JsError> {
     let base = Inputs { steer_front_rad: 0.0, rear_steer: RearSteer::Ratio(req.kl), longitudinal: req.longitudinal()? };
     let drive = sc.drive(base);
     let mut out = String::new();
-    csv::write_header(&mut out).map_err(js_err)?;
-    let mut fmt_err = None;
-    run(&params, &State::straight(req.speed), &drive, &req.config(), |s| {
-        if let Err(e) = csv::write_row(&mut out, s) {
-            fmt_err = Some(e);
-        }
-    })
-    .map_err(js_err)?;
-    if let Some(e) = fmt_err {
-        return Err(js_err(e));
-    }
+    csv::write_header(&mut out).map_err(fmt_err)?;
+    run_scenario(&params, &State::straight(req.speed), &drive, &req.config(), false, &mut |s| num::csv_row(&mut out, s))?;
     Ok(out)
 }
 
@@ -190,14 +181,23 @@ pub fn run_experiment(config: JsValue) -> Result<Vec<f64>, JsError> {
     for &kl in &req.kls {
         let base = Inputs { steer_front_rad: 0.0, rear_steer: RearSteer::Ratio(kl), longitudinal: req.longitudinal()? };
         let drive = sc.drive(base);
-        let start = State::straight(req.speed);
-        if dense {
-            run_dense(&params, &start, &drive, &cfg, DENSE_RTOL, DENSE_ATOL, |s| out.extend_from_slice(s)).map_err(js_err)?;
-        } else {
-            run(&params, &start, &drive, &cfg, |s| out.extend_from_slice(s)).map_err(js_err)?;
-        }
+        run_scenario(&params, &State::straight(req.speed), &drive, &cfg, dense, &mut |s| out.extend_from_slice(s))?;
     }
     Ok(out)
+}
+
+/// RK4 (as the CLI) or dense Dormand–Prince (the page's tolerances) into `emit`, through the
+/// core's one non-generic instance (which the timing exports of bench_js.rs use too).
+fn run_scenario(
+    params: &Params,
+    start: &State,
+    drive: &ScenarioDrive,
+    cfg: &RunConfig,
+    dense: bool,
+    emit: &mut dyn FnMut(&Sample),
+) -> Result<(), JsError> {
+    fourws_core::run_scenario(params, start, drive, cfg, dense.then_some((DENSE_RTOL, DENSE_ATOL)), emit).map_err(js_err)?;
+    Ok(())
 }
 
 pub use schema::{channel_list, input_schema, option_schema, param_schema, preset_params, scenario_list, validate_params};

@@ -20,6 +20,12 @@ const MAX_SUBSTEPS: usize = (FRAME_DT_MAX_S / DT_S) as usize + 1;
 /// Longest prediction horizon, s.
 pub const PREDICT_MAX_S: f64 = 20.0;
 const PREDICT_MAX_POINTS: usize = 2001;
+/// Longest prediction step, s.
+pub const PREDICT_DT_MAX_S: f64 = 0.1;
+/// Below this speed the prediction sub-steps (see `predict`), m/s.
+const PREDICT_SLOW_M_S: f64 = 5.0;
+/// Largest prediction substep below [`PREDICT_SLOW_M_S`], s.
+const PREDICT_SLOW_DT_S: f64 = 0.025;
 /// |sideslip| beyond which a vehicle counts as spun, rad (30°).
 const SPUN_SIDESLIP_RAD: f64 = 30.0 * core::f64::consts::PI / 180.0;
 
@@ -75,11 +81,22 @@ pub struct Simulator {
     status_codes: Vec<f64>,
 }
 
+/// `t` with three decimals, as `{:.3}` writes it for a time ≥ 0, without pulling in the
+/// formatter's exact-precision float code (several KB of wasm) for this one message.
+fn millis(t: f64) -> String {
+    if !(t.is_finite() && (0.0..1e12).contains(&t)) {
+        return crate::num::display(t);
+    }
+    let ms = (t * 1000.0).round() as u64;
+    format!("{}.{:03}", ms / 1000, ms % 1000)
+}
+
 fn check(name: &str, value: f64, min: f64, max: f64, unit: &str) -> Result<(), JsError> {
     if value.is_finite() && value >= min && value <= max {
         Ok(())
     } else {
-        Err(JsError::new(&format!("{name} = {value} is outside its allowed range [{min}, {max}]{unit}")))
+        let n = crate::num::Disp;
+        Err(JsError::new(&format!("{name} = {} is outside its allowed range [{}, {}]{unit}", n(value), n(min), n(max))))
     }
 }
 
@@ -257,7 +274,7 @@ impl Simulator {
                         let sample = channels::sample(&before, &out);
                         if let Some(name) = channels::first_non_finite(&sample) {
                             self.states[v] = before;
-                            self.stop(v, &format!("{name} became non-finite at t = {:.3} s", before.t_s));
+                            self.stop(v, &format!("{name} became non-finite at t = {} s", millis(before.t_s)));
                             if record {
                                 self.copy_latest_into_samples(v, base);
                             }
@@ -271,7 +288,7 @@ impl Simulator {
                         self.states[v].t_s = t_next;
                     }
                     Err(e) => {
-                        self.stop(v, &e.to_string());
+                        self.stop(v, &crate::num::error_text(&e));
                         if record {
                             self.copy_latest_into_samples(v, base);
                         }
@@ -322,12 +339,15 @@ impl Simulator {
         }
     }
 
-    /// Predicts each vehicle's path over `horizon_s` (≤ 20 s) at step `dt_s` (5–50 ms) with the
+    /// Predicts each vehicle's path over `horizon_s` (≤ 20 s) at step `dt_s` (5–100 ms) with the
     /// inputs held as they are now; returns points per vehicle (at `predictionPtr()`, x then y).
+    /// RK4 at 100 ms follows the 1 ms path within a millimetre over 5 s from 5 m/s up; a vehicle
+    /// slower than 5 m/s is stepped in substeps of at most 25 ms between the points, as there the
+    /// tyres' and the standstill blend's fast modes make longer RK4 steps inaccurate or unstable.
     pub fn predict(&mut self, horizon_s: f64, dt_s: f64) -> usize {
         let horizon = if horizon_s.is_finite() { horizon_s.clamp(0.0, PREDICT_MAX_S) } else { 0.0 };
-        let dt = if dt_s.is_finite() { dt_s.clamp(0.005, 0.05) } else { 0.02 };
-        let points = ((horizon / dt) as usize + 1).min(PREDICT_MAX_POINTS);
+        let dt = if dt_s.is_finite() { dt_s.clamp(0.005, PREDICT_DT_MAX_S) } else { 0.02 };
+        let points = ((horizon / dt + 1e-9) as usize + 1).min(PREDICT_MAX_POINTS);
         for v in 0..self.vehicles {
             let mut drive = self.drive(v);
             // "If the inputs stay as they are": freeze a preset's steering at its current value.
@@ -336,11 +356,22 @@ impl Simulator {
             let mut s = self.states[v];
             let base = v * PREDICT_MAX_POINTS * 2;
             let mut ok = self.status[v] != STOPPED;
+            let mut sub = 1;
             for k in 0..points {
                 self.prediction[base + 2 * k] = s.x_m;
                 self.prediction[base + 2 * k + 1] = s.y_m;
-                if ok && k + 1 < points && step_with(&self.params, &mut s, &drive, dt).is_err() {
-                    ok = false;
+                if !ok || k + 1 == points {
+                    continue;
+                }
+                if s.speed_m_s() < PREDICT_SLOW_M_S {
+                    sub = (dt / PREDICT_SLOW_DT_S).ceil().max(1.0) as usize;
+                }
+                let h = dt / sub as f64;
+                for _ in 0..sub {
+                    if step_with(&self.params, &mut s, &drive, h).is_err() {
+                        ok = false;
+                        break;
+                    }
                 }
             }
         }
@@ -407,10 +438,10 @@ impl Simulator {
                     let sample = channels::sample(&s, &out);
                     match channels::first_non_finite(&sample) {
                         None => self.latest[v * N_CHANNELS..(v + 1) * N_CHANNELS].copy_from_slice(&sample),
-                        Some(name) => self.stop(v, &format!("{name} became non-finite at t = {:.3} s", s.t_s)),
+                        Some(name) => self.stop(v, &format!("{name} became non-finite at t = {} s", millis(s.t_s))),
                     }
                 }
-                Err(e) => self.stop(v, &e.to_string()),
+                Err(e) => self.stop(v, &crate::num::error_text(&e)),
             }
         }
         for v in 0..MAX_VEHICLES {

@@ -1,40 +1,36 @@
 //! Schemas for the page: parameters, options, inputs, channels, scenarios, presets.
 
-use crate::params_js::params_from_js;
+use crate::js::{self, Obj};
+use crate::params_js::{params_from_js, params_to_js};
 use fourws_core::params::OPTION_SPECS;
 use fourws_core::{Params, Preset, ScenarioKind, CHANNELS, PARAM_SPECS};
-use serde::Serialize;
 use wasm_bindgen::prelude::*;
-
-fn to_js<T: Serialize + ?Sized>(v: &T) -> Result<JsValue, JsError> {
-    v.serialize(&serde_wasm_bindgen::Serializer::json_compatible()).map_err(crate::js_err)
-}
 
 /// Every numeric parameter: `{name, unit, min, max, default, symbol, doc}`.
 #[wasm_bindgen(js_name = paramSchema)]
 pub fn param_schema() -> Result<JsValue, JsError> {
-    to_js(PARAM_SPECS)
-}
-
-#[derive(Serialize)]
-struct OptionSpec {
-    name: &'static str,
-    values: &'static [&'static str],
-    default: &'static str,
+    Ok(js::array(PARAM_SPECS.iter().map(|s| {
+        Obj::new()
+            .str("name", s.name)
+            .str("unit", s.unit)
+            .num("min", s.min)
+            .num("max", s.max)
+            .num("default", s.default)
+            .str("symbol", s.symbol)
+            .str("doc", s.doc)
+            .js()
+    })))
 }
 
 /// The non-numeric options: `{name, values, default}`.
 #[wasm_bindgen(js_name = optionSchema)]
 pub fn option_schema() -> Result<JsValue, JsError> {
     let p = Params::paper();
-    let v: Vec<OptionSpec> = OPTION_SPECS
-        .iter()
-        .map(|(name, values)| OptionSpec { name, values, default: p.option(name).unwrap_or("") })
-        .collect();
-    to_js(&v)
+    Ok(js::array(OPTION_SPECS.iter().map(|(name, values)| {
+        Obj::new().str("name", name).set("values", js::strings(values)).str("default", p.option(name).unwrap_or("")).js()
+    })))
 }
 
-#[derive(Serialize)]
 struct InputSpec {
     name: &'static str,
     unit: &'static str,
@@ -60,37 +56,42 @@ pub fn input_schema() -> Result<JsValue, JsError> {
         InputSpec { name: "time_scale", unit: "×", min: 0.25, max: 2.0, default: 1.0, step: 0.25, limit: 2.0,
             doc: "simulated seconds per wall-clock second" },
     ];
-    to_js(&v)
+    Ok(js::array(v.iter().map(|s| {
+        Obj::new()
+            .str("name", s.name)
+            .str("unit", s.unit)
+            .num("min", s.min)
+            .num("max", s.max)
+            .num("default", s.default)
+            .num("step", s.step)
+            .num("limit", s.limit)
+            .str("doc", s.doc)
+            .js()
+    })))
 }
 
 /// The sample layout: `{name, unit, doc}` per channel.
 #[wasm_bindgen(js_name = channelList)]
 pub fn channel_list() -> Result<JsValue, JsError> {
-    to_js(&CHANNELS[..])
-}
-
-#[derive(Serialize)]
-struct ScenarioSpec {
-    name: &'static str,
-    doc: &'static str,
+    Ok(js::array(CHANNELS.iter().map(|c| Obj::new().str("name", c.name).str("unit", c.unit).str("doc", c.doc).js())))
 }
 
 /// The steering scenarios: `{name, doc}`.
 #[wasm_bindgen(js_name = scenarioList)]
 pub fn scenario_list() -> Result<JsValue, JsError> {
-    let v: Vec<ScenarioSpec> = ScenarioKind::ALL
-        .iter()
-        .filter(|k| **k != ScenarioKind::Table)
-        .map(|k| ScenarioSpec { name: k.name(), doc: k.describe() })
-        .collect();
-    to_js(&v)
+    Ok(js::array(
+        ScenarioKind::ALL
+            .iter()
+            .filter(|k| **k != ScenarioKind::Table)
+            .map(|k| Obj::new().str("name", k.name()).str("doc", k.describe()).js()),
+    ))
 }
 
 /// A named parameter set as a plain object (numbers and the option strings).
 #[wasm_bindgen(js_name = presetParams)]
 pub fn preset_params(name: &str) -> Result<JsValue, JsError> {
     let preset = Preset::from_name(name).ok_or_else(|| JsError::new(&format!("preset '{name}' is not one of: paper, damped")))?;
-    to_js(&preset.params())
+    Ok(params_to_js(&preset.params()))
 }
 
 /// Throws an Error naming the first bad field of `obj`; returns nothing when it is valid.

@@ -12,10 +12,30 @@ export function presetParams(api, name) {
   return paramsCache.get(name);
 }
 
-/** What the page needs from the adapter besides the runs. */
-export function describe(api) {
+// The catalog (figures, labels, colours, notes) is a static file written by scripts/build.sh from
+// the core (fourws_core::experiments::write_catalog_json), so that its text is not in the wasm the
+// main page loads. Relative to this module: works under any sub-path, in the worker too.
+const CATALOG_URL = new URL('../../experiments-catalog.json', import.meta.url);
+
+/** The experiments catalog, fetched once. */
+let catalogPromise = null;
+export function loadCatalog() {
+  if (!catalogPromise) {
+    catalogPromise = fetch(CATALOG_URL).then((r) => {
+      if (!r.ok) throw new Error('experiments-catalog.json: HTTP ' + r.status + ' (rebuild the site: scripts/build.sh)');
+      return r.json();
+    });
+    catalogPromise.catch(() => {
+      catalogPromise = null; // a later call may try again
+    });
+  }
+  return catalogPromise;
+}
+
+/** What the page needs besides the runs: the catalog, and from the adapter its channels and version. */
+export async function describe(api) {
   return {
-    catalog: api.experimentCatalog(),
+    catalog: await loadCatalog(),
     channels: api.channelList().map((c) => ({ name: c.name, unit: c.unit })),
     version: typeof api.version === 'function' ? api.version() : '',
   };
@@ -26,7 +46,8 @@ function message(e) {
 }
 
 /**
- * Runs `job` = {input, kls, speed, amplitudeDeg, preset, durationS, dtS, every}.
+ * Runs `job` = {input, kls, speed, amplitudeDeg, preset, durationS, dtS, every, method?} (method:
+ * 'dense', the adapter's default, or 'rk4').
  * `hooks.between(done, total)` is awaited after each car (the worker yields there; it returns
  * true to stop: a newer request came). Resolves to null when stopped, else to
  * {data: Float64Array [car][sample][channel] of the cars that ran, ran: [index into job.kls],
@@ -51,6 +72,7 @@ export async function compute(api, job, hooks = {}) {
         amplitudeDeg: job.amplitudeDeg,
         every: job.every,
         params,
+        ...(job.method ? { method: job.method } : {}),
       }));
       ran.push(i);
     } catch (e) {

@@ -88,10 +88,10 @@ async function loadApi() {
       e,
     );
   }
-  if (typeof api.experimentCatalog !== 'function' || typeof api.runExperiment !== 'function') {
+  if (typeof api.runExperiment !== 'function') {
     throw new StartError(
       'This build of the model has no experiments.',
-      'pkg/fourws_wasm.js lacks experimentCatalog() or runExperiment(): the page and the model are from different ' +
+      'pkg/fourws_wasm.js lacks runExperiment(): the page and the model are from different ' +
         'versions. Rebuild the site (scripts/build.sh) and reload.',
     );
   }
@@ -112,7 +112,7 @@ export class Engine {
     const api = await loadApi();
     let info;
     try {
-      info = describe(api);
+      info = await describe(api);
     } catch (e) {
       throw new StartError('The experiments could not be read from the model.', String(e && e.message ? e.message : e), e);
     }
@@ -141,17 +141,35 @@ export class Engine {
   /** Computes `job`; an earlier run still going resolves to null (superseded). */
   run(job, onProgress) {
     this.stats.requested++;
-    if (this.pending) {
-      this.pending.resolve(null);
-      this.stats.superseded++;
-    }
+    this.cancel();
     const id = ++this.seq;
     const p = new Promise((resolve, reject) => {
-      this.pending = { id, resolve, reject, onProgress };
+      this.pending = { id, job, resolve, reject, onProgress, done: 0, total: job.kls.length };
     });
     if (this.worker) this.worker.postMessage({ type: 'run', id, job });
     else this._runHere(id, job);
     return p;
+  }
+
+  /**
+   * Stops the run in progress, if any: its promise resolves to null and the worker drops it
+   * after the car it is on. Called as soon as the settings change, so that a stale run does
+   * not hold the worker while the new settings settle.
+   */
+  cancel() {
+    const p = this.pending;
+    if (!p) return false;
+    this.pending = null;
+    this.stats.superseded++;
+    p.resolve(null);
+    if (this.worker) this.worker.postMessage({ type: 'cancel', id: p.id });
+    return true;
+  }
+
+  /** The run in progress: {input, done, total} (cars), or null. */
+  get computing() {
+    const p = this.pending;
+    return p ? { input: p.job.input, done: p.done, total: p.total } : null;
   }
 
   _settle(id, fn) {
@@ -172,7 +190,10 @@ export class Engine {
   _onMessage(m) {
     if (m.type === 'progress') {
       const p = this.pending;
-      if (p && p.id === m.id && p.onProgress) p.onProgress(m.done, m.total);
+      if (p && p.id === m.id) {
+        p.done = m.done;
+        if (p.onProgress) p.onProgress(m.done, m.total);
+      }
     } else if (m.type === 'result') {
       const { type, id, ...out } = m;
       if (this._settle(id, (p) => p.resolve(out))) this.stats.completed++;

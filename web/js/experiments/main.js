@@ -91,7 +91,11 @@ function settingsFromUrl(catalog) {
     amplitudeDeg: catalog.amplitudeDeg,
     preset: 'paper',
     custom: [],
+    // 'dense' (the adapter's default: Dormand–Prince with dense output) or 'rk4' (?method=rk4:
+    // RK4 at 1 ms, exactly what `fourws figures` computes; about 13 times slower).
+    method: 'dense',
   };
+  if (q.get('method') === 'rk4') s.method = 'rk4';
   const input = q.get('input');
   if (input && catalog.inputs.some((i) => i.id === input)) s.input = input;
   const speed = Number(q.get('speed'));
@@ -283,8 +287,10 @@ function start(engine, uPlot) {
     $('exp-input-note').textContent = inp.note;
     $('exp-setup').textContent =
       `Each car starts straight at ${state.speed} m/s, which is then held; the front wheels follow the input with ` +
-      `amplitude A = ${num(state.amplitudeDeg, 2)}°; ${num(catalog.durationS, 1)} s simulated with RK4 at ` +
-      `${num(catalog.dtS * 1000, 3)} ms, one point drawn every ${num(catalog.dtS * catalog.plotEvery * 1000, 3)} ms.`;
+      `amplitude A = ${num(state.amplitudeDeg, 2)}°; ${num(catalog.durationS, 1)} s simulated with ` +
+      (catalog.pageMethod && state.method !== 'rk4' ? `${catalog.pageMethod} (its curves agree with RK4 at ${num(catalog.dtS * 1000, 3)} ms, as ` +
+        '`fourws figures` draws them, within 1e-6 of the peak yaw rate)' : `RK4 at ${num(catalog.dtS * 1000, 3)} ms`) +
+      `, one point drawn every ${num(catalog.dtS * catalog.plotEvery * 1000, 3)} ms.`;
     const checked = $('exp-checked');
     const standard = state.preset === 'paper' && Math.abs(state.amplitudeDeg - catalog.amplitudeDeg) < 1e-9;
     let hint = '';
@@ -308,6 +314,7 @@ function start(engine, uPlot) {
     q.set('amp', String(state.amplitudeDeg));
     q.set('preset', state.preset);
     if (state.custom.length) q.set('kl', state.custom.join(','));
+    if (state.method === 'rk4') q.set('method', 'rk4');
     try {
       history.replaceState(null, '', '?' + q.toString());
     } catch (e) {
@@ -345,6 +352,7 @@ function start(engine, uPlot) {
     showText();
     syncUrl();
     setStatus('computing', 'computing…', 'waiting for the settings to settle');
+    engine.cancel(); // what it computes is stale now: free the worker for the new settings
     clearTimeout(timer);
     timer = setTimeout(compute, delay);
   }
@@ -360,6 +368,7 @@ function start(engine, uPlot) {
       durationS: catalog.durationS,
       dtS: catalog.dtS,
       every: catalog.plotEvery,
+      method: state.method,
     };
     const where = engine.mode === 'worker' ? 'in a worker' : 'on the page';
     setStatus('computing', 'computing…', `${job.kls.length} runs × ${num(job.durationS, 1)} s, ${where}`);
@@ -451,6 +460,10 @@ function start(engine, uPlot) {
     stats: engine.stats,
     get state() {
       return JSON.parse(JSON.stringify(state));
+    },
+    /** The run in progress, {input, done, total} (cars done of total), or null. */
+    get computing() {
+      return engine.computing;
     },
     get job() {
       return last ? { ...last.job, kls: [...last.job.kls] } : null;

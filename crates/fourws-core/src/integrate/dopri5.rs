@@ -152,7 +152,7 @@ impl<const N: usize> Dopri5<N> {
             d0 += sq(y[i] / sc(i, y));
             d1 += sq(self.k1[i] / sc(i, y));
         }
-        let (d0, d1) = (libm::sqrt(d0 / N as f64), libm::sqrt(d1 / N as f64));
+        let (d0, d1) = (crate::math::sqrt(d0 / N as f64), crate::math::sqrt(d1 / N as f64));
         let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
         let mut y1 = [0.0; N];
         for i in 0..N {
@@ -165,7 +165,7 @@ impl<const N: usize> Dopri5<N> {
         for i in 0..N {
             d2 += sq((f1[i] - self.k1[i]) / sc(i, y));
         }
-        let d2 = libm::sqrt(d2 / N as f64) / h0;
+        let d2 = crate::math::sqrt(d2 / N as f64) / h0;
         let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { pow(0.01 / d1.max(d2), 0.2) };
         Ok((100.0 * h0).min(h1).min(self.h_max))
     }
@@ -252,7 +252,7 @@ impl<const N: usize> Dopri5<N> {
                 let sc = self.atol + self.rtol * y[i].abs().max(y_new[i].abs());
                 err += (e / sc) * (e / sc);
             }
-            let err = libm::sqrt(err / N as f64);
+            let err = crate::math::sqrt(err / N as f64);
             if !err.is_finite() {
                 self.stats.rejected += 1;
                 self.h = h * 0.2;

@@ -1,0 +1,140 @@
+// The live prediction on the main page (web/js/prediction.js): where each car goes over the next
+// 5 s if the inputs stay as they are, drawn ahead of it. Against the release build (dist/).
+// The path is read through window.fourws.prediction() (the very buffer the page draws from) and the
+// top view's data-prediction-paths (paths drawn in its last frame); one test compares pixels.
+import { test, expect } from '@playwright/test';
+import { watchPage } from './helpers/page-watch.mjs';
+import { openPage, pauseAndSettle } from './helpers/sim-page.mjs';
+
+const snapshot = (page) => page.evaluate(() => window.fourws.prediction());
+const drawnPaths = (page) => page.getByTestId('top-view').getAttribute('data-prediction-paths');
+
+/** Car `v`'s position and heading now, from the page's model. */
+function pose(page, v = 0) {
+  return page.evaluate((veh) => {
+    const b = window.fourws.bridge;
+    return { x: b.latest(b.ch.x, veh), y: b.latest(b.ch.y, veh), psi: b.latest(b.ch.psi, veh) };
+  }, v);
+}
+
+/** Offset of point p to the right of the car's heading, m (ground frame: Y right, ψ clockwise). */
+function rightOf(car, p) {
+  const dx = p[0] - car.x, dy = p[1] - car.y;
+  return -Math.sin(car.psi) * dx + Math.cos(car.psi) * dy;
+}
+
+async function setAlways(page, on) {
+  const b = page.getByTestId('predict-always');
+  if ((await b.getAttribute('aria-pressed')) !== String(on)) await b.click();
+  await expect(b).toHaveAttribute('aria-pressed', String(on));
+}
+
+async function canvasPixels(page) {
+  return page.evaluate(() => {
+    const c = document.querySelector('[data-testid="top-view"]');
+    return Array.from(c.getContext('2d').getImageData(0, 0, c.width, c.height).data);
+  });
+}
+
+test('the predicted path starts at the car, curves the way it turns, follows the steering and can be switched off', async ({ page, baseURL }) => {
+  const watch = await watchPage(page, baseURL);
+  await openPage(page, '?steer=3');
+  const predict = page.getByTestId('predict');
+  await expect(predict, 'the prediction is on by default').toHaveAttribute('aria-pressed', 'true');
+  await expect(page.getByTestId('predict-always')).toHaveAttribute('aria-pressed', 'false');
+  await page.waitForTimeout(1500); // let the turn develop
+  await pauseAndSettle(page);
+  await setAlways(page, true);
+  await expect.poll(() => drawnPaths(page), { message: 'one path drawn' }).toBe('1');
+
+  let snap = await snapshot(page);
+  expect(snap.active).toBe(true);
+  expect(snap.horizonS).toBe(5);
+  expect(snap.points, '5 s at the page\'s step').toBeGreaterThanOrEqual(50);
+  let car = await pose(page);
+  const path = snap.cars[0];
+  expect(path[0][0], 'starts at the car (X)').toBeCloseTo(car.x, 9);
+  expect(path[0][1], 'starts at the car (Y)').toBeCloseTo(car.y, 9);
+  // 20 m/s for 5 s: about 100 m of path ahead of the car.
+  const ahead = (p) => Math.cos(car.psi) * (p[0] - car.x) + Math.sin(car.psi) * (p[1] - car.y);
+  expect(ahead(path[path.length - 1])).toBeGreaterThan(50);
+  // Steering right (δf = +3°): the path bends to the right, more and more.
+  const end = rightOf(car, path[path.length - 1]);
+  const mid = rightOf(car, path[Math.floor(path.length / 2)]);
+  expect(end, 'ends to the right of the heading').toBeGreaterThan(5);
+  expect(end).toBeGreaterThan(mid);
+  expect(mid).toBeGreaterThan(0);
+
+  // Steer left: the prediction changes at once (the run is paused) and bends left.
+  await page.getByTestId('steer').fill('-3');
+  await expect.poll(async () => rightOf(car, (await snapshot(page)).cars[0].at(-1)), { message: 'now bends left' })
+    .toBeLessThan(-5);
+  snap = await snapshot(page);
+  expect(snap.cars[0][0][0], 'still starts at the car').toBeCloseTo(car.x, 9);
+
+  // Off: nothing drawn, and the picture changes where the path was.
+  const withPath = await canvasPixels(page);
+  await predict.click();
+  await expect(predict).toHaveAttribute('aria-pressed', 'false');
+  await expect(page.getByTestId('predict-always'), '"Always" is moot while it is off').toBeDisabled();
+  await expect.poll(() => drawnPaths(page), { message: 'no path drawn' }).toBe('0');
+  expect((await snapshot(page)).active).toBe(false);
+  const without = await canvasPixels(page);
+  let differ = 0;
+  for (let i = 0; i < withPath.length; i += 4) {
+    if (Math.abs(withPath[i] - without[i]) + Math.abs(withPath[i + 1] - without[i + 1]) + Math.abs(withPath[i + 2] - without[i + 2]) > 30) differ++;
+  }
+  expect(differ, 'the dashed path is gone from the picture').toBeGreaterThan(100);
+  // Sliding the steering while it is off draws nothing.
+  await page.getByTestId('steer').fill('2');
+  await page.waitForTimeout(200);
+  expect(await drawnPaths(page)).toBe('0');
+  watch.expectClean();
+});
+
+test('by default the path shows while a slider is dragged, and updates every frame', async ({ page, baseURL }) => {
+  const watch = await watchPage(page, baseURL);
+  await openPage(page);
+  await page.waitForTimeout(300);
+  expect((await snapshot(page)).active, 'nothing moves: no path').toBe(false);
+  const box = await page.getByTestId('steer').boundingBox();
+  const y = box.y + box.height / 2;
+  await page.mouse.move(box.x + box.width * 0.5, y);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * 0.6, y, { steps: 5 });
+  await expect.poll(async () => (await snapshot(page)).active, { message: 'shown while dragging' }).toBe(true);
+  const right = (await snapshot(page)).cars[0].at(-1);
+  await page.mouse.move(box.x + box.width * 0.4, y, { steps: 5 });
+  await expect.poll(async () => {
+    const now = (await snapshot(page)).cars[0].at(-1);
+    return Math.hypot(now[0] - right[0], now[1] - right[1]);
+  }, { message: 'the path follows the drag' }).toBeGreaterThan(5);
+  await page.mouse.up();
+  await expect.poll(async () => (await snapshot(page)).active, { message: 'gone soon after the drag' }).toBe(false);
+  await expect.poll(() => drawnPaths(page)).toBe('0');
+  watch.expectClean();
+});
+
+test('compare mode: one path per visible car, each from its own car', async ({ page, baseURL }) => {
+  const watch = await watchPage(page, baseURL);
+  await openPage(page, '?compare=1&kls=-0.3,0,0.3,0.19&steer=2');
+  await page.waitForTimeout(1000);
+  await pauseAndSettle(page);
+  await setAlways(page, true);
+  await expect.poll(() => drawnPaths(page), { message: 'four paths drawn' }).toBe('4');
+  const snap = await snapshot(page);
+  const ends = [];
+  for (let v = 0; v < 4; v++) {
+    const car = await pose(page, v);
+    expect(snap.cars[v][0][0]).toBeCloseTo(car.x, 9);
+    expect(snap.cars[v][0][1]).toBeCloseTo(car.y, 9);
+    ends.push(rightOf(car, snap.cars[v].at(-1)));
+  }
+  // Negative phase turns tightest, positive phase widest (MODEL.md §8 e).
+  expect(ends[0]).toBeGreaterThan(ends[1]);
+  expect(ends[1]).toBeGreaterThan(ends[2]);
+  // Hiding a car hides its path.
+  await page.getByTestId('vis-1').click();
+  await expect.poll(() => drawnPaths(page)).toBe('3');
+  watch.expectClean();
+});

@@ -1,0 +1,69 @@
+// Main-thread time of the frame loop's own work, measured with performance.now() around it: the
+// physics (the one wasm call and reading its samples), the prediction, the top view, the plots
+// (including uPlot's drawing, which it defers to a microtask: the frame ends after that) and the
+// rest (readouts).
+// Kept in ring buffers (no allocation per frame) and read by `npm run bench` (bench/wasm-bench.mjs)
+// through window.fourws.frameStats(), which returns {frames, medianMs, p99Ms, maxMs, meanMs,
+// parts: {physics, prediction, view, plots, other} (each {medianMs, p99Ms}), samplesMs}.
+// window.fourws.frameStats({reset: true}) clears them first.
+
+const CAPACITY = 4096; // about 68 s at 60 fps
+export const PARTS = ['physics', 'prediction', 'view', 'plots', 'other'];
+
+export class FrameStats {
+  constructor(capacity = CAPACITY) {
+    this.capacity = capacity;
+    this.total = new Float64Array(capacity);
+    this.parts = PARTS.map(() => new Float64Array(capacity));
+    this.count = 0; // frames recorded (may exceed capacity: the ring keeps the last ones)
+    this._t0 = 0;
+    this._last = 0;
+    this._acc = new Float64Array(PARTS.length);
+    this._on = false;
+  }
+
+  /** Starts timing a frame. */
+  begin() {
+    this._on = true;
+    this._acc.fill(0);
+    this._t0 = this._last = performance.now();
+  }
+
+  /** Charges the time since the last mark to part `i` (an index into PARTS); no-op outside a frame. */
+  lap(i) {
+    if (!this._on) return;
+    const t = performance.now();
+    this._acc[i] += t - this._last;
+    this._last = t;
+  }
+
+  /** Ends the frame: the rest is charged to 'other'. */
+  end() {
+    if (!this._on) return;
+    this.lap(PARTS.length - 1);
+    this._on = false;
+    const k = this.count % this.capacity;
+    this.total[k] = this._last - this._t0;
+    for (let i = 0; i < PARTS.length; i++) this.parts[i][k] = this._acc[i];
+    this.count++;
+  }
+
+  reset() {
+    this.count = 0;
+  }
+
+  /** Summary of the frames kept (rare path: allocates). */
+  summary() {
+    const n = Math.min(this.count, this.capacity);
+    const stats = (buf) => {
+      const v = Array.from(buf.subarray(0, n)).sort((a, b) => a - b);
+      const q = (p) => (n ? v[Math.min(n - 1, Math.floor(p * n))] : NaN);
+      return { medianMs: q(0.5), p99Ms: q(0.99), maxMs: n ? v[n - 1] : NaN, meanMs: n ? v.reduce((a, b) => a + b, 0) / n : NaN };
+    };
+    const parts = {};
+    PARTS.forEach((name, i) => {
+      parts[name] = stats(this.parts[i]);
+    });
+    return { frames: n, ...stats(this.total), parts, samplesMs: Array.from(this.total.subarray(0, n)) };
+  }
+}
