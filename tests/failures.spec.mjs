@@ -64,6 +64,24 @@ test.describe('failures a user can cause', () => {
     });
   }
 
+  test('the adapter\'s JS missing (404): both pages say which file and what to do, and recover', async ({ page, context }) => {
+    const errors = watchErrors(page, true);
+    const glue = '**/pkg/fourws_wasm.js';
+    await context.route(glue, (r) => r.fulfill({ status: 404, contentType: 'text/plain', body: 'not found' }));
+    for (const [path, hint] of [['./', 'What am I looking at?'], ['./experiments.html', 'live simulator']]) {
+      await page.goto(path);
+      await expect(page.locator('#boot')).toHaveClass(/boot-error/, { timeout: 15_000 });
+      await expect(page.locator('#boot-title')).toHaveText('The model\'s code could not be loaded.');
+      await expect(page.locator('#boot-detail')).toContainText('pkg/fourws_wasm.js');
+      await expect(page.locator('#boot-hint')).toContainText(hint);
+    }
+    await expect(page.getByTestId('exp-status')).toHaveText('unavailable');
+    expect(errors, 'no page errors besides the failed requests').toEqual([]);
+    await context.unroute(glue);
+    await openPage(page);
+    await expect(page.locator('#boot')).toBeHidden();
+  });
+
   test('the wasm model blocked: the experiments page says so too', async ({ page, context }, testInfo) => {
     const errors = watchErrors(page, true);
     await context.route(WASM, (r) => r.abort('blockedbyclient')); // the context's routes cover the worker too

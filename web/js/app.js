@@ -9,7 +9,8 @@
 // its own Kl and colour. Every setting that differs from its default is mirrored in the address
 // (url-state.js); the parameter panel (params-panel.js) and the exports (export.js) are rare paths.
 
-import { loadSimulator, LoadError } from './sim-bridge.js';
+import { loadSimulator } from './sim-bridge.js';
+import { boot } from './boot.js';
 import { buildSliders } from './sliders.js';
 import { Trail } from './trail.js';
 import { TopView } from './top-view.js';
@@ -40,50 +41,6 @@ const READOUT_EVERY_FRAMES = 3; // 20 Hz: legible numbers
 
 function $(id) {
   return document.getElementById(id);
-}
-
-function showBootError(title, detail) {
-  const boot = $('boot');
-  boot.hidden = false;
-  boot.className = 'boot boot-error';
-  $('boot-title').textContent = title;
-  $('boot-detail').textContent = detail;
-  $('boot-hint').textContent = 'You can still read "What am I looking at?" below.';
-  document.body.classList.add('sim-unavailable');
-}
-
-async function loadUPlot() {
-  try {
-    const mod = await import('../vendor/uPlot.esm.js');
-    return mod.default;
-  } catch (e) {
-    console.warn('fourws: uPlot did not load, plots are off:', e);
-    return null;
-  }
-}
-
-async function main() {
-  let bridge;
-  const uPlotPromise = loadUPlot();
-  try {
-    bridge = await loadSimulator();
-  } catch (e) {
-    if (e instanceof LoadError) {
-      showBootError(e.title, e.detail);
-      if (e.cause) console.warn('fourws:', e.cause);
-    } else {
-      showBootError('The simulator could not start.', String(e && e.message ? e.message : e));
-    }
-    return;
-  }
-  try {
-    start(bridge, await uPlotPromise);
-    $('boot').hidden = true;
-  } catch (e) {
-    console.warn('fourws: start failed:', e);
-    showBootError('The simulator could not start.', String(e && e.message ? e.message : e) +
-      ' — this page and its WebAssembly model may be from different versions; reload, or rebuild the site.');
-  }
 }
 
 function start(bridge, uPlot) {
@@ -834,4 +791,10 @@ class PlotsUnavailable {
   }
 }
 
-main();
+boot({
+  what: 'The simulator',
+  load: loadSimulator,
+  start,
+  hint: 'You can still read "What am I looking at?" below.',
+  bodyClass: 'sim-unavailable',
+});

@@ -8,53 +8,11 @@
 // Up to four vehicles run at once (compare mode); every read takes the vehicle index last, 0 by
 // default, so the single-vehicle callers need not know.
 
-const PKG_URL = '../pkg/fourws_wasm.js'; // relative to this module: works under any sub-path
+import { loadModel } from './boot.js';
 
-/** Why the simulator could not start, in words for the page. */
-export class LoadError extends Error {
-  constructor(title, detail, cause) {
-    super(title);
-    this.title = title;
-    this.detail = detail;
-    this.cause = cause;
-  }
-}
-
-/** Loads the adapter and its WebAssembly; resolves to a SimBridge or rejects with a LoadError. */
+/** Loads the adapter and its WebAssembly; resolves to a SimBridge or rejects with a BootError. */
 export async function loadSimulator() {
-  if (typeof WebAssembly !== 'object' || typeof WebAssembly.instantiate !== 'function') {
-    throw new LoadError(
-      'This browser cannot run WebAssembly.',
-      'The vehicle model is compiled to WebAssembly. Please use a current version of Chrome, Edge, Firefox or Safari, ' +
-        'and check that WebAssembly is not switched off (some locked-down or "JIT-less" browser settings disable it).',
-    );
-  }
-  let api;
-  try {
-    api = await import(PKG_URL);
-  } catch (e) {
-    throw new LoadError(
-      'The simulator\'s code could not be loaded.',
-      'The file pkg/fourws_wasm.js did not arrive (offline, moved, or not built). If you host this page, build it with ' +
-        'scripts/build.sh and copy all of dist/, including pkg/. Then reload the page.',
-      e,
-    );
-  }
-  let wasm;
-  try {
-    wasm = await api.default();
-  } catch (e) {
-    const msg = String(e && e.message ? e.message : e);
-    const csp = /Content Security Policy|wasm-eval|wasm-unsafe-eval|Refused to compile/i.test(msg);
-    throw new LoadError(
-      csp ? 'The browser refused to start the WebAssembly model.' : 'The WebAssembly model could not be loaded.',
-      csp
-        ? 'The site\'s Content-Security-Policy must allow WebAssembly: add \'wasm-unsafe-eval\' to script-src.'
-        : 'The file pkg/fourws_wasm_bg.wasm could not be fetched or compiled (' + msg + '). Check your connection or ' +
-            'the hosting (the file must be served, ideally as application/wasm), then reload the page.',
-      e,
-    );
-  }
+  const { api, wasm } = await loadModel();
   return new SimBridge(api, wasm);
 }
 

@@ -6,19 +6,9 @@
 //   newer run() replaced it (its result, if it still arrives, is dropped).
 
 import { compute, describe } from './compute.js';
+import { BootError, loadModel } from '../boot.js';
 
-const PKG_URL = '../../pkg/fourws_wasm.js'; // relative to this module: works under any sub-path
 const WORKER_START_TIMEOUT_MS = 30_000;
-
-/** Why the experiments could not start, in words for the page. */
-export class StartError extends Error {
-  constructor(title, detail, cause) {
-    super(title);
-    this.title = title;
-    this.detail = detail;
-    this.cause = cause;
-  }
-}
 
 const nextFrame = () => new Promise((resolve) => requestAnimationFrame(() => resolve()));
 
@@ -57,39 +47,9 @@ function startWorker() {
 }
 
 async function loadApi() {
-  if (typeof WebAssembly !== 'object' || typeof WebAssembly.instantiate !== 'function') {
-    throw new StartError(
-      'This browser cannot run WebAssembly.',
-      'The vehicle model is compiled to WebAssembly. Please use a current version of Chrome, Edge, Firefox or Safari, ' +
-        'and check that WebAssembly is not switched off.',
-    );
-  }
-  let api;
-  try {
-    api = await import(PKG_URL);
-  } catch (e) {
-    throw new StartError(
-      'The model\'s code could not be loaded.',
-      'The file pkg/fourws_wasm.js did not arrive (offline, moved, or not built). If you host this page, copy all of ' +
-        'dist/, including pkg/, then reload.',
-      e,
-    );
-  }
-  try {
-    await api.default();
-  } catch (e) {
-    const msg = String(e && e.message ? e.message : e);
-    const csp = /Content Security Policy|wasm-eval|wasm-unsafe-eval|Refused to compile/i.test(msg);
-    throw new StartError(
-      csp ? 'The browser refused to start the WebAssembly model.' : 'The WebAssembly model could not be loaded.',
-      csp
-        ? 'The site\'s Content-Security-Policy must allow WebAssembly: add \'wasm-unsafe-eval\' to script-src.'
-        : 'The file pkg/fourws_wasm_bg.wasm could not be fetched or compiled (' + msg + ').',
-      e,
-    );
-  }
+  const { api } = await loadModel();
   if (typeof api.runExperiment !== 'function') {
-    throw new StartError(
+    throw new BootError(
       'This build of the model has no experiments.',
       'pkg/fourws_wasm.js lacks runExperiment(): the page and the model are from different ' +
         'versions. Rebuild the site (scripts/build.sh) and reload.',
@@ -114,7 +74,7 @@ export class Engine {
     try {
       info = await describe(api);
     } catch (e) {
-      throw new StartError('The experiments could not be read from the model.', String(e && e.message ? e.message : e), e);
+      throw new BootError('The experiments could not be read from the model.', String(e && e.message ? e.message : e), e);
     }
     return new Engine('main-thread', info, null, api);
   }

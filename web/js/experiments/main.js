@@ -6,7 +6,8 @@
 // so a view can be linked to. Every change recomputes, debounced; a result that a newer request
 // replaced is dropped.
 
-import { Engine, StartError } from './engine.js';
+import { Engine } from './engine.js';
+import { boot } from '../boot.js';
 import { FigureView } from './figures.js';
 
 const DEBOUNCE_MS = { select: 50, slider: 220, number: 450 };
@@ -35,51 +36,6 @@ function signedKl(kl) {
 
 function phase(kl) {
   return kl < -1e-12 ? 'negative phase' : kl > 1e-12 ? 'positive phase' : '2WS';
-}
-
-function showBootError(title, detail) {
-  const boot = $('boot');
-  boot.hidden = false;
-  boot.className = 'boot boot-error';
-  $('boot-title').textContent = title;
-  $('boot-detail').textContent = detail;
-  $('boot-hint').textContent = 'The live simulator may still work: see the link at the top of the page.';
-  document.body.classList.add('exp-unavailable');
-  $('exp-status').textContent = 'unavailable';
-  $('exp-status').dataset.state = 'error';
-}
-
-async function loadUPlot() {
-  try {
-    return (await import('../../vendor/uPlot.esm.js')).default;
-  } catch (e) {
-    console.warn('fourws: uPlot did not load, plots are off:', e);
-    return null;
-  }
-}
-
-async function main() {
-  const uPlotPromise = loadUPlot();
-  let engine;
-  try {
-    engine = await Engine.start();
-  } catch (e) {
-    if (e instanceof StartError) {
-      showBootError(e.title, e.detail);
-      if (e.cause) console.warn('fourws:', e.cause);
-    } else {
-      showBootError('The experiments could not start.', String(e && e.message ? e.message : e));
-    }
-    return;
-  }
-  try {
-    start(engine, await uPlotPromise);
-    $('boot').hidden = true;
-  } catch (e) {
-    console.warn('fourws: start failed:', e);
-    showBootError('The experiments could not start.', String(e && e.message ? e.message : e) +
-      ' — this page and its WebAssembly model may be from different versions; reload, or rebuild the site.');
-  }
 }
 
 /** Settings from the query string, each checked; anything odd falls back to the default. */
@@ -482,4 +438,15 @@ function start(engine, uPlot) {
   changed(0);
 }
 
-main();
+boot({
+  what: 'The experiments',
+  load: () => Engine.start(),
+  start,
+  hint: 'The live simulator may still work: see the link at the top of the page.',
+  bodyClass: 'exp-unavailable',
+  onError: () => {
+    const status = $('exp-status');
+    status.textContent = 'unavailable';
+    status.dataset.state = 'error';
+  },
+});
