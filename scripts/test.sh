@@ -5,8 +5,8 @@
 #
 # Steps (tools always runs first):
 #   tools         scripts/ensure-tools.sh all (installs whatever is missing)
-#   clippy        cargo clippy --workspace --all-targets -- -D warnings
-#                 (opt-in for now: FOURWS_CLIPPY=1 npm test, or npm test -- clippy)
+#   clippy        cargo clippy --workspace --all-targets -- -D warnings, and the wasm adapter
+#                 for wasm32-unknown-unknown (FOURWS_CLIPPY=0 npm test skips it)
 #   native        cargo test --workspace --release --no-fail-fast
 #   nostd         cargo build -p fourws-core --no-default-features --target wasm32v1-none
 #                 (and again with --features serde)
@@ -26,8 +26,8 @@ export TMPDIR="$run_tmp"
 trap 'rm -rf "$run_tmp"' EXIT
 
 known_steps=(tools clippy native nostd wasm-node wasm-browser site e2e)
-default_steps=(native nostd wasm-node wasm-browser site e2e)
-[[ "${FOURWS_CLIPPY:-}" == 1 ]] && default_steps=(clippy "${default_steps[@]}")
+default_steps=(clippy native nostd wasm-node wasm-browser site e2e)
+[[ "${FOURWS_CLIPPY:-}" == 0 ]] && default_steps=("${default_steps[@]:1}")
 if (( $# )); then
   for s in "$@"; do
     [[ " ${known_steps[*]} " == *" $s "* ]] \
@@ -49,7 +49,10 @@ wasm_test_env() {
 
 step_tools() { bash "$FOURWS_SCRIPTS/ensure-tools.sh" all; }
 
-step_clippy() { cargo clippy --workspace --all-targets -- -D warnings; }
+step_clippy() {
+  cargo clippy --workspace --all-targets -- -D warnings
+  cargo clippy -p fourws-wasm --all-targets --target wasm32-unknown-unknown -- -D warnings
+}
 
 step_native() { cargo test --workspace --release --no-fail-fast; }
 

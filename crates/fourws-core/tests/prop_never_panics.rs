@@ -600,7 +600,7 @@ fn the_corners_of_the_models_range_complete() {
                             // ay of 2.5 g by the bicycle model) the car spins, holding u needs an
                             // unbounded torque and the run must END with an error naming the time.
                             // Everywhere else in the grid the run must complete.
-                            let demand_g = (steer_deg as f64).to_radians().abs()
+                            let demand_g = steer_deg.to_radians().abs()
                                 * fourws_core::bicycle::yaw_rate_gain_per_s(&p, u0, kl)
                                 * u0
                                 / 9.81;
