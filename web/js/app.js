@@ -666,11 +666,15 @@ function start(bridge, uPlot) {
     view.draw();
     exportPng(canvas, 'fourws · top view (to scale, seen from above; X = start heading, Y to its right)', 'fourws-top-view');
   });
-  $('export-png-yaw').addEventListener('click', () => {
+  $('export-png-yaw').addEventListener('click', async () => {
+    plots.flush(); // draw the latest data (the two plots take turns per frame)
+    await Promise.resolve(); // after uPlot's drawing, which it queues as a microtask
     const c = plots.canvases[0];
     if (c) exportPng(c, 'fourws · yaw rate r (deg/s, right axis rad/s) against simulated time (s)', 'fourws-yaw-rate');
   });
-  $('export-png-ay').addEventListener('click', () => {
+  $('export-png-ay').addEventListener('click', async () => {
+    plots.flush(); // draw the latest data (the two plots take turns per frame)
+    await Promise.resolve(); // after uPlot's drawing, which it queues as a microtask
     const c = plots.canvases[1];
     if (c) exportPng(c, 'fourws · lateral acceleration ay (m/s², right axis g) against simulated time (s)', 'fourws-lat-accel');
   });
@@ -776,6 +780,10 @@ class PlotsUnavailable {
   }
 
   configure() {}
+
+  flush() {
+    this.render();
+  }
 
   get canvases() {
     return [];

@@ -3,8 +3,12 @@
 //
 // The data live in preallocated, fixed-length Float64Arrays used as shift registers: each frame the
 // new samples are appended at the end and the rest shifted left once. Slots not yet filled repeat
-// the oldest point, so they draw nothing. uPlot gets the same array objects every time, and is
-// redrawn at most once per frame, only when something changed.
+// the oldest point, so they draw nothing. uPlot gets the same array objects every time (no copy).
+//
+// Per frame at most one of the two plots is redrawn, only when something changed: while the run
+// plays they take turns, each at 30 fps at 60 fps (half the per-frame work). A trace is built by
+// decimatedPath below: about one vertex per device-pixel column (2001 samples over a few hundred
+// columns), keeping every extreme that would stand out of the drawn line by half a pixel.
 
 import { G, DEG_PER_RAD } from './format.js';
 
@@ -133,6 +137,65 @@ export class PlotBuffer {
   }
 }
 
+const BAND_CLIP_FILL = 1; // uPlot's flag for a plain line (as its own linear() path builder returns)
+const TOLERANCE_PX = 0.5; // an extreme closer than this to the chord drawn is not a vertex of its own
+
+/**
+ * uPlot path builder (series.paths): the line through the samples idx0…idx1, decimated to one vertex
+ * per device-pixel column (the column's last sample) plus, in order, the column's lowest and highest
+ * sample wherever they lie more than TOLERANCE_PX outside the segment from the last vertex to it, so
+ * that peaks and steps look as with every sample drawn. Linear scales, x horizontal (this page's).
+ */
+export function decimatedPath(u, si, idx0, idx1) {
+  const stroke = new Path2D();
+  const paths = { stroke, fill: null, clip: null, band: null, gaps: null, flags: BAND_CLIP_FILL };
+  const xs = u.data[0], ys = u.data[si];
+  const sx = u.scales.x, sy = u.scales.y, bb = u.bbox;
+  if (!(idx1 >= idx0) || !(sx.max > sx.min) || !(sy.max > sy.min)) return paths;
+  const kx = bb.width / (sx.max - sx.min), ox = bb.left - sx.min * kx;
+  const ky = -bb.height / (sy.max - sy.min), oy = bb.top + bb.height - sy.min * ky;
+  let ex = xs[idx0] * kx + ox, ey = ys[idx0] * ky + oy; // the last vertex
+  stroke.moveTo(ex, ey);
+  let col = Math.floor(ex), n = 0;
+  let lastX = 0, lastY = 0, loX = 0, loY = 0, loI = 0, hiX = 0, hiY = 0, hiI = 0;
+  for (let i = idx0 + 1; i <= idx1 + 1; i++) {
+    let x = 0, y = 0, c = col;
+    if (i <= idx1) {
+      x = xs[i] * kx + ox;
+      y = ys[i] * ky + oy;
+      c = Math.floor(x);
+    }
+    if (n > 0 && (c !== col || i > idx1)) {
+      // The column is complete: its extremes that stand out of the chord, then its last sample.
+      const a = (ey < lastY ? ey : lastY) - TOLERANCE_PX, b = (ey > lastY ? ey : lastY) + TOLERANCE_PX;
+      const lo = loY < a && loI !== i - 1, hi = hiY > b && hiI !== i - 1;
+      if (lo && hi && hiI < loI) {
+        stroke.lineTo(hiX, hiY);
+        stroke.lineTo(loX, loY);
+      } else {
+        if (lo) stroke.lineTo(loX, loY);
+        if (hi) stroke.lineTo(hiX, hiY);
+      }
+      stroke.lineTo(lastX, lastY);
+      ex = lastX;
+      ey = lastY;
+      n = 0;
+    }
+    if (i > idx1) break;
+    col = c;
+    if (n === 0 || y < loY) {
+      loX = x; loY = y; loI = i;
+    }
+    if (n === 0 || y > hiY) {
+      hiX = x; hiY = y; hiI = i;
+    }
+    lastX = x;
+    lastY = y;
+    n++;
+  }
+  return paths;
+}
+
 /** Axis width that fits its longest tick label (at least 44 px, so both plots usually line up). */
 function axisSize(u, values) {
   let n = 0;
@@ -196,7 +259,7 @@ function makePlot(uPlot, el, buffer, { yLabel, stroke, floor, seriesLabel, secon
     axes,
   };
   for (let v = 1; v < data.length; v++) {
-    opts.series.push({ label: seriesLabel + ' ' + v, stroke, width: 2, points: { show: false }, show: v === 1 });
+    opts.series.push({ label: seriesLabel + ' ' + v, stroke, width: 2, points: { show: false }, show: v === 1, paths: decimatedPath });
   }
   return new uPlot(opts, data, el);
 }
@@ -232,6 +295,8 @@ export class Plots {
       data: this.ayData,
     });
     this._lastCount = -1;
+    this._pending = [false, false]; // yaw, ay: data changed since the plot was last drawn
+    this._next = 0; // the plot whose turn it is
     this._resize = new ResizeObserver(() => this._onResize());
     this._resize.observe(yawEl);
     this._resize.observe(ayEl);
@@ -273,21 +338,42 @@ export class Plots {
     }
   }
 
-  /** Redraws both plots if the data changed (call once per frame). */
+  /**
+   * Redraws a plot whose data changed (call once per frame): at most one per call, the two in turn,
+   * so that while the run plays each is redrawn every other frame. The point counters follow the
+   * buffer at once.
+   */
   render() {
     const b = this.buffer;
-    if (!b.changed) return;
-    b.changed = false;
-    this.yaw.setData(this.yawData);
-    this.ay.setData(this.ayData);
-    if (b.count !== this._lastCount) {
-      this._lastCount = b.count;
-      const s = String(b.count);
-      this.els[0].dataset.points = s;
-      this.els[1].dataset.points = s;
+    if (b.changed) {
+      b.changed = false;
+      this._pending[0] = this._pending[1] = true;
+      if (b.count !== this._lastCount) {
+        this._lastCount = b.count;
+        const s = String(b.count);
+        this.els[0].dataset.points = s;
+        this.els[1].dataset.points = s;
+      }
+      const total = String(b.total);
+      this.els[0].dataset.pointsTotal = total;
+      this.els[1].dataset.pointsTotal = total;
     }
-    const total = String(b.total);
-    this.els[0].dataset.pointsTotal = total;
-    this.els[1].dataset.pointsTotal = total;
+    let k = this._next;
+    if (!this._pending[k]) k ^= 1;
+    if (!this._pending[k]) return;
+    this._draw(k);
+    this._next = k ^ 1;
+  }
+
+  /** Redraws both plots now if their data changed (before a PNG export). */
+  flush() {
+    this.render();
+    for (let k = 0; k < 2; k++) if (this._pending[k]) this._draw(k);
+  }
+
+  _draw(k) {
+    this._pending[k] = false;
+    if (k === 0) this.yaw.setData(this.yawData);
+    else this.ay.setData(this.ayData);
   }
 }

@@ -100,6 +100,13 @@ export class TopView {
     this.font = '12px ' + cssColour(style, '--font', 'system-ui, sans-serif');
     this.fontSmall = '11px ' + cssColour(style, '--font', 'system-ui, sans-serif');
 
+    // The close-up, drawn into a canvas of its own and copied in: redrawn only when what it shows
+    // changes (its size and place, the cars shown, their steer angles, Kl and colours), not every frame.
+    this._inset = null; // {canvas, ctx}, made on first use
+    this._insetKey = new Float64Array(8 + 4 * MAX_CARS).fill(NaN);
+    this._insetGeometry = null;
+    this._insetCompare = null;
+
     this._bounds = new Float64Array(4);
     this._fitBounds = new Float64Array(4);
     this._pad = { left: 24, right: 24, top: 40, bottom: 44 }; // see fitPadding (reused: no allocation per frame)
@@ -385,22 +392,28 @@ export class TopView {
     ctx.lineCap = 'round';
     ctx.strokeStyle = colour;
     ctx.beginPath();
-    let i = t.index(0);
-    let lx = t.x[i], ly = t.y[i];
+    const xs = t.x, ys = t.y, cap = t.capacity;
+    let lx = xs[t.start], ly = ys[t.start];
     ctx.moveTo(lx, ly);
     // Points closer than a pixel and a half on screen to the last one drawn are skipped (the
     // path's sagitta over such a chord is far below a pixel): zoomed out, a long run draws a
     // fraction of its points, and the frame stays cheap (bench/results/bench.md).
+    // The ring is walked as its (at most) two contiguous runs: no index arithmetic per point.
     const skip = 1.5 / this.camera.scale, skip2 = skip * skip;
     const lastK = t.length - 1;
-    for (let k = 1; k <= lastK; k++) {
-      i = t.index(k);
-      const x = t.x[i], y = t.y[i];
-      const dx = x - lx, dy = y - ly;
-      if (k < lastK && dx * dx + dy * dy < skip2) continue;
-      ctx.lineTo(x, y);
-      lx = x;
-      ly = y;
+    let k = 1;
+    for (let run = 0; run < 2 && k <= lastK; run++) {
+      let i = t.start + k;
+      if (i >= cap) i -= cap;
+      const end = Math.min(cap, i + lastK - k + 1); // one past the run's last ring index
+      for (; i < end; i++, k++) {
+        const x = xs[i], y = ys[i];
+        const dx = x - lx, dy = y - ly;
+        if (k < lastK && dx * dx + dy * dy < skip2) continue;
+        ctx.lineTo(x, y);
+        lx = x;
+        ly = y;
+      }
     }
     // Join the last stored point to the car, so the path ends under it.
     if (this.finite(car)) ctx.lineTo(car.x, car.y);
@@ -529,7 +542,8 @@ export class TopView {
 
   _wheel(ctx, x, y, delta, R, colour, px) {
     const d = Number.isFinite(delta) ? delta : 0;
-    ctx.save();
+    // The wheel's frame, undone at the end (cheaper than save/restore: _drawCar sets every style it
+    // uses after a wheel, and restores its own state once at the end).
     ctx.translate(x, y);
     ctx.rotate(d);
     ctx.strokeStyle = colour;
@@ -547,7 +561,8 @@ export class TopView {
     ctx.strokeStyle = '#0f141c';
     ctx.lineWidth = 1 * px;
     ctx.stroke();
-    ctx.restore();
+    ctx.rotate(-d);
+    ctx.translate(-x, -y);
   }
 
   /** A ring around car `c` when it is drawn small, and an arrow at the edge when it is off screen. */
@@ -638,22 +653,77 @@ export class TopView {
     ctx.setTransform(1, 0, 0, 1, 0, 0);
   }
 
-  /**
-   * Close-up of the car, heading up the box, its right to the right (bottom right); in compare
-   * mode the visible cars side by side, each labelled with its rear angle in its colour.
-   */
+  /** The close-up (bottom right; see _paintInset), from its layer, repainted when it changed. */
   _drawInset(ctx) {
     if (!this.insetShown) return;
     const dpr = this.dpr;
+    const W = this.insetW, IH = this.insetH;
+    const x0 = this.cssW - W - 10, y0 = this.cssH - IH - 10;
+    // The layer covers the box and a pixel around it, at whole device pixels: copied 1:1.
+    const ox = Math.floor((x0 - 1) * dpr), oy = Math.floor((y0 - 1) * dpr);
+    const lw = Math.ceil((x0 + W + 2) * dpr) - ox, lh = Math.ceil((y0 + IH + 2) * dpr) - oy;
+    if (!this._inset) {
+      const canvas = document.createElement('canvas');
+      this._inset = { canvas, ctx: canvas.getContext('2d') };
+    }
+    const layer = this._inset;
+    if (this._insetChanged(x0, y0, W, IH, dpr) || layer.canvas.width !== lw || layer.canvas.height !== lh) {
+      if (layer.canvas.width !== lw || layer.canvas.height !== lh) {
+        layer.canvas.width = lw;
+        layer.canvas.height = lh;
+      }
+      const lc = layer.ctx;
+      lc.setTransform(1, 0, 0, 1, 0, 0);
+      lc.clearRect(0, 0, lw, lh);
+      // The view's own line style when the close-up is drawn (set by the paths drawn before it).
+      lc.lineJoin = 'round';
+      lc.lineCap = 'round';
+      this._paintInset(lc, x0, y0, W, IH, -ox, -oy);
+    }
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(layer.canvas, ox, oy);
+  }
+
+  /** Whether the close-up shows something else than in the layer (and records what it shows now). */
+  _insetChanged(x0, y0, W, IH, dpr) {
+    let changed = this._insetGeometry !== this.geometry || this._insetCompare !== this.compare;
+    this._insetGeometry = this.geometry;
+    this._insetCompare = this.compare;
+    let mask = 0;
+    for (let v = 0; v < this.nveh; v++) if (this.isShown(v)) mask |= 1 << v;
+    changed = this._key(0, x0) | this._key(1, y0) | this._key(2, W) | this._key(3, IH) | this._key(4, dpr) |
+      this._key(5, this.nveh) | this._key(6, mask) | changed;
+    for (let v = 0; v < MAX_CARS; v++) {
+      const c = this.cars[v];
+      const on = (mask >> v) & 1;
+      const j = 8 + 4 * v;
+      changed = this._key(j, on) | this._key(j + 1, on ? c.deltaF : 0) | this._key(j + 2, on ? c.deltaR : 0) |
+        this._key(j + 3, on ? c.kl : 0) | changed;
+    }
+    return changed !== 0 && changed !== false;
+  }
+
+  /** Stores `value` at `_insetKey[j]`; 1 if it differs from the one stored (NaN: as a value of its own). */
+  _key(j, value) {
+    const x = Number.isNaN(value) ? -1e300 : value;
+    if (this._insetKey[j] === x) return 0;
+    this._insetKey[j] = x;
+    return 1;
+  }
+
+  /**
+   * Close-up of the car, heading up the box, its right to the right (bottom right); in compare
+   * mode the visible cars side by side, each labelled with its rear angle in its colour.
+   * Drawn at CSS (x0, y0) with the device origin shifted by (dx, dy) (the layer's place).
+   */
+  _paintInset(ctx, x0, y0, W, IH, dx, dy) {
+    const dpr = this.dpr;
     const g = this.geometry;
     const n = this.insetCars;
-    const W = this.insetW;
-    const IH = this.insetH;
     const colW = n <= 1 ? INSET_W : INSET_COL_W;
     const bodyLen = g.a + g.b + FRONT_OVERHANG_M + REAR_OVERHANG_M;
     const s = Math.min((IH - 20 - 32 - 8) / bodyLen, (colW - (n <= 1 ? 40 : 14)) / (g.track + 1.2)); // px per m
-    const x0 = this.cssW - W - 10, y0 = this.cssH - IH - 10;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.setTransform(dpr, 0, 0, dpr, dx, dy);
     ctx.fillStyle = 'rgba(15, 20, 28, 0.82)';
     ctx.strokeStyle = this.colours.line;
     ctx.lineWidth = 1;
@@ -678,10 +748,10 @@ export class TopView {
       ctx.beginPath();
       ctx.rect(x0 + 1, y0 + 20, W - 2, IH - 22);
       ctx.clip();
-      ctx.setTransform(s * dpr, 0, 0, s * dpr, cxp * dpr, cyp * dpr);
+      ctx.setTransform(s * dpr, 0, 0, s * dpr, cxp * dpr + dx, cyp * dpr + dy);
       this._drawCar(ctx, c, 0, 0, -Math.PI / 2, 1 / s, false, this.bodyColour(v));
       ctx.restore();
-      ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      ctx.setTransform(dpr, 0, 0, dpr, dx, dy);
       ctx.font = this.fontSmall;
       ctx.textBaseline = 'alphabetic';
       ctx.textAlign = 'center';

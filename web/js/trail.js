@@ -48,13 +48,19 @@ export class Trail {
   bounds(out) {
     if (this.length === 0) return false;
     let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-    for (let k = 0; k < this.length; k++) {
-      const i = (this.start + k) % this.capacity;
-      const x = this.x[i], y = this.y[i];
-      if (x < x0) x0 = x;
-      if (x > x1) x1 = x;
-      if (y < y0) y0 = y;
-      if (y > y1) y1 = y;
+    const xs = this.x, ys = this.y;
+    // The ring's (at most) two contiguous runs.
+    const end = this.start + this.length;
+    for (let run = 0; run < 2; run++) {
+      const from = run === 0 ? this.start : 0;
+      const to = run === 0 ? Math.min(end, this.capacity) : end - this.capacity;
+      for (let i = from; i < to; i++) {
+        const x = xs[i], y = ys[i];
+        if (x < x0) x0 = x;
+        if (x > x1) x1 = x;
+        if (y < y0) y0 = y;
+        if (y > y1) y1 = y;
+      }
     }
     out[0] = x0; out[1] = y0; out[2] = x1; out[3] = y1;
     return true;
