@@ -79,12 +79,14 @@ test('one simulated hour through the page\'s frame pipeline: bounded memory, ste
   let worstHeap = base.heap;
   let minutes = 1;
   let wallFF = first.ms;
-  let start = null; // frame times once the path buffer is full too (after 3 min: 100 points/s)
+  // Frame times are compared within one way of driving (the steady turn: minutes 3 and 30; the
+  // sine: minutes 33 and 60), each time with the path buffer full (after 3 min: 100 points/s).
+  const times = {};
   while ((await simTime(page)) < HOUR_S) {
-    if (minutes === 3) {
-      expect((await measure(page, cdp)).trail, 'the path buffer is full').toBe(TRAIL_CAP);
-      start = await frameTimes(page);
-      console.log('frame times at the start (buffers full):', JSON.stringify(start));
+    if (minutes === 3) expect((await measure(page, cdp)).trail, 'the path buffer is full').toBe(TRAIL_CAP);
+    if (minutes === 3 || minutes === 30 || minutes === 33) {
+      times[minutes] = await frameTimes(page);
+      console.log(`frame times after ${minutes} min:`, JSON.stringify(times[minutes]));
     }
     if (minutes === 30) {
       // Half way: the sine preset steers instead (the slider follows it), so the path changes shape.
@@ -128,9 +130,13 @@ test('one simulated hour through the page\'s frame pipeline: bounded memory, ste
   await expect(page.locator('#run-csv-info')).toContainText('60000 samples, 600.00 s');
   await expect(page.locator('#run-csv-info')).toContainText('the last 10 min');
   await page.getByTestId('export-menu').click();
-  // Frame time does not grow.
-  expect(last.tick / start.tick, `page update median ${last.tick} ms vs ${start.tick} ms at the start`).toBeLessThan(2);
-  expect(last.frame / start.frame, `real frame interval median ${last.frame} ms vs ${start.frame} ms`).toBeLessThan(2);
+  // Frame time does not grow: an unbounded buffer would multiply it (the path alone would hold
+  // 20 times its cap after an hour). The medians are a few 0.1 ms ticks of the page's clock on a
+  // shared machine, hence the allowance of half a millisecond on top of twice as long.
+  for (const [from, to, what] of [[times[3], times[30], 'steady turn, minute 3 → 30'], [times[33], last, 'sine, minute 33 → 60']]) {
+    expect(to.tick, `page update median ${to.tick} ms vs ${from.tick} ms (${what})`).toBeLessThan(2 * from.tick + 0.5);
+    expect(to.frame, `real frame interval median ${to.frame} ms vs ${from.frame} ms (${what})`).toBeLessThan(2 * from.frame + 0.5);
+  }
   // The state and the readouts after an hour.
   const s = await state(page);
   expect(s.status).toBe(0);
