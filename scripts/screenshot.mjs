@@ -1,5 +1,5 @@
 // Renders docs/screenshot.png from the release build in dist/: compare mode (Kl −0.3, 0,
-// +0.3) after the paper's saw input. Run after `npm run build`: `node scripts/screenshot.mjs`.
+// +0.3) during the paper's ramp input, with the live prediction on ("Always"). Run after `npm run build`: `node scripts/screenshot.mjs`.
 import { chromium } from '@playwright/test';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -16,6 +16,7 @@ try {
   const page = await browser.newPage({ viewport: { width: 1440, height: 900 }, deviceScaleFactor: 1 });
   await page.goto(`${server.url}?compare=1&preset=ramp&amp=2&timescale=2`);
   await page.waitForSelector('[data-testid="yaw-rate-0"][data-value]', { timeout: 20_000 });
+  await page.getByTestId('predict-always').click();
   const play = page.getByTestId('play');
   if ((await play.getAttribute('aria-pressed')) !== 'true') await play.click();
   await page.waitForFunction(() => Number(document.querySelector('[data-testid="sim-time"]')?.dataset.value) > 9, null, { timeout: 30_000 });

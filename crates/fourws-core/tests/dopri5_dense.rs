@@ -5,33 +5,12 @@
 
 mod common;
 
+use common::analytic::{ExpSin, Oscillator};
 use common::ch;
 use fourws_core::error::Error;
 use fourws_core::integrate::System;
 use fourws_core::{run, run_dense, Dopri5, Method, Params, RunConfig, Sample, Scenario, ScenarioKind, State};
 use fourws_core::{Inputs, Longitudinal, RearSteer};
-
-/// Harmonic oscillator x'' = −ω² x: x = cos ωt, x' = −ω sin ωt.
-struct Oscillator {
-    omega: f64,
-}
-
-impl System<2> for Oscillator {
-    fn derivative(&mut self, _t: f64, y: &[f64; 2], dy: &mut [f64; 2]) -> Result<(), Error> {
-        *dy = [y[1], -self.omega * self.omega * y[0]];
-        Ok(())
-    }
-}
-
-/// Non-autonomous y' = cos(t)·y: y = exp(sin t).
-struct ExpSin;
-
-impl System<1> for ExpSin {
-    fn derivative(&mut self, t: f64, y: &[f64; 1], dy: &mut [f64; 1]) -> Result<(), Error> {
-        dy[0] = t.cos() * y[0];
-        Ok(())
-    }
-}
 
 /// Integrates to `t_end` and returns the worst error of the interpolant at 7 interior points of
 /// every step, and the number of steps.

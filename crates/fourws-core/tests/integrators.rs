@@ -7,34 +7,13 @@
 
 mod common;
 
+use common::analytic::{ExpSin, Oscillator};
 use common::{ch, run_drive, scenario};
 use fourws_core::error::Error;
 use fourws_core::integrate::System;
 use fourws_core::run::VehicleSystem;
 use fourws_core::scenario::{Drive, ScenarioDrive};
 use fourws_core::{Dopri5, Inputs, Longitudinal, Method, Params, RearSteer, Rk4, RunConfig, Sample, Scenario, ScenarioKind, State};
-
-/// Harmonic oscillator x'' = −ω² x: x = cos ωt, x' = −ω sin ωt.
-struct Oscillator {
-    omega: f64,
-}
-
-impl System<2> for Oscillator {
-    fn derivative(&mut self, _t: f64, y: &[f64; 2], dy: &mut [f64; 2]) -> Result<(), Error> {
-        *dy = [y[1], -self.omega * self.omega * y[0]];
-        Ok(())
-    }
-}
-
-/// Non-autonomous y' = cos(t)·y: y = exp(sin t). Wrong stage times lose the order.
-struct ExpSin;
-
-impl System<1> for ExpSin {
-    fn derivative(&mut self, t: f64, y: &[f64; 1], dy: &mut [f64; 1]) -> Result<(), Error> {
-        dy[0] = t.cos() * y[0];
-        Ok(())
-    }
-}
 
 fn rk4_error_oscillator(h: f64, t_end: f64) -> f64 {
     let omega = 1.3;

@@ -2,6 +2,8 @@
 //! reading channels by name. Nothing here computes a reference value.
 #![allow(dead_code)]
 
+pub mod analytic;
+
 use fourws_core::channels::index_of;
 use fourws_core::scenario::Drive;
 use fourws_core::{run, Inputs, Longitudinal, Params, RearSteer, RunConfig, Sample, Scenario, ScenarioKind, State};
