@@ -78,7 +78,9 @@ const worstFrame = Object.entries(frameModes).reduce((a, [mode, f]) => (f.p99Ms 
 const targets = [
   {
     target: 'wasm within 1.5× of native (every shared row, medians)',
-    value: `worst ${worstRatio.key}: ${fmt(worstRatio.ratio, 2)}× (geometric mean ${fmt(geomean(ratioRows.map((r) => r.ratio)), 2)}×)`,
+    value: `worst ${worstRatio.key}: ${fmt(worstRatio.ratio, 2)}× (geometric mean ${fmt(geomean(ratioRows.map((r) => r.ratio)), 2)}×); ` +
+      `by the fastest calls, the least disturbed by the machine's other load: worst ${fmt(Math.max(...ratioRows.map((r) => r.ratio_min)), 2)}× ` +
+      `(geometric mean ${fmt(geomean(ratioRows.map((r) => r.ratio_min)), 2)}×)`,
     met: ratioRows.length > 0 && ratioRows.every((r) => r.ratio <= 1.5),
   },
   {
