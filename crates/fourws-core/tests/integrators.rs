@@ -287,3 +287,35 @@ fn dopri5_integrates_a_piecewise_linear_rate_exactly_when_told_its_kink() {
     assert!(errors[0] < 1e-13, "with the kink reported the integral must be exact to round-off: {}", errors[0]);
     assert!(errors[1] > 1e3 * errors[0].max(1e-16), "ignoring the kink should cost accuracy");
 }
+
+/// y' = −2√y, y(0) = 1: y = (1 − t)², which reaches 0 at t = 1. The derivative refuses y < 0
+/// (as the vehicle model refuses a non-finite or singular state), and a long trial step near
+/// the end puts its later stages below 0.
+struct SqrtDecay {
+    refused: u32,
+}
+
+impl System<1> for SqrtDecay {
+    fn derivative(&mut self, t: f64, y: &[f64; 1], dy: &mut [f64; 1]) -> Result<(), Error> {
+        if y[0].is_nan() || y[0] < 0.0 {
+            self.refused += 1;
+            return Err(Error::NonFinite { t_s: t, state: "y" });
+        }
+        dy[0] = -2.0 * y[0].sqrt();
+        Ok(())
+    }
+}
+
+#[test]
+fn regression_dopri5_rejects_a_trial_step_whose_stage_fails_instead_of_ending_the_run() {
+    const T_END: f64 = 0.999;
+    let mut dp = Dopri5::<1>::new(1e-3, 1e-6);
+    dp.h_max = 0.5;
+    let mut sys = SqrtDecay { refused: 0 };
+    let (mut t, mut y) = (0.0, [1.0]);
+    dp.advance_to(&mut sys, &mut t, &mut y, T_END).expect("the exact solution never leaves y ≥ 0");
+    assert_eq!(t, T_END);
+    let exact = (1.0f64 - T_END).powi(2);
+    assert!((y[0] - exact).abs() < 1e-4, "y({T_END}) = {} against {exact}", y[0]);
+    assert!(sys.refused > 0, "no trial stage went below 0: the test does not exercise the retry");
+}
