@@ -231,10 +231,34 @@ impl Report<'_> {
                 format!("{} N·m", sig(st.drive_torque_nm, 6)),
                 "per rear wheel, holds u".to_string(),
             ),
+            (
+                "slip angles α front",
+                format!("{}°, {}°", sig(st.slip_rad[0].to_degrees(), 4), sig(st.slip_rad[1].to_degrees(), 4)),
+                format!("right, left; the tyre peaks at {}°", sig(st.peak_slip_rad[0].to_degrees(), 4)),
+            ),
+            (
+                "slip angles α rear",
+                format!("{}°, {}°", sig(st.slip_rad[2].to_degrees(), 4), sig(st.slip_rad[3].to_degrees(), 4)),
+                format!("right, left; the tyre peaks at {}°", sig(st.peak_slip_rad[1].to_degrees(), 4)),
+            ),
         ];
         for (name, a, b) in rows {
             s.push_str(format!("  {name:<24} {a:<18} {b}").trim_end());
             s.push('\n');
+        }
+        if st.past_tyre_peak() {
+            let beyond = if p.tyre_model == fourws_core::TyreModel::Saturate {
+                "where the saturating tyre holds its peak force, so more slip gives no more grip"
+            } else {
+                "where the paper's cubic tyre loses force as the slip grows"
+            };
+            s.push_str(&help::wrap(
+                &format!(
+                    "Warning: past the tyre's peak. A tyre's slip exceeds its peak slip angle, {beyond}: the equations balance, but the turn lies outside the tyre's useful range (the page shows \"tyre slip past its peak\" there), and the car need not settle into it."
+                ),
+                0,
+                2,
+            ));
         }
         s.push_str(&help::wrap(
             &format!(
@@ -297,6 +321,9 @@ impl Report<'_> {
             pitch_rad: st.theta_rad,
             pitch_deg: st.theta_rad.to_degrees(),
             drive_torque_nm: st.drive_torque_nm,
+            slip_rad: Slips { front_right: st.slip_rad[0], front_left: st.slip_rad[1], rear_right: st.slip_rad[2], rear_left: st.slip_rad[3] },
+            peak_slip_rad: Peaks { front: st.peak_slip_rad[0], rear: st.peak_slip_rad[1] },
+            past_tyre_peak: st.past_tyre_peak(),
             solver: Solver {
                 method: "newton",
                 equations: "v̇ = ṙ = ṗ = q̇ = 0 over (v, r, φ, θ), hold mode, p = q = 0",
@@ -329,6 +356,10 @@ struct SteadyJson<'a> {
     pitch_rad: f64,
     pitch_deg: f64,
     drive_torque_nm: f64,
+    slip_rad: Slips,
+    peak_slip_rad: Peaks,
+    /// Any tyre past its peak slip angle.
+    past_tyre_peak: bool,
     solver: Solver,
     linear_bicycle: Linear,
 }
@@ -361,4 +392,18 @@ struct Solver {
 struct Linear {
     yaw_rate_rad_s: f64,
     relative_difference: f64,
+}
+
+#[derive(Serialize)]
+struct Slips {
+    front_right: f64,
+    front_left: f64,
+    rear_right: f64,
+    rear_left: f64,
+}
+
+#[derive(Serialize)]
+struct Peaks {
+    front: f64,
+    rear: f64,
 }

@@ -820,6 +820,24 @@ fn steady_agrees_with_simulate_after_the_ramp() {
 }
 
 #[test]
+fn steady_reports_slip_angles_and_warns_past_the_tyre_peak() {
+    let calm = ok(&["steady"]);
+    assert!(calm.contains("slip angles α front") && calm.contains("slip angles α rear"), "{calm}");
+    assert!(!calm.contains("past the tyre's peak"), "{calm}");
+    let st = steady_json(&[]);
+    assert_eq!(st["past_tyre_peak"], false);
+    assert!(st["slip_rad"]["front_right"].as_f64().unwrap() < 0.0);
+    let hard_args = ["steady", "--speed", "40", "--kl", "-1", "--amplitude-deg", "10"];
+    let hard = ok(&hard_args);
+    assert!(hard.contains("Warning: past the tyre's peak"), "{hard}");
+    assert!(hard.contains("loses force"), "{hard}");
+    let st = steady_json(&hard_args[1..]);
+    assert_eq!(st["past_tyre_peak"], true);
+    let front = st["slip_rad"]["front_right"].as_f64().unwrap().abs();
+    assert!(front > st["peak_slip_rad"]["front"].as_f64().unwrap(), "{st}");
+}
+
+#[test]
 fn steady_straight_has_null_radius_and_the_hold_torque() {
     let st = steady_json(&["--amplitude-deg", "0"]);
     assert!(st["radius_m"].is_null());

@@ -11,6 +11,7 @@ use crate::error::{check_input, Error};
 use crate::inputs::{Inputs, Longitudinal, RearSteer};
 use crate::linsolve::solve5;
 use crate::params::Params;
+use crate::tyre::peak_slip_rad;
 
 /// A steady turn.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -39,6 +40,20 @@ pub struct SteadyState {
     pub residual: f64,
     /// The plain linear bicycle model's yaw rate at the same inputs, rad/s (for comparison).
     pub linear_r_rad_s: f64,
+    /// Slip angles α_i of the turn, rad, order fR fL rR rL (as [`Outputs::slip_rad`](crate::dynamics::Outputs::slip_rad)).
+    pub slip_rad: [f64; 4],
+    /// Slip angle at which the front and the rear tyre's cubic peaks, `√(C1/(3C3))`, rad.
+    pub peak_slip_rad: [f64; 2],
+}
+
+impl SteadyState {
+    /// Whether any tyre works past its peak slip: there the paper's cubic loses force as slip
+    /// grows (the `saturate` tyre holds it). Newton finds such turns, but they lie outside the
+    /// tyre's useful range; the live page flags the same condition.
+    pub fn past_tyre_peak(&self) -> bool {
+        self.slip_rad[..2].iter().any(|a| a.abs() > self.peak_slip_rad[0])
+            || self.slip_rad[2..].iter().any(|a| a.abs() > self.peak_slip_rad[1])
+    }
 }
 
 /// Solves for the steady turn at speed `u_m_s`, front steer `steer_front_rad`, ratio `kl`.
@@ -106,5 +121,10 @@ pub fn steady_state(p: &Params, u_m_s: f64, steer_front_rad: f64, kl: f64) -> Re
         iterations,
         residual: worst,
         linear_r_rad_s: r_lin,
+        slip_rad: ev.outputs.slip_rad,
+        peak_slip_rad: [
+            peak_slip_rad(p.c1_front_n_per_rad, p.c3_front_n_per_rad3),
+            peak_slip_rad(p.c1_rear_n_per_rad, p.c3_rear_n_per_rad3),
+        ],
     })
 }

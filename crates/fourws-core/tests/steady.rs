@@ -66,3 +66,20 @@ fn no_steady_turn_outside_the_paper_models_range() {
     assert!(steady_state(&p, 20.0, 2.0, 0.0).is_err());
     assert!(steady_state(&p, 20.0, 0.01, f64::NAN).is_err());
 }
+
+#[test]
+fn the_steady_turn_reports_its_slip_angles_and_whether_a_tyre_is_past_its_peak() {
+    let p = Params::paper();
+    // The paper's turn: slip of about 2° front, 1° rear, far below the cubic's peak √(1/3) rad.
+    let ss = steady_state(&p, 20.0, 2.0 * DEG, 0.0).unwrap();
+    let s = [0.0, 0.0, 0.0, 20.0, ss.v_m_s, ss.r_rad_s, ss.phi_rad, 0.0, ss.theta_rad, 0.0];
+    let inputs = Inputs { steer_front_rad: 2.0 * DEG, rear_steer: RearSteer::Ratio(0.0), longitudinal: Longitudinal::Hold };
+    assert_eq!(ss.slip_rad, evaluate(&p, 0.0, &s, &inputs).unwrap().outputs.slip_rad);
+    assert!((ss.peak_slip_rad[0] - (1.0f64 / 3.0).sqrt()).abs() < 1e-15, "C1 = C3 in Table 1");
+    assert!(ss.slip_rad.iter().all(|a| *a < 0.0 && a.abs() < 3.0 * DEG), "{:?}", ss.slip_rad);
+    assert!(!ss.past_tyre_peak());
+    // 10° at 40 m/s in negative phase: Newton finds a balance with the front tyres past the peak.
+    let hard = steady_state(&p, 40.0, 10.0 * DEG, -1.0).unwrap();
+    assert!(hard.slip_rad[0].abs() > hard.peak_slip_rad[0], "{:?}", hard.slip_rad);
+    assert!(hard.past_tyre_peak());
+}
