@@ -3,26 +3,15 @@
 //! values throw errors that name the field.
 #![cfg(target_arch = "wasm32")]
 
+mod common;
+
+use common::{message, obj};
 use fourws_wasm::*;
-use js_sys::{Object, Reflect};
-use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test;
 
 mod golden {
     include!("../../fourws-core/tests/golden_value.rs");
-}
-
-fn message(e: wasm_bindgen::JsError) -> String {
-    let v: JsValue = e.into();
-    v.dyn_into::<js_sys::Error>().map(|e| String::from(e.message())).unwrap_or_default()
-}
-
-fn obj(fields: &[(&str, JsValue)]) -> JsValue {
-    let o = Object::new();
-    for (k, v) in fields {
-        Reflect::set(&o, &JsValue::from_str(k), v).unwrap();
-    }
-    o.into()
 }
 
 #[wasm_bindgen_test]

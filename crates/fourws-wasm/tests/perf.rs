@@ -4,20 +4,15 @@
 //! accurate at low speed, where it sub-steps.
 #![cfg(target_arch = "wasm32")]
 
+mod common;
+
+use common::{message, obj};
 use fourws_core::channels::{index_of, N_CHANNELS};
 use fourws_wasm::num::{debug, display};
 use fourws_wasm::*;
-use js_sys::{Array, Object, Reflect};
+use js_sys::Array;
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test;
-
-fn obj(fields: &[(&str, JsValue)]) -> JsValue {
-    let o = Object::new();
-    for (k, v) in fields {
-        Reflect::set(&o, &JsValue::from_str(k), v).unwrap();
-    }
-    o.into()
-}
 
 #[wasm_bindgen_test]
 fn js_formatted_numbers_are_rusts() {
@@ -57,13 +52,10 @@ fn js_formatted_numbers_are_rusts() {
 
 #[wasm_bindgen_test]
 fn errors_keep_their_numbers() {
-    let e = validate_params(obj(&[("mass_sprung_kg", JsValue::from_f64(-1.5))])).expect_err("must throw");
-    let v: JsValue = e.into();
-    let msg = String::from(v.dyn_into::<js_sys::Error>().unwrap().message());
+    let msg = message(validate_params(obj(&[("mass_sprung_kg", JsValue::from_f64(-1.5))])).expect_err("must throw"));
     assert_eq!(msg, "parameter mass_sprung_kg = -1.5 is outside its allowed range [50, 20000]");
 }
 
-use wasm_bindgen::JsCast;
 
 fn experiment(method: Option<&str>, input: &str) -> Vec<f64> {
     let mut f = vec![
