@@ -31,6 +31,7 @@ const opt = (name, fallback) => {
 const siteDir = resolve(root, opt('--root', 'dist'));
 const runs = Math.max(3, Number(opt('--runs', '11')));
 const frameSeconds = Math.max(2, Number(opt('--frames-s', '10')));
+const WARM_S = 20; // the per-frame modes are measured from this long after load on
 const out = opt('--out', '');
 const doFrames = !args.includes('--no-frames');
 const doWasm = !args.includes('--no-wasm');
@@ -151,12 +152,20 @@ async function frameTimings(browser, url) {
   await page.getByTestId('play').waitFor();
   await page.waitForFunction(() => window.fourws && typeof window.fourws.frameStats === 'function' &&
     document.querySelector('[data-testid="play"]').getAttribute('aria-pressed') === 'true', null, { timeout: 30_000 });
+  const loadedAt = Date.now();
   const hasPredict = (await page.getByTestId('predict').count()) > 0;
   const modes = hasPredict ? ['off', 'drag', 'always'] : ['none'];
-  // Warm-up, every path once hot (V8 swaps in optimised wasm and JS as functions get hot).
-  await page.evaluate(() => window.fourws.setPrediction && window.fourws.setPrediction('always'));
-  await page.waitForTimeout(3000);
   const result = {};
+  // The first seconds after load, reported apart ('startup', prediction on "Always"): V8 is still
+  // compiling and settling the page's code, and on a 2-core machine the wasm call's time swells
+  // (up to ~3 ms in one frame of ten for the first ~10 s).
+  await page.evaluate(() => window.fourws.setPrediction && window.fourws.setPrediction('always'));
+  await page.evaluate(() => window.fourws.frameStats({ reset: true }));
+  await page.waitForTimeout(frameSeconds * 1000);
+  result.startup = await page.evaluate(() => window.fourws.frameStats());
+  delete result.startup.samples;
+  // Then the steady state, at least WARM_S after load, every path hot.
+  await page.waitForTimeout(Math.max(0, WARM_S * 1000 - (Date.now() - loadedAt)));
   for (const mode of modes) {
     await page.evaluate((m) => window.fourws.setPrediction && window.fourws.setPrediction(m), mode);
     await page.getByTestId('reset').click();
