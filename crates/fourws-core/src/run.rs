@@ -132,6 +132,29 @@ pub struct RunSummary {
     pub rejected: u64,
 }
 
+/// Never hands out a NaN: a sample whose outputs are not finite ends the run, naming its time.
+fn emit_finite<F: FnMut(&Sample)>(user_emit: &mut F, s: &Sample) -> Result<(), Error> {
+    match channels::first_non_finite(s) {
+        Some(name) => Err(Error::NonFinite { t_s: s[0], state: name }),
+        None => {
+            user_emit(s);
+            Ok(())
+        }
+    }
+}
+
+/// What every run checks before its first step: the parameters, the settings, the inputs at
+/// the start and the initial state.
+fn check_start<D: Drive>(params: &Params, cfg: &RunConfig, drive: &D, initial: &State) -> Result<(), Error> {
+    params.validate()?;
+    cfg.validate()?;
+    drive.inputs_at(initial.t_s).validate()?;
+    match initial.first_non_finite() {
+        Some(name) => Err(Error::NonFinite { t_s: initial.t_s, state: name }),
+        None => Ok(()),
+    }
+}
+
 /// Runs `drive` from `initial` for `cfg.duration_s`, calling `emit` with every kept sample
 /// (t = 0 first). Validates parameters, inputs at t = 0 and the settings first.
 pub fn run<D: Drive, F: FnMut(&Sample)>(
@@ -141,22 +164,8 @@ pub fn run<D: Drive, F: FnMut(&Sample)>(
     cfg: &RunConfig,
     mut user_emit: F,
 ) -> Result<RunSummary, Error> {
-    // Never hand out a NaN: a sample whose outputs are not finite ends the run, naming its time.
-    let mut emit = |s: &Sample| -> Result<(), Error> {
-        match channels::first_non_finite(s) {
-            Some(name) => Err(Error::NonFinite { t_s: s[0], state: name }),
-            None => {
-                user_emit(s);
-                Ok(())
-            }
-        }
-    };
-    params.validate()?;
-    cfg.validate()?;
-    drive.inputs_at(initial.t_s).validate()?;
-    if let Some(name) = initial.first_non_finite() {
-        return Err(Error::NonFinite { t_s: initial.t_s, state: name });
-    }
+    let mut emit = |s: &Sample| emit_finite(&mut user_emit, s);
+    check_start(params, cfg, drive, initial)?;
     let n = cfg.steps();
     let t_start = initial.t_s;
     let mut state = *initial;
@@ -235,21 +244,8 @@ pub fn run_dense<D: Drive, F: FnMut(&Sample)>(
     atol: f64,
     mut user_emit: F,
 ) -> Result<RunSummary, Error> {
-    let mut emit = |s: &Sample| -> Result<(), Error> {
-        match channels::first_non_finite(s) {
-            Some(name) => Err(Error::NonFinite { t_s: s[0], state: name }),
-            None => {
-                user_emit(s);
-                Ok(())
-            }
-        }
-    };
-    params.validate()?;
-    RunConfig { method: Method::Dopri5 { rtol, atol }, ..*cfg }.validate()?;
-    drive.inputs_at(initial.t_s).validate()?;
-    if let Some(name) = initial.first_non_finite() {
-        return Err(Error::NonFinite { t_s: initial.t_s, state: name });
-    }
+    let mut emit = |s: &Sample| emit_finite(&mut user_emit, s);
+    check_start(params, &RunConfig { method: Method::Dopri5 { rtol, atol }, ..*cfg }, drive, initial)?;
     let n = cfg.steps();
     let every = cfg.every as u64;
     let t_start = initial.t_s;
