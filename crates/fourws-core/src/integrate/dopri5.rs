@@ -220,35 +220,30 @@ impl<const N: usize> Dopri5<N> {
             // A stage that fails at a trial state (non-finite, or a singular 5×5 system) says the
             // trial step went too far, not that the run must end: reject it and shrink, as for a
             // non-finite error estimate below.
-            let mut trial_failed = None;
-            let t_new = 'trial: {
+            let trial: Result<f64, Error> = 'trial: {
                 for i in 0..N {
                     yt[i] = y[i] + h * A21 * k1[i];
                 }
                 if let Err(e) = sys.derivative(t + C2 * h, &yt, &mut k2) {
-                    trial_failed = Some(e);
-                    break 'trial t; // unused: the trial is rejected below
+                    break 'trial Err(e);
                 }
                 for i in 0..N {
                     yt[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
                 }
                 if let Err(e) = sys.derivative(t + C3 * h, &yt, &mut k3) {
-                    trial_failed = Some(e);
-                    break 'trial t; // unused: the trial is rejected below
+                    break 'trial Err(e);
                 }
                 for i in 0..N {
                     yt[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
                 }
                 if let Err(e) = sys.derivative(t + C4 * h, &yt, &mut k4) {
-                    trial_failed = Some(e);
-                    break 'trial t; // unused: the trial is rejected below
+                    break 'trial Err(e);
                 }
                 for i in 0..N {
                     yt[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
                 }
                 if let Err(e) = sys.derivative(t + C5 * h, &yt, &mut k5) {
-                    trial_failed = Some(e);
-                    break 'trial t; // unused: the trial is rejected below
+                    break 'trial Err(e);
                 }
                 for i in 0..N {
                     yt[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
@@ -258,26 +253,27 @@ impl<const N: usize> Dopri5<N> {
                 let t_new = if last { limit } else { t + h };
                 let t_eval = if last && at_kink { t_new.next_down() } else { t_new };
                 if let Err(e) = sys.derivative(t_eval, &yt, &mut k6) {
-                    trial_failed = Some(e);
-                    break 'trial t; // unused: the trial is rejected below
+                    break 'trial Err(e);
                 }
                 for i in 0..N {
                     y_new[i] = y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
                 }
                 if let Err(e) = sys.derivative(t_eval, &y_new, &mut k7) {
-                    trial_failed = Some(e);
-                    break 'trial t; // unused: the trial is rejected below
+                    break 'trial Err(e);
                 }
-                t_new
+                Ok(t_new)
             };
-            if let Some(e) = trial_failed {
-                self.stats.rejected += 1;
-                self.h = h * 0.2;
-                if !matches!(e, Error::NonFinite { .. } | Error::Singular { .. }) || self.h < self.h_min {
-                    return Err(e);
+            let t_new = match trial {
+                Ok(t_new) => t_new,
+                Err(e) => {
+                    self.stats.rejected += 1;
+                    self.h = h * 0.2;
+                    if !matches!(e, Error::NonFinite { .. } | Error::Singular { .. }) || self.h < self.h_min {
+                        return Err(e);
+                    }
+                    continue;
                 }
-                continue;
-            }
+            };
             self.stats.evaluations += 6;
             let mut err = 0.0;
             for i in 0..N {
