@@ -10,6 +10,7 @@
 // angle, so the body is simply rotated by ψ and a wheel by its steer angle δ.
 
 import { Camera } from './camera.js';
+import { TrailPath } from './trail-path.js';
 
 const TAU = Math.PI * 2;
 const NO_DASH = [];
@@ -60,6 +61,7 @@ export class TopView {
     this.legendBottom = 0;
     this.ctx = canvas.getContext('2d', { alpha: false });
     this.trails = trails;
+    this.trailPaths = trails.map((t) => new TrailPath(t.capacity)); // what is stroked (trail-path.js)
     this.trail = trails[0];
     this.geometry = geometry;
     this.vehicleColours = vehicleColours;
@@ -293,7 +295,7 @@ export class TopView {
     this._drawStart(ctx);
     const px = 1 / this.camera.scale;
     for (let v = 0; v < this.nveh; v++) {
-      if (this.isShown(v)) this._drawTrail(ctx, this.trails[v], this.cars[v], this.trailColour(v));
+      if (this.isShown(v)) this._drawTrail(ctx, v, this.cars[v], this.trailColour(v));
     }
     if (this.overlay) this.overlay.draw(ctx, this); // the predicted paths (prediction.js), under the cars
     for (let v = 0; v < this.nveh; v++) {
@@ -384,38 +386,19 @@ export class TopView {
     ctx.globalAlpha = 1;
   }
 
-  _drawTrail(ctx, t, car, colour) {
+  _drawTrail(ctx, v, car, colour) {
+    const t = this.trails[v];
     if (t.length < 2) return;
+    const path = this.trailPaths[v];
+    path.sync(t, this.deviceScale);
     ctx.setLineDash(NO_DASH);
     ctx.lineWidth = 3 / this.camera.scale;
     ctx.lineJoin = 'round';
     ctx.lineCap = 'round';
     ctx.strokeStyle = colour;
     ctx.beginPath();
-    const xs = t.x, ys = t.y, cap = t.capacity;
-    let lx = xs[t.start], ly = ys[t.start];
-    ctx.moveTo(lx, ly);
-    // Points closer than a pixel and a half on screen to the last one drawn are skipped (the
-    // path's sagitta over such a chord is far below a pixel): zoomed out, a long run draws a
-    // fraction of its points, and the frame stays cheap (bench/results/bench.md).
-    // The ring is walked as its (at most) two contiguous runs: no index arithmetic per point.
-    const skip = 1.5 / this.camera.scale, skip2 = skip * skip;
-    const lastK = t.length - 1;
-    let k = 1;
-    for (let run = 0; run < 2 && k <= lastK; run++) {
-      let i = t.start + k;
-      if (i >= cap) i -= cap;
-      const end = Math.min(cap, i + lastK - k + 1); // one past the run's last ring index
-      for (; i < end; i++, k++) {
-        const x = xs[i], y = ys[i];
-        const dx = x - lx, dy = y - ly;
-        if (k < lastK && dx * dx + dy * dy < skip2) continue;
-        ctx.lineTo(x, y);
-        lx = x;
-        ly = y;
-      }
-    }
-    // Join the last stored point to the car, so the path ends under it.
+    path.trace(ctx, t);
+    // Join the newest point to the car, so the path ends under it.
     if (this.finite(car)) ctx.lineTo(car.x, car.y);
     ctx.stroke();
   }

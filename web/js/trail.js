@@ -10,12 +10,15 @@ export class Trail {
     this.capacity = capacity;
     this.x = new Float64Array(capacity);
     this.y = new Float64Array(capacity);
+    this.epoch = 0; // clear() count, so that what is derived from the points (trail-path.js) knows
     this.clear();
   }
 
   clear() {
+    this.epoch++;
     this.start = 0; // index of the oldest point
     this.length = 0;
+    this.pushed = 0; // points kept since the clear (the newest point is number pushed − 1)
     this.lastX = NaN;
     this.lastY = NaN;
   }
@@ -35,6 +38,7 @@ export class Trail {
     }
     this.x[i] = x;
     this.y[i] = y;
+    this.pushed++;
     this.lastX = x;
     this.lastY = y;
   }
