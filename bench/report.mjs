@@ -77,6 +77,10 @@ const frameModesAll = frames ? frames.modes : {};
 // 'startup' (the first seconds after load, V8 still settling) is shown but not judged.
 const frameModes = Object.fromEntries(Object.entries(frameModesAll).filter(([m]) => m !== 'startup'));
 const worstFrame = Object.entries(frameModes).reduce((a, [mode, f]) => (f.p99Ms > a.p99 ? { mode, p99: f.p99Ms } : a), { mode: '', p99: -Infinity });
+// The whole main-frame task in thread CPU time (Chrome's trace): what the target is judged on, as
+// it holds all of the frame's main-thread work, the canvas raster at commit included.
+const traced = Object.entries(frameModes).filter(([, f]) => f.trace && f.trace.frameTask);
+const worstTask = traced.reduce((a, [mode, f]) => (f.trace.frameTask.p99Ms > a.p99 ? { mode, p99: f.trace.frameTask.p99Ms } : a), { mode: '', p99: -Infinity });
 const targets = [
   {
     target: 'wasm within 1.5× of native (every shared row, medians)',
@@ -92,8 +96,11 @@ const targets = [
   },
   {
     target: 'per-frame main-thread work under 2 ms at the 99th percentile, four vehicles (60 fps, every prediction mode, after the startup)',
-    value: frames ? Object.entries(frameModes).map(([m, f]) => `${m}: p99 ${fmt(f.p99Ms, 2)} ms`).join(', ') : 'not measured',
-    met: frames ? worstFrame.p99 < 2 : false,
+    value: frames
+      ? 'whole main-frame task, thread CPU time: ' + (traced.length ? traced.map(([m, f]) => `${m} p99 ${fmt(f.trace.frameTask.p99Ms, 2)} ms`).join(', ') : 'not traced') +
+        '; the frame callback alone, wall clock: ' + Object.entries(frameModes).map(([m, f]) => `${m} p99 ${fmt(f.p99Ms, 2)} ms`).join(', ')
+      : 'not measured',
+    met: frames ? traced.length === Object.keys(frameModes).length && worstTask.p99 < 2 && worstFrame.p99 < 2 : false,
   },
   {
     target: 'release wasm under 60 KB gzipped',
@@ -170,6 +177,19 @@ if (frames) {
     L.push(`| ${m} | ${f.frames} | ${fmt(f.medianMs, 3)} | ${fmt(f.p99Ms, 3)} | ${fmt(f.maxMs, 2)} | ${fmt(p.physics?.p99Ms, 3)} | ${fmt(p.prediction?.p99Ms, 3)} | ${fmt(p.view?.p99Ms, 3)} | ${fmt(p.plots?.p99Ms, 3)} |`);
   }
   L.push('');
+  if (traced.length) {
+    L.push('### The whole frame as Chrome accounts it (thread CPU time)');
+    L.push('');
+    L.push(`The same modes again for ${frames.seconds} s each under Chrome's tracing (CDP, categories toplevel, devtools.timeline, cc; it adds roughly a tenth to the page's own work), timed in the renderer main thread's CPU time, so that what the OS gives to other processes on this shared 2-core machine is not counted. *main-frame task*: all of a frame's main-thread work (the frame callback above, style, layout, paint, and the commit, where a canvas without GPU raster, as in this headless Chromium, rasterises the strokes recorded during the callback); *commit*: that last part alone; *busy*: the main thread's total work per second, input events and timers included.`);
+    L.push('');
+    L.push('| prediction | frames | main-frame task median, ms | p99, ms | frame callback median, ms | p99, ms | commit median, ms | p99, ms | busy, ms per s |');
+    L.push('|---|---:|---:|---:|---:|---:|---:|---:|---:|');
+    for (const [m, f] of traced) {
+      const t = f.trace;
+      L.push(`| ${m} | ${t.frameTask.n} | ${fmt(t.frameTask.medianMs, 3)} | ${fmt(t.frameTask.p99Ms, 3)} | ${fmt(t.callback.medianMs, 3)} | ${fmt(t.callback.p99Ms, 3)} | ${fmt(t.commit.medianMs, 3)} | ${fmt(t.commit.p99Ms, 3)} | ${fmt(t.busyMsPerS, 0)} |`);
+    }
+    L.push('');
+  }
 }
 L.push('## Size of the release wasm');
 L.push('');

@@ -143,6 +143,45 @@ async function wasmTimings(browser, url) {
   return res;
 }
 
+// Chrome's own account of the renderer's main thread while `during()` runs (CDP tracing, thread
+// CPU time, so time the OS gave to other processes is not counted): per frame, the whole
+// main-frame task (the page's frame callback and its microtasks, style, layout, paint and the
+// commit, where a canvas without GPU raster draws its recorded strokes), the frame callback
+// alone and the commit alone; and the main thread's total busy time per second (input events
+// and timers included).
+async function traceMainThread(context, page, during) {
+  const cdp = await context.newCDPSession(page);
+  const events = [];
+  cdp.on('Tracing.dataCollected', (e) => {
+    for (const ev of e.value) events.push(ev);
+  });
+  const complete = new Promise((r) => cdp.once('Tracing.tracingComplete', r));
+  await cdp.send('Tracing.start', { categories: 'toplevel,devtools.timeline,cc', transferMode: 'ReportEvents' });
+  const t0 = Date.now();
+  await during();
+  const seconds = (Date.now() - t0) / 1000;
+  await cdp.send('Tracing.end');
+  await complete;
+  await cdp.detach();
+  const main = events.find((e) => e.name === 'thread_name' && e.args && e.args.name === 'CrRendererMain');
+  if (!main) return null;
+  const on = (name) => events.filter((e) => e.pid === main.pid && e.tid === main.tid && e.ph === 'X' && e.name === name)
+    .map((e) => (e.tdur ?? e.dur) / 1000);
+  const stats = (v) => {
+    const s = [...v].sort((a, b) => a - b);
+    const q = (p) => (s.length ? s[Math.min(s.length - 1, Math.floor(p * s.length))] : NaN);
+    return { n: s.length, medianMs: q(0.5), p99Ms: q(0.99), maxMs: s.length ? s[s.length - 1] : NaN };
+  };
+  const busy = on('ThreadControllerImpl::RunTask').reduce((a, b) => a + b, 0);
+  return {
+    seconds,
+    frameTask: stats(on('ProxyMain::BeginMainFrame')),
+    callback: stats(on('FireAnimationFrame')),
+    commit: stats(on('LayerTreeHost::DoUpdateLayers')),
+    busyMsPerS: busy / seconds,
+  };
+}
+
 async function frameTimings(browser, url) {
   const context = await isolated(browser, { viewport: { width: 1280, height: 900 } });
   const page = await context.newPage();
@@ -163,33 +202,38 @@ async function frameTimings(browser, url) {
   await page.evaluate(() => window.fourws.frameStats({ reset: true }));
   await page.waitForTimeout(frameSeconds * 1000);
   result.startup = await page.evaluate(() => window.fourws.frameStats());
-  delete result.startup.samples;
+  delete result.startup.samplesMs;
   // Then the steady state, at least WARM_S after load, every path hot.
   await page.waitForTimeout(Math.max(0, WARM_S * 1000 - (Date.now() - loadedAt)));
   for (const mode of modes) {
     await page.evaluate((m) => window.fourws.setPrediction && window.fourws.setPrediction(m), mode);
     await page.getByTestId('reset').click();
     await page.waitForTimeout(300);
-    await page.evaluate(() => window.fourws.frameStats({ reset: true }));
-    if (mode === 'drag') {
-      // Drag the steering slider back and forth for the whole time, as a user would.
-      const box = await page.getByTestId('steer').boundingBox();
-      const y = box.y + box.height / 2;
-      const x0 = box.x + box.width * 0.5, amp = box.width * 0.08;
-      await page.mouse.move(x0, y);
-      await page.mouse.down();
-      const t0 = Date.now();
-      let k = 0;
-      while (Date.now() - t0 < frameSeconds * 1000) {
-        await page.mouse.move(x0 + amp * Math.sin(k++ / 10), y);
-        await page.waitForTimeout(16);
+    const drive = async () => {
+      if (mode === 'drag') {
+        // Drag the steering slider back and forth for the whole time, as a user would.
+        const box = await page.getByTestId('steer').boundingBox();
+        const y = box.y + box.height / 2;
+        const x0 = box.x + box.width * 0.5, amp = box.width * 0.08;
+        await page.mouse.move(x0, y);
+        await page.mouse.down();
+        const t0 = Date.now();
+        let k = 0;
+        while (Date.now() - t0 < frameSeconds * 1000) {
+          await page.mouse.move(x0 + amp * Math.sin(k++ / 10), y);
+          await page.waitForTimeout(16);
+        }
+        await page.mouse.up();
+      } else {
+        await page.waitForTimeout(frameSeconds * 1000);
       }
-      await page.mouse.up();
-    } else {
-      await page.waitForTimeout(frameSeconds * 1000);
-    }
+    };
+    await page.evaluate(() => window.fourws.frameStats({ reset: true }));
+    await drive();
     result[mode] = await page.evaluate(() => window.fourws.frameStats());
-    delete result[mode].samples;
+    delete result[mode].samplesMs;
+    // The same again under Chrome's tracing (which adds ~10 % to the page's work): thread times.
+    result[mode].trace = await traceMainThread(context, page, drive);
   }
   const vehicles = await page.evaluate(() => window.fourws.bridge.nveh);
   const isolatedPage = await page.evaluate(() => self.crossOriginIsolated === true);

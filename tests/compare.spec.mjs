@@ -292,7 +292,7 @@ test.describe('compare 2WS and 4WS', () => {
     expect(t.every((x, i) => i === 0 || x > t[i - 1])).toBe(true);
   });
 
-  test('PNG exports of the top view and of each plot are PNG files', async ({ page }) => {
+  test('PNG exports of the top view and of each plot are PNG files; the view keeps its ground colour', async ({ page }) => {
     await open(page);
     await page.getByTestId('compare').click();
     await page.waitForTimeout(500);
@@ -302,6 +302,27 @@ test.describe('compare 2WS and 4WS', () => {
       expect(name).toMatch(/\.png$/);
       expect([...bytes.subarray(0, 8)], `${id} starts with the PNG signature`).toEqual(PNG_MAGIC);
       expect(bytes.length).toBeGreaterThan(2000);
+      if (id === 'export-png-view') {
+        // The view itself, ground and all: most of the image below the header is the ground
+        // colour, opaque (not black, not transparent).
+        const share = await page.evaluate(async (arr) => {
+          const bmp = await createImageBitmap(new Blob([new Uint8Array(arr)], { type: 'image/png' }));
+          const c = document.createElement('canvas');
+          c.width = bmp.width;
+          c.height = bmp.height;
+          const ctx = c.getContext('2d');
+          ctx.drawImage(bmp, 0, 0);
+          const ground = getComputedStyle(document.documentElement).getPropertyValue('--ground').trim();
+          const [r0, g0, b0] = [1, 3, 5].map((i) => parseInt(ground.slice(i, i + 2), 16));
+          const view = document.querySelector('[data-testid="top-view"]');
+          const top = c.height - view.height; // the header's height
+          const d = ctx.getImageData(0, top, c.width, c.height - top).data;
+          let n = 0;
+          for (let i = 0; i < d.length; i += 4) if (d[i] === r0 && d[i + 1] === g0 && d[i + 2] === b0 && d[i + 3] === 255) n++;
+          return n / (d.length / 4);
+        }, [...bytes]);
+        expect(share, 'share of the exported view that is the ground colour').toBeGreaterThan(0.5);
+      }
     }
   });
 

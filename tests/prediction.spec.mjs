@@ -138,3 +138,50 @@ test('compare mode: one path per visible car, each from its own car', async ({ p
   await expect.poll(() => drawnPaths(page)).toBe('3');
   watch.expectClean();
 });
+
+test('the predicted path\'s dashes: the pattern\'s lengths, carried across vertices, on the polyline', async ({ page }) => {
+  await page.goto('./');
+  const r = await page.evaluate(async () => {
+    const { dashes } = await import('./js/prediction.js');
+    const subpaths = [];
+    const rec = {
+      moveTo(x, y) {
+        subpaths.push([[x, y]]);
+      },
+      lineTo(x, y) {
+        subpaths[subpaths.length - 1].push([x, y]);
+      },
+    };
+    // A bent line with a repeated point: 10 + 0 + 7.5 + 20 long.
+    const pts = [0, 0, 10, 0, 10, 0, 10, 7.5, 30, 7.5];
+    dashes(rec, Float64Array.from(pts), 0, 5, 3, 2);
+    const len = (sp) => sp.slice(1).reduce((a, p, i) => a + Math.hypot(p[0] - sp[i][0], p[1] - sp[i][1]), 0);
+    // Distance of a point from the polyline.
+    const off = ([x, y]) => {
+      let best = Infinity;
+      for (let k = 0; k + 3 < pts.length; k += 2) {
+        const ax = pts[k], ay = pts[k + 1], bx = pts[k + 2], by = pts[k + 3];
+        const dx = bx - ax, dy = by - ay, L = dx * dx + dy * dy;
+        const u = L > 0 ? Math.max(0, Math.min(1, ((x - ax) * dx + (y - ay) * dy) / L)) : 0;
+        best = Math.min(best, Math.hypot(x - ax - u * dx, y - ay - u * dy));
+      }
+      return best;
+    };
+    const starts = subpaths.map((sp) => sp[0]);
+    return {
+      lengths: subpaths.map(len),
+      worstOff: Math.max(...subpaths.flat().map(off)),
+      starts,
+    };
+  });
+  // 37.5 long, 3 on and 2 off: 7 whole dashes and a last one of 2.5.
+  expect(r.lengths.length).toBe(8);
+  for (const l of r.lengths.slice(0, -1)) expect(l).toBeCloseTo(3, 9);
+  expect(r.lengths[7]).toBeCloseTo(2.5, 9);
+  expect(r.worstOff).toBeLessThan(1e-9);
+  // The dash round the corner at (10, 0) is bent: from (10 − 0, 0)… it starts at 10 along the line.
+  expect(r.starts[2][0]).toBeCloseTo(10, 9);
+  expect(r.starts[2][1]).toBeCloseTo(0, 9);
+  expect(r.starts[3][0]).toBeCloseTo(10, 9);
+  expect(r.starts[3][1]).toBeCloseTo(5, 9);
+});

@@ -15,7 +15,11 @@ export const HORIZON_S = 5;
 // adapter sub-steps slower cars); a polyline of 2 m chords at 20 m/s.
 export const DT_S = 0.1;
 const LINGER_MS = 700; // a keyboard change keeps the prediction up this long
-const DASH = [0, 0]; // CSS px, rewritten for the zoom (no allocation per frame)
+// Dashes and gaps, CSS px. The dashes are cut here, as short open sub-paths, rather than by the
+// canvas's setLineDash: without GPU raster the canvas strokes a dashed path at the frame's commit
+// on the main thread, several times slower than the same dashes given as plain segments.
+const DASH_PX = 7;
+const GAP_PX = 6;
 
 export class Prediction {
   /**
@@ -149,7 +153,7 @@ export class Prediction {
       ctx.lineWidth = 2 * px;
       ctx.lineJoin = 'round';
       ctx.lineCap = 'butt';
-      ctx.setLineDash(dashed(px));
+      ctx.setLineDash(NO_DASH);
       ctx.globalAlpha = 0.6;
       for (let v = 0; v < view.nveh; v++) {
         if (!view.isShown(v)) continue;
@@ -157,8 +161,7 @@ export class Prediction {
         const colour = view.trailColour(v);
         ctx.strokeStyle = colour;
         ctx.beginPath();
-        ctx.moveTo(mem[base], mem[base + 1]);
-        for (let k = 1; k < this.points; k++) ctx.lineTo(mem[base + 2 * k], mem[base + 2 * k + 1]);
+        dashes(ctx, mem, base, this.points, DASH_PX * px, GAP_PX * px);
         ctx.stroke();
         // A ring where the car will be at the end of the horizon.
         const e = base + 2 * (this.points - 1);
@@ -190,8 +193,34 @@ export class Prediction {
   }
 }
 
-function dashed(px) {
-  DASH[0] = 7 * px;
-  DASH[1] = 6 * px;
-  return DASH;
+const NO_DASH = [];
+
+/**
+ * Adds the polyline of `n` points (x, y pairs in `mem` from `base`) to the current path as dashes
+ * of length `on` with gaps `off` (its units), the pattern running on across the vertices.
+ */
+export function dashes(ctx, mem, base, n, on, off) {
+  if (!(on > 0) || !(off >= 0)) return;
+  let inDash = true, left = on; // what is left of the current dash or gap
+  let x = mem[base], y = mem[base + 1];
+  ctx.moveTo(x, y);
+  for (let k = 1; k < n; k++) {
+    const x1 = mem[base + 2 * k], y1 = mem[base + 2 * k + 1];
+    const dx = x1 - x, dy = y1 - y;
+    const len = Math.hypot(dx, dy);
+    if (!(len > 0)) continue;
+    let at = 0; // along this segment
+    while (len - at > left) {
+      at += left;
+      const px = x + (dx * at) / len, py = y + (dy * at) / len;
+      if (inDash) ctx.lineTo(px, py);
+      else ctx.moveTo(px, py);
+      inDash = !inDash;
+      left = inDash ? on : off;
+    }
+    left -= len - at;
+    if (inDash) ctx.lineTo(x1, y1);
+    x = x1;
+    y = y1;
+  }
 }
