@@ -10,15 +10,14 @@
 // "predict-always", aria-pressed; off by default) keeps it on while nothing is being moved.
 // For tests and the benchmark: snapshot() (window.fourws.prediction()) and setMode().
 
+import { dashPolyline } from './dashes.js';
+
 export const HORIZON_S = 5;
 // 51 points over 5 s: 200 evaluations a car, within 1 mm of the 1 ms path from 5 m/s up (the
 // adapter sub-steps slower cars); a polyline of 2 m chords at 20 m/s.
 export const DT_S = 0.1;
 const LINGER_MS = 700; // a keyboard change keeps the prediction up this long
-// Dashes and gaps, CSS px. The dashes are cut here, as short open sub-paths, rather than by the
-// canvas's setLineDash: without GPU raster the canvas strokes a dashed path at the frame's commit
-// on the main thread, several times slower than the same dashes given as plain segments.
-const DASH_PX = 7;
+const DASH_PX = 7; // dashes and gaps, CSS px (cut by dashes.js, not setLineDash)
 const GAP_PX = 6;
 
 export class Prediction {
@@ -161,7 +160,7 @@ export class Prediction {
         const colour = view.trailColour(v);
         ctx.strokeStyle = colour;
         ctx.beginPath();
-        dashes(ctx, mem, base, this.points, DASH_PX * px, GAP_PX * px);
+        dashPolyline(ctx, mem, base, this.points, DASH_PX * px, GAP_PX * px);
         ctx.stroke();
         // A ring where the car will be at the end of the horizon.
         const e = base + 2 * (this.points - 1);
@@ -194,33 +193,3 @@ export class Prediction {
 }
 
 const NO_DASH = [];
-
-/**
- * Adds the polyline of `n` points (x, y pairs in `mem` from `base`) to the current path as dashes
- * of length `on` with gaps `off` (its units), the pattern running on across the vertices.
- */
-export function dashes(ctx, mem, base, n, on, off) {
-  if (!(on > 0) || !(off >= 0)) return;
-  let inDash = true, left = on; // what is left of the current dash or gap
-  let x = mem[base], y = mem[base + 1];
-  ctx.moveTo(x, y);
-  for (let k = 1; k < n; k++) {
-    const x1 = mem[base + 2 * k], y1 = mem[base + 2 * k + 1];
-    const dx = x1 - x, dy = y1 - y;
-    const len = Math.hypot(dx, dy);
-    if (!(len > 0)) continue;
-    let at = 0; // along this segment
-    while (len - at > left) {
-      at += left;
-      const px = x + (dx * at) / len, py = y + (dy * at) / len;
-      if (inDash) ctx.lineTo(px, py);
-      else ctx.moveTo(px, py);
-      inDash = !inDash;
-      left = inDash ? on : off;
-    }
-    left -= len - at;
-    if (inDash) ctx.lineTo(x1, y1);
-    x = x1;
-    y = y1;
-  }
-}

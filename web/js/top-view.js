@@ -11,16 +11,22 @@
 
 import { Camera } from './camera.js';
 import { TrailPath } from './trail-path.js';
+import { dashSegment } from './dashes.js';
 
 const TAU = Math.PI * 2;
 const NO_DASH = [];
-// Dash patterns in metres, rewritten in place for the current zoom (no allocation per frame).
-const dashHeading = [0, 0];
-const dashCentre = [0, 0];
-function dash(pattern, onPx, offPx, px) {
-  pattern[0] = onPx * px;
-  pattern[1] = offPx * px;
-  return pattern;
+/** One edge of a Liang–Barsky clip: keeps the t of [c[0], c[1]] with p·t ≤ q; false if none is left. */
+function clipEdge(c, p, q) {
+  if (p === 0) return q >= 0;
+  const r = q / p;
+  if (p < 0) {
+    if (r > c[1]) return false;
+    if (r > c[0]) c[0] = r;
+  } else {
+    if (r < c[0]) return false;
+    if (r < c[1]) c[1] = r;
+  }
+  return true;
 }
 const BODY_COLOUR = '#dfe7f1'; // the single car's body
 const FRONT_OVERHANG_M = 0.85; // body ahead of the front axle (drawing only)
@@ -61,6 +67,7 @@ export class TopView {
     this.legendBottom = 0;
     this.ctx = canvas.getContext('2d', { alpha: false });
     this.trails = trails;
+    this._clip = new Float64Array(2);
     this.trailPaths = trails.map((t) => new TrailPath(t.capacity)); // what is stroked (trail-path.js)
     this.trail = trails[0];
     this.geometry = geometry;
@@ -403,6 +410,22 @@ export class TopView {
     ctx.stroke();
   }
 
+  /**
+   * The part of the segment A→B (world m) inside the view grown by `margin` m, as fractions
+   * [t0, t1] of the way from A (Liang–Barsky), in a reused array; null when none of it is.
+   */
+  _clipToView(ax, ay, bx, by, margin) {
+    const cam = this.camera;
+    const halfW = this.cssW / 2 / cam.scale + margin, halfH = this.cssH / 2 / cam.scale + margin;
+    const dx = bx - ax, dy = by - ay;
+    const c = this._clip;
+    c[0] = 0;
+    c[1] = 1;
+    const inside = clipEdge(c, -dx, ax - (cam.cx - halfW)) && clipEdge(c, dx, cam.cx + halfW - ax) &&
+      clipEdge(c, -dy, ay - (cam.cy - halfH)) && clipEdge(c, dy, cam.cy + halfH - ay);
+    return inside && c[1] > c[0] ? c : null;
+  }
+
   _drawTurnCentre(ctx, c) {
     if (!(Math.abs(c.r) > 1e-4) || !(c.speed > 0.3)) return;
     // Point of the body at rest: body coordinates (−v/r, u/r) (MODEL.md (20) with u_i = v_i = 0).
@@ -413,13 +436,13 @@ export class TopView {
     const px = 1 / this.camera.scale;
     ctx.strokeStyle = this.colours.centre;
     ctx.lineWidth = 1.25 * px;
-    ctx.setLineDash(dash(dashCentre, 3, 5, px));
+    ctx.setLineDash(NO_DASH);
     ctx.globalAlpha = 0.8;
     ctx.beginPath();
-    ctx.moveTo(c.x, c.y);
-    ctx.lineTo(wx, wy);
+    // Dashed only where it is in view (the centre can be hundreds of metres away).
+    const clip = this._clipToView(c.x, c.y, wx, wy, 4 * px);
+    if (clip) dashSegment(ctx, c.x, c.y, wx, wy, 3 * px, 5 * px, clip[0], clip[1]);
     ctx.stroke();
-    ctx.setLineDash(NO_DASH);
     ctx.globalAlpha = 1;
     ctx.fillStyle = this.colours.centre;
     ctx.beginPath();
@@ -452,12 +475,9 @@ export class TopView {
     ctx.strokeStyle = this.colours.text;
     ctx.globalAlpha = 0.35;
     ctx.lineWidth = 1 * px;
-    ctx.setLineDash(dash(dashHeading, 6, 5, px));
     ctx.beginPath();
-    ctx.moveTo(front, 0);
-    ctx.lineTo(front + Math.max(4, 60 * px), 0);
+    dashSegment(ctx, front, 0, front + Math.max(4, 60 * px), 0, 6 * px, 5 * px);
     ctx.stroke();
-    ctx.setLineDash(NO_DASH);
     ctx.globalAlpha = 1;
 
     // Body.
