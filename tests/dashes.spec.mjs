@@ -32,11 +32,35 @@ test('dashed polyline (the predicted paths): the pattern\'s lengths, carried acr
       }
       return best;
     };
-    const starts = subpaths.map((sp) => sp[0]);
+    // A dash that turns a corner comes as two pieces meeting there: join them.
+    const dashesJoined = [];
+    for (const sp of subpaths) {
+      const last = dashesJoined[dashesJoined.length - 1];
+      const end = last && last[last.length - 1];
+      if (end && Math.hypot(end[0] - sp[0][0], end[1] - sp[0][1]) < 1e-12) last.push(...sp.slice(1));
+      else dashesJoined.push([...sp]);
+    }
+    const starts = dashesJoined.map((sp) => sp[0]);
+    // A far point (a car flung off at speed) with the view's rectangle: the dashes are cut only
+    // within it, so there are few of them, all inside.
+    const far = Float64Array.from([0, 0, 50, 0, 1e12, 3e11, -1e15, 0]);
+    const farPaths = [];
+    const farRec = {
+      moveTo(x, y) {
+        farPaths.push([[x, y]]);
+      },
+      lineTo(x, y) {
+        farPaths[farPaths.length - 1].push([x, y]);
+      },
+    };
+    const rect = [-10, -10, 100, 60];
+    dashes(farRec, far, 0, 4, 0.07, 0.06, rect);
+    const outside = farPaths.flat().filter(([x, y]) => x < rect[0] - 1e-6 || x > rect[2] + 1e-6 || y < rect[1] - 1e-6 || y > rect[3] + 1e-6).length;
     return {
-      lengths: subpaths.map(len),
+      lengths: dashesJoined.map(len),
       worstOff: Math.max(...subpaths.flat().map(off)),
       starts,
+      far: { dashes: farPaths.length, outside },
     };
   });
   // 37.5 long, 3 on and 2 off: 7 whole dashes and a last one of 2.5.
@@ -49,6 +73,10 @@ test('dashed polyline (the predicted paths): the pattern\'s lengths, carried acr
   expect(r.starts[2][1]).toBeCloseTo(0, 9);
   expect(r.starts[3][0]).toBeCloseTo(10, 9);
   expect(r.starts[3][1]).toBeCloseTo(5, 9);
+  // Only the ~100 m of line inside the rectangle is cut: about 800 dashes of 0.13 m, all inside.
+  expect(r.far.outside).toBe(0);
+  expect(r.far.dashes).toBeGreaterThan(300);
+  expect(r.far.dashes).toBeLessThan(3000);
 });
 
 test('dashed segment, clipped: the same dashes as the whole line, only within the part kept', async ({ page }) => {

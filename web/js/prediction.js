@@ -160,7 +160,7 @@ export class Prediction {
         const colour = view.trailColour(v);
         ctx.strokeStyle = colour;
         ctx.beginPath();
-        dashPolyline(ctx, mem, base, this.points, DASH_PX * px, GAP_PX * px);
+        dashPolyline(ctx, mem, base, this.points, DASH_PX * px, GAP_PX * px, view.viewRect(4 * px));
         ctx.stroke();
         // A ring where the car will be at the end of the horizon.
         const e = base + 2 * (this.points - 1);

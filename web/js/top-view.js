@@ -11,23 +11,10 @@
 
 import { Camera } from './camera.js';
 import { TrailPath } from './trail-path.js';
-import { dashSegment } from './dashes.js';
+import { clipSegment, dashSegment } from './dashes.js';
 
 const TAU = Math.PI * 2;
 const NO_DASH = [];
-/** One edge of a Liang–Barsky clip: keeps the t of [c[0], c[1]] with p·t ≤ q; false if none is left. */
-function clipEdge(c, p, q) {
-  if (p === 0) return q >= 0;
-  const r = q / p;
-  if (p < 0) {
-    if (r > c[1]) return false;
-    if (r > c[0]) c[0] = r;
-  } else {
-    if (r < c[0]) return false;
-    if (r < c[1]) c[1] = r;
-  }
-  return true;
-}
 const BODY_COLOUR = '#dfe7f1'; // the single car's body
 const FRONT_OVERHANG_M = 0.85; // body ahead of the front axle (drawing only)
 const REAR_OVERHANG_M = 0.9; // body behind the rear axle (drawing only)
@@ -68,6 +55,7 @@ export class TopView {
     this.ctx = canvas.getContext('2d', { alpha: false });
     this.trails = trails;
     this._clip = new Float64Array(2);
+    this._rect = new Float64Array(4);
     this.trailPaths = trails.map((t) => new TrailPath(t.capacity)); // what is stroked (trail-path.js)
     this.trail = trails[0];
     this.geometry = geometry;
@@ -410,20 +398,16 @@ export class TopView {
     ctx.stroke();
   }
 
-  /**
-   * The part of the segment A→B (world m) inside the view grown by `margin` m, as fractions
-   * [t0, t1] of the way from A (Liang–Barsky), in a reused array; null when none of it is.
-   */
-  _clipToView(ax, ay, bx, by, margin) {
+  /** The view's rectangle in world metres, grown by `margin` m: [xmin, ymin, xmax, ymax] (reused). */
+  viewRect(margin) {
     const cam = this.camera;
     const halfW = this.cssW / 2 / cam.scale + margin, halfH = this.cssH / 2 / cam.scale + margin;
-    const dx = bx - ax, dy = by - ay;
-    const c = this._clip;
-    c[0] = 0;
-    c[1] = 1;
-    const inside = clipEdge(c, -dx, ax - (cam.cx - halfW)) && clipEdge(c, dx, cam.cx + halfW - ax) &&
-      clipEdge(c, -dy, ay - (cam.cy - halfH)) && clipEdge(c, dy, cam.cy + halfH - ay);
-    return inside && c[1] > c[0] ? c : null;
+    const r = this._rect;
+    r[0] = cam.cx - halfW;
+    r[1] = cam.cy - halfH;
+    r[2] = cam.cx + halfW;
+    r[3] = cam.cy + halfH;
+    return r;
   }
 
   _drawTurnCentre(ctx, c) {
@@ -440,8 +424,8 @@ export class TopView {
     ctx.globalAlpha = 0.8;
     ctx.beginPath();
     // Dashed only where it is in view (the centre can be hundreds of metres away).
-    const clip = this._clipToView(c.x, c.y, wx, wy, 4 * px);
-    if (clip) dashSegment(ctx, c.x, c.y, wx, wy, 3 * px, 5 * px, clip[0], clip[1]);
+    const clip = this._clip;
+    if (clipSegment(clip, c.x, c.y, wx, wy, this.viewRect(4 * px))) dashSegment(ctx, c.x, c.y, wx, wy, 3 * px, 5 * px, clip[0], clip[1]);
     ctx.stroke();
     ctx.globalAlpha = 1;
     ctx.fillStyle = this.colours.centre;

@@ -249,7 +249,12 @@ export class AddressWriter {
   schedule() {
     if (this.timer) return;
     const wait = Math.max(0, this.lastWrite + this.everyMs - performance.now());
-    this.timer = setTimeout(() => this.flush(), wait);
+    // Then in the main thread's idle time between frames (replaceState takes milliseconds: while
+    // a slider is dragged it would otherwise land in front of a frame a few times a second).
+    this.timer = setTimeout(() => {
+      if (typeof requestIdleCallback === 'function') requestIdleCallback(() => this.flush(), { timeout: 1000 });
+      else this.flush();
+    }, wait);
   }
 
   flush() {
