@@ -232,7 +232,7 @@ async function frameTimings(browser, url) {
     await drive();
     result[mode] = await page.evaluate(() => window.fourws.frameStats());
     delete result[mode].samplesMs;
-    // The same again under Chrome's tracing (which adds ~10 % to the page's work): thread times.
+    // The same again under Chrome's tracing (which adds 10–20 % to the page's work): thread times.
     result[mode].trace = await traceMainThread(context, page, drive);
   }
   const vehicles = await page.evaluate(() => window.fourws.bridge.nveh);
