@@ -19,6 +19,7 @@ export const DT_S = 0.1;
 const LINGER_MS = 700; // a keyboard change keeps the prediction up this long
 const DASH_PX = 7; // dashes and gaps, CSS px (cut by dashes.js, not setLineDash)
 const GAP_PX = 6;
+const NO_DASH = [];
 
 export class Prediction {
   /**
@@ -191,5 +192,3 @@ export class Prediction {
     return { mode: this.mode, active: this._wasActive, drawn: this.drawn, horizonS: this.horizon, dtS: this.dt, points: this.points, cars };
   }
 }
-
-const NO_DASH = [];

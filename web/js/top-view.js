@@ -345,8 +345,8 @@ export class TopView {
     const major = niceUp(90 / cam.scale);
     const mant = Math.round(major / Math.pow(10, Math.floor(Math.log10(major) + 1e-9)));
     const minor = mant === 2 ? major / 4 : major / 5;
-    const halfW = this.cssW / 2 / cam.scale, halfH = this.cssH / 2 / cam.scale;
-    const x0 = cam.cx - halfW, x1 = cam.cx + halfW, y0 = cam.cy - halfH, y1 = cam.cy + halfH;
+    const r = this.viewRect(0);
+    const x0 = r[0], y0 = r[1], x1 = r[2], y1 = r[3];
 
     ctx.lineWidth = 1;
     for (let pass = 0; pass < 2; pass++) {
@@ -673,21 +673,22 @@ export class TopView {
 
   /** Whether the close-up shows something else than in the layer (and records what it shows now). */
   _insetChanged(x0, y0, W, IH, dpr) {
-    let changed = this._insetGeometry !== this.geometry || this._insetCompare !== this.compare;
+    // Every key is stored (no short-circuit), so the next call compares with what is shown now.
+    let changed = this._insetGeometry !== this.geometry || this._insetCompare !== this.compare ? 1 : 0;
     this._insetGeometry = this.geometry;
     this._insetCompare = this.compare;
     let mask = 0;
     for (let v = 0; v < this.nveh; v++) if (this.isShown(v)) mask |= 1 << v;
-    changed = this._key(0, x0) | this._key(1, y0) | this._key(2, W) | this._key(3, IH) | this._key(4, dpr) |
-      this._key(5, this.nveh) | this._key(6, mask) | changed;
+    changed |= this._key(0, x0) | this._key(1, y0) | this._key(2, W) | this._key(3, IH) | this._key(4, dpr) |
+      this._key(5, this.nveh) | this._key(6, mask);
     for (let v = 0; v < MAX_CARS; v++) {
       const c = this.cars[v];
       const on = (mask >> v) & 1;
       const j = 8 + 4 * v;
-      changed = this._key(j, on) | this._key(j + 1, on ? c.deltaF : 0) | this._key(j + 2, on ? c.deltaR : 0) |
-        this._key(j + 3, on ? c.kl : 0) | changed;
+      changed |= this._key(j, on) | this._key(j + 1, on ? c.deltaF : 0) | this._key(j + 2, on ? c.deltaR : 0) |
+        this._key(j + 3, on ? c.kl : 0);
     }
-    return changed !== 0 && changed !== false;
+    return changed !== 0;
   }
 
   /** Stores `value` at `_insetKey[j]`; 1 if it differs from the one stored (NaN: as a value of its own). */
