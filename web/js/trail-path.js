@@ -32,6 +32,7 @@ export class TrailPath {
     this.done = 0; // trail points processed (by push count)
     this.open = false; // whether the cone from the anchor has been started
     this.ax = this.ay = 0; // anchor: the last vertex
+    this.aseq = -1; // its trail point
     this.lx = this.ly = 0; // the last point processed
     this.lseq = -1;
     this.ref = 0; // direction of the cone's first point, rad
@@ -61,18 +62,17 @@ export class TrailPath {
       this._add(t.x[i], t.y[i], s);
     }
     this.done = t.pushed;
-    while (this.nv > 0 && this.vseq[this.v0] < oldest) {
-      this.v0 = this.v0 + 1 === this.capacity ? 0 : this.v0 + 1;
-      this.nv--;
-    }
+    while (this.nv > 0 && this.vseq[this.v0] < oldest) this._dropOldest();
+  }
+
+  _dropOldest() {
+    this.v0 = this.v0 + 1 === this.capacity ? 0 : this.v0 + 1;
+    this.nv--;
   }
 
   _emit(x, y, seq) {
-    if (this.nv === this.capacity) {
-      // Cannot happen while capacity ≥ the trail's; keep the newest rather than fail.
-      this.v0 = this.v0 + 1 === this.capacity ? 0 : this.v0 + 1;
-      this.nv--;
-    }
+    // Cannot happen while capacity ≥ the trail's; keep the newest rather than fail.
+    if (this.nv === this.capacity) this._dropOldest();
     let k = this.v0 + this.nv;
     if (k >= this.capacity) k -= this.capacity;
     this.vx[k] = x;
@@ -81,6 +81,7 @@ export class TrailPath {
     this.nv++;
     this.ax = x;
     this.ay = y;
+    this.aseq = seq;
     this.open = false;
   }
 
@@ -127,25 +128,17 @@ export class TrailPath {
 
   /**
    * Adds the path to `ctx`'s current path (world coordinates): the trail's oldest point, the
-   * vertices, the newest point. Returns the number of vertices added.
+   * vertices, the newest point.
    */
   trace(ctx, t) {
-    if (t.length === 0) return 0;
+    if (t.length === 0) return;
     const oldest = t.pushed - t.length;
     const first = t.index(0);
     ctx.moveTo(t.x[first], t.y[first]);
-    let n = 1, k = this.v0;
-    for (let j = 0; j < this.nv; j++) {
-      if (this.vseq[k] > oldest) {
-        ctx.lineTo(this.vx[k], this.vy[k]);
-        n++;
-      }
-      k = k + 1 === this.capacity ? 0 : k + 1;
+    for (let j = 0, k = this.v0; j < this.nv; j++, k = k + 1 === this.capacity ? 0 : k + 1) {
+      if (this.vseq[k] > oldest) ctx.lineTo(this.vx[k], this.vy[k]);
     }
-    if (this.lseq > oldest && (this.nv === 0 || this.lseq !== this.vseq[k === 0 ? this.capacity - 1 : k - 1])) {
-      ctx.lineTo(this.lx, this.ly);
-      n++;
-    }
-    return n;
+    // The newest point, unless it is the last vertex.
+    if (this.lseq > oldest && this.lseq !== this.aseq) ctx.lineTo(this.lx, this.ly);
   }
 }
