@@ -21,6 +21,7 @@ import { spawn } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { summarize } from '../web/js/frame-stats.js';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const args = process.argv.slice(2);
@@ -167,11 +168,7 @@ async function traceMainThread(context, page, during) {
   if (!main) return null;
   const on = (name) => events.filter((e) => e.pid === main.pid && e.tid === main.tid && e.ph === 'X' && e.name === name)
     .map((e) => (e.tdur ?? e.dur) / 1000);
-  const stats = (v) => {
-    const s = [...v].sort((a, b) => a - b);
-    const q = (p) => (s.length ? s[Math.min(s.length - 1, Math.floor(p * s.length))] : NaN);
-    return { n: s.length, medianMs: q(0.5), p99Ms: q(0.99), maxMs: s.length ? s[s.length - 1] : NaN };
-  };
+  const stats = (v) => ({ n: v.length, ...summarize(v) });
   const busy = on('ThreadControllerImpl::RunTask').reduce((a, b) => a + b, 0);
   return {
     seconds,

@@ -55,15 +55,22 @@ export class FrameStats {
   /** Summary of the frames kept (rare path: allocates). */
   summary() {
     const n = Math.min(this.count, this.capacity);
-    const stats = (buf) => {
-      const v = Array.from(buf.subarray(0, n)).sort((a, b) => a - b);
-      const q = (p) => (n ? v[Math.min(n - 1, Math.floor(p * n))] : NaN);
-      return { medianMs: q(0.5), p99Ms: q(0.99), maxMs: n ? v[n - 1] : NaN, meanMs: n ? v.reduce((a, b) => a + b, 0) / n : NaN };
-    };
     const parts = {};
     PARTS.forEach((name, i) => {
-      parts[name] = stats(this.parts[i]);
+      parts[name] = summarize(this.parts[i].subarray(0, n));
     });
-    return { frames: n, ...stats(this.total), parts, samplesMs: Array.from(this.total.subarray(0, n)) };
+    return { frames: n, ...summarize(this.total.subarray(0, n)), parts, samplesMs: Array.from(this.total.subarray(0, n)) };
   }
+}
+
+/**
+ * Median, 99th percentile (the sample below which 99 % of them lie), largest and mean of frame
+ * times in ms; NaN for none. Also used by the benchmark for Chrome's traced frames
+ * (bench/wasm-bench.mjs), so both tables mean the same by p99.
+ */
+export function summarize(values) {
+  const v = Array.from(values).sort((a, b) => a - b);
+  const n = v.length;
+  const q = (p) => (n ? v[Math.min(n - 1, Math.floor(p * n))] : NaN);
+  return { medianMs: q(0.5), p99Ms: q(0.99), maxMs: n ? v[n - 1] : NaN, meanMs: n ? v.reduce((a, b) => a + b, 0) / n : NaN };
 }
