@@ -196,11 +196,22 @@ export function decimatedPath(u, si, idx0, idx1) {
   return paths;
 }
 
-/** Axis width that fits its longest tick label (at least 44 px, so both plots usually line up). */
-function axisSize(u, values) {
-  let n = 0;
-  if (values) for (const v of values) n = Math.max(n, String(v).length);
-  return Math.max(44, 14 + 16 + n * 6.5);
+const CHAR_PX = 6.5; // one tick-label character, 11px system-ui digits
+
+/**
+ * An axis's width: wide enough for its longest tick label (at least 44 px, so both plots usually
+ * line up), narrowing only when two characters could go. Each change of width makes uPlot resize
+ * its canvases, a layout of the whole page; while a slider is dragged the labels come and go.
+ */
+function axisSizer() {
+  let size = 0;
+  return (u, values) => {
+    let n = 0;
+    if (values) for (const v of values) n = Math.max(n, String(v).length);
+    const fit = Math.max(44, 14 + 16 + n * CHAR_PX);
+    if (fit > size || fit <= size - 2 * CHAR_PX) size = fit;
+    return size;
+  };
 }
 
 const AXIS_STYLE = {
@@ -214,7 +225,7 @@ const AXIS_STYLE = {
 function makePlot(uPlot, el, buffer, { yLabel, stroke, floor, seriesLabel, second, data }) {
   const axes = [
     { ...AXIS_STYLE, label: 'simulated time (s)', labelSize: 14, size: 30, space: 40 },
-    { ...AXIS_STYLE, label: yLabel, labelSize: 14, size: axisSize, space: 22 },
+    { ...AXIS_STYLE, label: yLabel, labelSize: 14, size: axisSizer(), space: 22 },
   ];
   if (second) {
     // A second axis on the right: the same scale in other units (g, rad/s), with ticks at round values.
@@ -225,7 +236,7 @@ function makePlot(uPlot, el, buffer, { yLabel, stroke, floor, seriesLabel, secon
       side: 1,
       label: second.label,
       labelSize: 14,
-      size: axisSize,
+      size: axisSizer(),
       space: 22,
       grid: { show: false },
       splits: (u, i, min, max) => {

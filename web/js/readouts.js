@@ -118,11 +118,11 @@ export class Readouts {
       root.dataset.value = '0';
       root.dataset.unit = d.si;
       const label = el('span', 'readout-label', d.label);
-      const main = el('span', 'readout-main');
+      const main = el('span', 'readout-main live-text'); // laid out alone when it changes (style.css)
       const value = el('span', 'readout-value', DASH);
       const unit = el('span', 'unit', ' ' + (typeof d.unit === 'string' ? d.unit : 'm'));
       main.append(value, unit);
-      const sub = el('span', 'readout-sub', '');
+      const sub = el('span', 'readout-sub live-text', '');
       root.append(label, main, sub);
       container.append(root);
       return { def: d, root, value, unit, sub, last: { v: NaN, main: '', unit: '', sub: '', tone: '' } };
@@ -222,12 +222,14 @@ export class CompareReadouts {
       th.append(el('span', 'unit', unit));
       tr.append(th);
       for (let v = 0; v < slots; v++) {
-        const td = el('td', 'veh-' + v, DASH);
+        const td = el('td', 'veh-' + v);
+        const num = el('span', 'live-text', DASH); // laid out alone when it changes (style.css)
+        td.append(num);
         td.dataset.testid = d.testid + '-' + v;
         td.dataset.value = '0';
         td.dataset.unit = d.si;
         tr.append(td);
-        this.cells.push({ def: d, v, td, last: NaN, text: DASH });
+        this.cells.push({ def: d, v, td, num, last: NaN, text: DASH });
       }
       tbody.append(tr);
     }
@@ -277,7 +279,7 @@ export class CompareReadouts {
       if (c.def.testid === 'radius' && Number.isFinite(v) && Math.abs(v) >= 10000) text += ' km';
       if (text !== c.text) {
         c.text = text;
-        c.td.textContent = text;
+        c.num.textContent = text;
       }
     }
   }

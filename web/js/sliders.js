@@ -30,10 +30,12 @@ class Slider {
     label.title = spec.doc || '';
     this.valueEl = el('span', 'slider-value');
     this.valueEl.setAttribute('aria-hidden', 'true');
+    const live = el('span', 'live-text'); // laid out alone while dragged (style.css .live-text)
     this.mainEl = el('span', '');
     this.unitEl = el('span', 'unit', ' ' + cfg.unit);
     this.subEl = el('span', 'slider-sub', '');
-    this.valueEl.append(this.mainEl, this.unitEl, this.subEl);
+    live.append(this.mainEl, this.unitEl, this.subEl);
+    this.valueEl.append(live);
     head.append(label, this.valueEl);
 
     const input = el('input');
@@ -55,7 +57,9 @@ class Slider {
     this.noteEl = el('div', 'slider-note', '');
     this.noteEl.setAttribute('aria-live', 'polite');
 
-    this.root.append(head, input, ticks, this.noteEl);
+    const track = el('div', 'slider-track'); // the moving thumb is laid out alone (style.css)
+    track.append(input);
+    this.root.append(head, track, ticks, this.noteEl);
     container.append(this.root);
 
     input.addEventListener('input', () => {

@@ -1,0 +1,70 @@
+// Regression: the text that changes while the car runs (the simulated time, the readouts, the
+// compare table, the slider values while dragged) is laid out alone. Each sits in a fixed-size box
+// (style.css .live-text) that Chromium lays out by itself; without it every change of the time,
+// 20 times a second, laid out the whole page (~560 objects) and repainted it, 1.5-3 ms of the
+// main thread. Read from Chrome's own trace (CDP): every layout of a running page must be small.
+import { test, expect } from '@playwright/test';
+import { openPage } from './helpers/sim-page.mjs';
+
+/** The Layout events of `ms` of the page's life while `act` runs: [{objects, partial}]. */
+async function layouts(page, act) {
+  const cdp = await page.context().newCDPSession(page);
+  const events = [];
+  cdp.on('Tracing.dataCollected', (e) => events.push(...e.value));
+  const done = new Promise((r) => cdp.on('Tracing.tracingComplete', r));
+  await cdp.send('Tracing.start', { categories: 'devtools.timeline', transferMode: 'ReportEvents' });
+  await act();
+  await cdp.send('Tracing.end');
+  await done;
+  await cdp.detach();
+  return events.filter((e) => e.name === 'Layout' && e.ph === 'X' && e.args && e.args.beginData)
+    .map((e) => ({ objects: e.args.beginData.totalObjects, partial: e.args.beginData.partialLayout }));
+}
+
+/** How many layout objects the whole page has (one forced full layout). */
+async function pageObjects(page) {
+  const all = await layouts(page, () => page.evaluate(() => {
+    document.body.style.width = '99.9%'; // invalidates the page's layout from the top
+    void document.body.offsetHeight;
+    document.body.style.width = '';
+    void document.body.offsetHeight;
+  }));
+  return Math.max(...all.map((l) => l.objects));
+}
+
+const SMALL = 100; // objects: a few boxes and their text, far below the page's
+
+for (const [what, query] of [['one car', ''], ['compare mode, four cars', '?compare=1&kls=-0.3,0,0.3,0.19']]) {
+  test(`${what}: the running page's changing text is laid out alone, not the whole page`, async ({ page }) => {
+    await openPage(page, query);
+    await page.waitForTimeout(1000);
+    const whole = await pageObjects(page);
+    expect(whole, 'layout objects of the whole page').toBeGreaterThan(4 * SMALL);
+
+    // Running: the time and the readouts change 20 times a second.
+    const running = await layouts(page, () => page.waitForTimeout(1500));
+    expect(running.length, 'layouts while running (the time changes)').toBeGreaterThan(10);
+    const big = running.filter((l) => l.objects >= SMALL);
+    expect(big, `layouts of ${SMALL}+ objects while running (the page has ${whole})`).toEqual([]);
+
+    // Dragging the steering slider: its value, the thumb, the readouts. The first drag may widen a
+    // plot's axis for a longer tick label (a layout of the page, once: plots.js axisSizer keeps the
+    // width); the same drag again lays out nothing big.
+    const box = await page.getByTestId('steer').boundingBox();
+    const y = box.y + box.height / 2, x0 = box.x + box.width * 0.5;
+    const drag = async () => {
+      await page.mouse.move(x0, y);
+      await page.mouse.down();
+      for (let k = 0; k < 40; k++) {
+        await page.mouse.move(x0 + box.width * 0.1 * Math.sin(k / 5), y);
+        await page.waitForTimeout(16);
+      }
+      await page.mouse.up();
+    };
+    await drag();
+    const dragging = await layouts(page, drag);
+    expect(dragging.length, 'layouts while dragging').toBeGreaterThan(10);
+    const bigDrag = dragging.filter((l) => l.objects >= SMALL);
+    expect(bigDrag, `layouts of ${SMALL}+ objects while the slider is dragged (the page has ${whole})`).toEqual([]);
+  });
+}
