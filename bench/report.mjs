@@ -19,6 +19,7 @@ const size = read('size.json');
 const natives = files.filter((f) => /^native-\d+\.json$/.test(f)).sort().map(read);
 const browsers = files.filter((f) => /^browser-\d+\.json$/.test(f)).sort().map(read);
 const frames = files.includes('frames.json') ? read('frames.json').frames : null;
+const paired = files.includes('paired.json') ? read('paired.json').paired : null;
 const commonroad = files.includes('commonroad.txt') ? readFileSync(join(dir, 'commonroad.txt'), 'utf8').trim() : null;
 
 const median = (v) => {
@@ -59,6 +60,10 @@ const rows = ROWS.map(([key, what, unit]) => {
     wasm: w && { median: scale(w), min: scaleMin(w), samples: w.s_all.length, evaluations: w.evaluations, accepted: w.accepted, rejected: w.rejected },
     ratio: n && w ? w.s_median / n.s_median : NaN,
     ratio_min: n && w ? w.s_min / n.s_min : NaN,
+    paired: paired && paired.rows[key] ? {
+      pairs: paired.rows[key].pairs, ratio_median: paired.rows[key].ratio_median,
+      ratio_q1: paired.rows[key].ratio_q1, ratio_q3: paired.rows[key].ratio_q3,
+    } : null,
   };
 });
 const api = {};
@@ -71,6 +76,8 @@ const chromium = browsers.find((b) => b.chromium)?.chromium || '';
 // Targets.
 const ratioRows = rows.filter((r) => Number.isFinite(r.ratio));
 const worstRatio = ratioRows.reduce((a, r) => (r.ratio > a.ratio ? r : a), { ratio: -Infinity });
+const pairedRows = rows.filter((r) => r.paired && Number.isFinite(r.paired.ratio_median));
+const worstPaired = pairedRows.reduce((a, r) => (r.paired.ratio_median > a.paired.ratio_median ? r : a), { paired: { ratio_median: -Infinity } });
 const expMs = api.runExperiment_3cars_dense?.median_ms;
 const expCallsMs = api.runExperiment_3calls_dense?.median_ms;
 const frameModesAll = frames ? frames.modes : {};
@@ -83,11 +90,16 @@ const traced = Object.entries(frameModes).filter(([, f]) => f.trace && f.trace.f
 const worstTask = traced.reduce((a, [mode, f]) => (f.trace.frameTask.p99Ms > a.p99 ? { mode, p99: f.trace.frameTask.p99Ms } : a), { mode: '', p99: -Infinity });
 const targets = [
   {
-    target: 'wasm within 1.5× of native (every shared row, medians)',
-    value: `worst ${worstRatio.key}: ${fmt(worstRatio.ratio, 2)}× (geometric mean ${fmt(geomean(ratioRows.map((r) => r.ratio)), 2)}×); ` +
-      `by the fastest calls, the least disturbed by the machine's other load: worst ${fmt(Math.max(...ratioRows.map((r) => r.ratio_min)), 2)}× ` +
-      `(geometric mean ${fmt(geomean(ratioRows.map((r) => r.ratio_min)), 2)}×)`,
-    met: ratioRows.length > 0 && ratioRows.every((r) => r.ratio <= 1.5),
+    target: 'wasm within 1.5× of native (every shared row)',
+    value: (pairedRows.length
+      ? `paired calls (the median of each row's wasm/native ratios of calls made moments apart): worst ${worstPaired.key}: ` +
+        `${fmt(worstPaired.paired.ratio_median, 2)}× (geometric mean ${fmt(geomean(pairedRows.map((r) => r.paired.ratio_median)), 2)}×); `
+      : 'paired calls not measured; ') +
+      `the rounds' pooled medians: worst ${worstRatio.key}: ${fmt(worstRatio.ratio, 2)}× (geometric mean ${fmt(geomean(ratioRows.map((r) => r.ratio)), 2)}×)`,
+    // Judged on the paired ratios when measured: separate rounds see different loads.
+    met: pairedRows.length > 0
+      ? pairedRows.length === ratioRows.length && pairedRows.every((r) => r.paired.ratio_median <= 1.5)
+      : ratioRows.length > 0 && ratioRows.every((r) => r.ratio <= 1.5),
   },
   {
     target: 'the 10 s experiment for three vehicles in under 16 ms in Chromium (runExperiment)',
@@ -140,16 +152,16 @@ L.push('');
 L.push(`* **Machine:** ${machine.cpu}, ${machine.cores} logical cores, ${machine.os}; load average ${machine.load_before} before, ${machine.load_after} after (a shared machine: others may be compiling).`);
 L.push(`* **Versions:** ${machine.rustc}; Node ${machine.node}; Chromium ${chromium} (headless, Playwright ${machine.playwright}); wasm-bindgen ${machine.wasm_bindgen}; wasm-opt ${machine.wasm_opt}.`);
 L.push('* **Build:** native `cargo --release` (LTO, codegen-units = 1, x86-64 baseline); wasm: the release build of scripts/build.sh (the same profile, `wasm-opt -O3`), served from dist/.');
-L.push('* **Statistic:** each row pools every round\'s timed calls (native: after one warm-up call; wasm: after at least 400 ms of warm-up calls, so that V8 has swapped in its optimised code); median and fastest. Native times are wall clock (`Instant`), wasm times `performance.now()` around each call in a cross-origin-isolated page (5 µs resolution). *wasm / native* divides the medians (the fastest calls in brackets). This is a shared virtual machine: its speed varies by up to 2× from minute to minute with the other sessions\' load, which the medians absorb only in part.');
+L.push('* **Statistic:** each row pools every round\'s timed calls (native: after one warm-up call; wasm: after at least 400 ms of warm-up calls, so that V8 has swapped in its optimised code); median and fastest. Native times are wall clock (`Instant`), wasm times `performance.now()` around each call in a cross-origin-isolated page (5 µs resolution). *wasm / native* divides the medians (the fastest calls in brackets). This is a shared virtual machine: its speed varies by up to 2× from minute to minute with the other sessions\' load, which the medians absorb only in part. *Paired* times each row again as pairs of calls, one native (`bench_native --serve`) and one wasm, made one straight after the other (alternating which goes first): the median of the pairs\' ratios (quartiles in brackets) compares the two under the same load, and is what the target is judged on.');
 L.push('');
 L.push('## Native and wasm, the same code (fourws_core::workloads)');
 L.push('');
-L.push('| measurement | unit | native median | native fastest | wasm median | wasm fastest | wasm / native | evaluations | steps (rejected) |');
-L.push('|---|---|---:|---:|---:|---:|---:|---:|---:|');
+L.push('| measurement | unit | native median | native fastest | wasm median | wasm fastest | wasm / native | paired wasm / native | evaluations | steps (rejected) |');
+L.push('|---|---|---:|---:|---:|---:|---:|---:|---:|---:|');
 for (const r of rows) {
   const d = r.unit.startsWith('ns') ? 0 : 2;
   const steps = r.native && r.native.accepted ? `${r.native.accepted} (${r.native.rejected})` : '';
-  L.push(`| ${r.what} | ${r.unit} | ${fmt(r.native?.median, d)} | ${fmt(r.native?.min, d)} | ${fmt(r.wasm?.median, d)} | ${fmt(r.wasm?.min, d)} | ${fmt(r.ratio, 2)} (${fmt(r.ratio_min, 2)}) | ${r.native?.evaluations ?? ''} | ${steps} |`);
+  L.push(`| ${r.what} | ${r.unit} | ${fmt(r.native?.median, d)} | ${fmt(r.native?.min, d)} | ${fmt(r.wasm?.median, d)} | ${fmt(r.wasm?.min, d)} | ${fmt(r.ratio, 2)} (${fmt(r.ratio_min, 2)}) | ${r.paired ? `${fmt(r.paired.ratio_median, 2)} (${fmt(r.paired.ratio_q1, 2)}–${fmt(r.paired.ratio_q3, 2)}), ${r.paired.pairs} pairs` : '—'} | ${r.native?.evaluations ?? ''} | ${steps} |`);
 }
 L.push('');
 L.push('## The experiments page\'s call, in Chromium');

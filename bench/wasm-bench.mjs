@@ -3,7 +3,7 @@
 // Chromium (Playwright, /usr/bin/chromium) and measures the main page's frame work.
 //
 //   node bench/wasm-bench.mjs [--root dist] [--runs N] [--frames-s S] [--no-frames] [--no-wasm]
-//                             [--out FILE.json]
+//                             [--paired NATIVE_BIN [--pairs N]] [--out FILE.json]
 //
 // 1. wasm: a blank page on the served site imports pkg/fourws_wasm.js and times, with
 //    performance.now() around each call, the adapter's timing exports (bench_js.rs: the same
@@ -15,6 +15,12 @@
 //    (the default; the steering moves every frame) and always on; the page's own per-frame
 //    main-thread times (window.fourws.frameStats(): physics, prediction, top view and plots,
 //    performance.now() around the frame callback's work).
+// 3. paired (with --paired, the path of examples/bench_native built --release): each shared row
+//    timed as pairs (about 1.5 s of them a row: short rows get more, up to 10 N, N = 31 by
+//    default; at least 11) of one native call (bench_native --serve, a process kept
+//    open) and one wasm call made straight after or before it (the order alternates), after both
+//    have warmed up; the row's wasm/native ratio is the median of the pairs' ratios. Two calls
+//    moments apart see the same load on a shared machine, which separate rounds do not.
 // Prints one JSON object (and writes it to --out).
 import { chromium } from '@playwright/test';
 import { spawn } from 'node:child_process';
@@ -36,6 +42,8 @@ const WARM_S = 20; // the per-frame modes are measured from this long after load
 const out = opt('--out', '');
 const doFrames = !args.includes('--no-frames');
 const doWasm = !args.includes('--no-wasm');
+const pairedBin = opt('--paired', '');
+const pairs = Math.max(5, Number(opt('--pairs', '31')));
 
 const CHROMIUM_ARGS = [
   '--no-sandbox', '--headless', '--disable-gpu', '--disable-dev-shm-usage', '--disable-background-networking',
@@ -144,6 +152,106 @@ async function wasmTimings(browser, url) {
   return res;
 }
 
+// The rows of examples/bench_native.rs --serve and the adapter's exports that run the same code.
+const PAIRED_ROWS = ['evaluate', 'rk4_step', 'ramp_rk4', 'ramp_dopri5', 'ramp_dense', 'experiment3_dense', 'experiment3_rk4'];
+
+/** bench_native --serve as a function: one timed native call of a row per await. */
+function nativeServer(bin) {
+  const child = spawn(bin, ['--serve'], { stdio: ['pipe', 'pipe', 'inherit'] });
+  let buf = '';
+  const waiting = [];
+  child.stdout.on('data', (d) => {
+    buf += d;
+    let i;
+    while ((i = buf.indexOf('\n')) >= 0) {
+      const line = buf.slice(0, i);
+      buf = buf.slice(i + 1);
+      const w = waiting.shift();
+      if (w) w(line);
+    }
+  });
+  const exited = new Promise((_, reject) => child.on('exit', (code) => reject(new Error(`${bin} --serve exited with ${code}`))));
+  exited.catch(() => {});
+  return {
+    async call(row) {
+      const line = await Promise.race([new Promise((r) => { waiting.push(r); child.stdin.write(row + '\n'); }), exited]);
+      const j = JSON.parse(line);
+      if (j.error) throw new Error(`bench_native --serve ${row}: ${j.error}`);
+      return j.s;
+    },
+    close: () => child.kill('SIGTERM'),
+  };
+}
+
+async function pairedTimings(browser, url, bin, n) {
+  const context = await isolated(browser);
+  const page = await context.newPage();
+  await page.route('**/__fourws-bench.html', (r) =>
+    r.fulfill({ contentType: 'text/html; charset=utf-8', headers: ISOLATION, body: '<!doctype html><meta charset="utf-8"><title>fourws bench</title>' }));
+  await page.goto(url + '__fourws-bench.html');
+  await page.evaluate(async () => {
+    const api = await import(new URL('pkg/fourws_wasm.js', document.baseURI).href);
+    await api.default();
+    const calls = {
+      evaluate: () => api.benchEvaluate(20000),
+      rk4_step: () => api.benchStep(5000),
+      ramp_rk4: () => api.benchRamp('rk4'),
+      ramp_dopri5: () => api.benchRamp('dopri5'),
+      ramp_dense: () => api.benchRamp('dense'),
+      experiment3_dense: () => api.benchExperiment(true),
+      experiment3_rk4: () => api.benchExperiment(false),
+    };
+    // One timed call, s; warm(): 400 ms of calls first (V8 swaps in its optimised code once hot).
+    window.__pairs = {
+      time(row) {
+        const t0 = performance.now();
+        calls[row]();
+        return (performance.now() - t0) / 1e3;
+      },
+      warm(row) {
+        const until = performance.now() + 400;
+        do calls[row](); while (performance.now() < until);
+      },
+    };
+  });
+  const native = nativeServer(bin);
+  const rows = {};
+  try {
+    for (const row of PAIRED_ROWS) {
+      await page.evaluate((r) => window.__pairs.warm(r), row);
+      let t1 = Infinity;
+      for (let k = 0; k < 3; k++) t1 = Math.min(t1, await native.call(row));
+      // About 1.5 s of pairs a row (wasm ≈ 1.3× native): short calls are the noisiest, so they get
+      // the most pairs; at least 11 and at most 10 × n.
+      const count = Math.max(11, Math.min(10 * n, Math.ceil(1.5 / (2.3 * t1))));
+      const nat = [], wasm = [], ratio = [];
+      for (let k = 0; k < count; k++) {
+        let a, b;
+        if (k % 2 === 0) {
+          a = await native.call(row);
+          b = await page.evaluate((r) => window.__pairs.time(r), row);
+        } else {
+          b = await page.evaluate((r) => window.__pairs.time(r), row);
+          a = await native.call(row);
+        }
+        nat.push(a);
+        wasm.push(b);
+        ratio.push(b / a);
+      }
+      const q = (v, p) => { const s = [...v].sort((x, y) => x - y); return s[Math.min(s.length - 1, Math.floor(p * s.length))]; };
+      const med = (v) => { const s = [...v].sort((x, y) => x - y); const m = s.length; return m % 2 ? s[(m - 1) / 2] : (s[m / 2 - 1] + s[m / 2]) / 2; };
+      rows[row] = {
+        pairs: count, ratio_median: med(ratio), ratio_q1: q(ratio, 0.25), ratio_q3: q(ratio, 0.75),
+        native_s_median: med(nat), wasm_s_median: med(wasm), native_s: nat, wasm_s: wasm,
+      };
+    }
+  } finally {
+    native.close();
+    await context.close();
+  }
+  return { rows };
+}
+
 // Chrome's own account of the renderer's main thread while `during()` runs (CDP tracing, thread
 // CPU time, so time the OS gave to other processes is not counted): per frame, the whole
 // main-frame task (the page's frame callback and its microtasks, style, layout, paint and the
@@ -243,6 +351,7 @@ const browser = await chromium.launch({ executablePath: process.env.FOURWS_CHROM
 const report = { chromium: browser.version(), site: siteDir };
 try {
   if (doWasm) report.wasm = await wasmTimings(browser, server.url);
+  if (pairedBin) report.paired = await pairedTimings(browser, server.url, resolve(pairedBin), pairs);
   if (doFrames) report.frames = await frameTimings(browser, server.url);
 } finally {
   await browser.close();

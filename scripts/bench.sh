@@ -11,6 +11,8 @@
 #      native: cargo run --release --example bench_native -- --json (crates/fourws-core/examples)
 #      wasm:   node bench/wasm-bench.mjs --no-frames: the same workloads on the release wasm in
 #              Chromium (the adapter's bench* exports), and the page's runExperiment call;
+#    then the same rows as pairs of calls moments apart, native then wasm or wasm then native
+#    (wasm-bench.mjs --paired, bench_native --serve): the ratio the target is judged on;
 # 4. the main page's per-frame main-thread time in compare mode with four cars (wasm-bench.mjs,
 #    S seconds per prediction mode, default 10);
 # 5. the wasm's size, raw and gzip -9;
@@ -67,6 +69,9 @@ for ((i = 1; i <= rounds; i++)); do
   fourws_say "round $i/$rounds: wasm in Chromium"
   node bench/wasm-bench.mjs --root dist --runs "$runs" --no-frames --out "$out/browser-$i.json" >/dev/null
 done
+
+fourws_say "paired: native and wasm calls alternated"
+node bench/wasm-bench.mjs --root dist --no-frames --no-wasm --paired "$native_bin" --out "$out/paired.json" >/dev/null
 
 # ---------------------------------------------------------------- 4. frames
 fourws_say "frames: compare mode, four cars, ${frames_s} s per prediction mode"

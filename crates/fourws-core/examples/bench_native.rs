@@ -4,6 +4,7 @@
 //!
 //! ```text
 //! cargo run --release --example bench_native -p fourws-core -- [--json] [--runs N]
+//! cargo run --release --example bench_native -p fourws-core -- --serve
 //! ```
 //!
 //! Rows: one derivative evaluation; one library RK4 step of 1 ms; the 10 s ramp with RK4 at
@@ -11,8 +12,14 @@
 //! page's dense Dormand–Prince; the page's experiment (ramp, three cars) dense and with RK4.
 //! Each row: median and fastest wall-clock time over `--runs` repetitions after a warm-up, and
 //! the median CPU time of the thread (Linux), which leaves out time lost to other load.
+//!
+//! `--serve` reads row names from stdin, one per line, and answers each with one timed call of
+//! that row's workload as a JSON line (`{"row":…,"s":…,"cpu_s":…}`; the first call of a row is
+//! preceded by an untimed warm-up): bench/wasm-bench.mjs `--paired` alternates these with the same
+//! call on the wasm, so that each wasm/native ratio compares two calls made moments apart.
 
 use std::hint::black_box;
+use std::io::{BufRead, Write};
 use std::time::Instant;
 
 use fourws_core::experiments::{Input, INPUTS, KL_CASES};
@@ -101,8 +108,64 @@ fn time<T>(name: &'static str, per: f64, runs: usize, mut body: impl FnMut() -> 
     (row, last)
 }
 
+/// One call of row `name`'s workload, the same as its row in the table; `None` for an unknown
+/// name or a failed run.
+fn call(p: &Params, name: &str) -> Option<f64> {
+    let kls = KL_CASES.map(|k| k.kl);
+    let mut sum = Checksum::yaw_rate();
+    Some(match name {
+        "evaluate" => workloads::evaluations(p, black_box(N_EVAL)),
+        "rk4_step" => workloads::rk4_steps(p, black_box(N_STEP)),
+        "ramp_rk4" | "ramp_dopri5" | "ramp_dense" => {
+            let method = RampMethod::from_name(&name["ramp_".len()..])?;
+            workloads::ramp(p, black_box(method), &mut |s| sum.add(s)).ok()?.final_state.r_rad_s
+        }
+        "experiment3_dense" | "experiment3_rk4" => {
+            let dense = black_box(name == "experiment3_dense");
+            workloads::experiment(p, &INPUTS[0], &kls, dense, &mut |s| sum.add(s)).ok()? as f64
+        }
+        _ => return None,
+    })
+}
+
+/// `--serve`: one timed call per row name read from stdin, answered on stdout.
+fn serve(p: &Params) {
+    let mut warm = std::collections::HashSet::new();
+    let stdout = std::io::stdout();
+    for line in std::io::stdin().lock().lines() {
+        let Ok(line) = line else { break };
+        let name = line.trim();
+        if name.is_empty() {
+            continue;
+        }
+        if warm.insert(name.to_string()) {
+            black_box(call(p, name));
+        }
+        let c0 = thread_cpu_s();
+        let t0 = Instant::now();
+        let out = black_box(call(p, name));
+        let s = t0.elapsed().as_secs_f64();
+        let cpu = match (c0, thread_cpu_s()) {
+            (Some(a), Some(b)) => format!("{:e}", b - a),
+            _ => "null".into(),
+        };
+        let mut o = stdout.lock();
+        let answer = match out {
+            Some(_) => writeln!(o, "{{\"row\":\"{name}\",\"s\":{s:e},\"cpu_s\":{cpu}}}"),
+            None => writeln!(o, "{{\"row\":\"{name}\",\"error\":\"unknown row or failed run\"}}"),
+        };
+        if answer.and_then(|_| o.flush()).is_err() {
+            break; // the harness has gone
+        }
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.iter().any(|a| a == "--serve") {
+        serve(&black_box(Params::paper()));
+        return;
+    }
     let json = args.iter().any(|a| a == "--json");
     let runs: usize =
         args.iter().position(|a| a == "--runs").and_then(|i| args.get(i + 1)).and_then(|s| s.parse().ok()).unwrap_or(15).max(1);
