@@ -17,6 +17,19 @@ function pose(page, v = 0) {
   }, v);
 }
 
+/** Car `v`'s path as the page's own Simulator predicts it now, [[x, y], …]. */
+function pagePredicts(page, v, dt) {
+  return page.evaluate(([veh, step]) => {
+    const b = window.fourws.bridge;
+    const n = b.sim.predict(5, step);
+    const at = (b.sim.predictionPtr() >>> 3) + veh * b.sim.predictionStride * 2;
+    const m = b.mem;
+    const out = [];
+    for (let k = 0; k < n; k++) out.push([m[at + 2 * k], m[at + 2 * k + 1]]);
+    return out;
+  }, [v, dt]);
+}
+
 /** Offset of point p to the right of the car's heading, m (ground frame: Y right, ψ clockwise). */
 function rightOf(car, p) {
   const dx = p[0] - car.x, dy = p[1] - car.y;
@@ -49,7 +62,10 @@ test('the predicted path starts at the car, curves the way it turns, follows the
 
   let snap = await snapshot(page);
   expect(snap.active).toBe(true);
+  expect(snap.worker, 'computed off the main thread, in the prediction worker').toBe(true);
   expect(snap.horizonS).toBe(5);
+  // The worker's path is the page's own Simulator's, bit for bit (paused: the same state).
+  expect(await pagePredicts(page, 0, snap.dtS), 'the worker\'s path against the page\'s own').toEqual(snap.cars[0]);
   expect(snap.points, '5 s at the page\'s step').toBeGreaterThanOrEqual(50);
   let car = await pose(page);
   const path = snap.cars[0];
@@ -136,5 +152,26 @@ test('compare mode: one path per visible car, each from its own car', async ({ p
   // Hiding a car hides its path.
   await page.getByTestId('vis-1').click();
   await expect.poll(() => drawnPaths(page)).toBe('3');
+  watch.expectClean();
+});
+
+test('without workers the page predicts in the frame itself: the same path, drawn', async ({ page, baseURL }) => {
+  const watch = await watchPage(page, baseURL);
+  await page.addInitScript(() => {
+    window.Worker = undefined; // as where workers are not available
+  });
+  await openPage(page, '?compare=1&kls=-0.3,0,0.3,0.19&steer=2');
+  await page.waitForTimeout(1000);
+  await pauseAndSettle(page);
+  await setAlways(page, true);
+  await expect.poll(() => drawnPaths(page), { message: 'four paths drawn' }).toBe('4');
+  const snap = await snapshot(page);
+  expect(snap.worker, 'no worker').toBe(false);
+  for (let v = 0; v < 4; v++) {
+    const car = await pose(page, v);
+    expect(snap.cars[v][0][0]).toBeCloseTo(car.x, 9);
+    expect(snap.cars[v][0][1]).toBeCloseTo(car.y, 9);
+  }
+  expect(await pagePredicts(page, 3, snap.dtS)).toEqual(snap.cars[3]);
   watch.expectClean();
 });

@@ -9,6 +9,15 @@
 // aria-pressed; on by default) switches the prediction on and off; "Always" (data-testid=
 // "predict-always", aria-pressed; off by default) keeps it on while nothing is being moved.
 // For tests and the benchmark: snapshot() (window.fourws.prediction()) and setMode().
+//
+// Off the main thread: the paths are computed in a module worker (prediction-worker.js) with its
+// own Simulator of the same parameters. Each frame the page writes the live state into the
+// adapter's seed buffer (Simulator.writePredictionSeed: no allocation) and posts a copy; the
+// worker's points come back in one of two buffers that go back and forth (transferred, not
+// copied), and are drawn from the next frame on (a frame later: at 20 m/s the path's start is a
+// third of a metre behind the car, under its body). One request is in flight at a time; a frame
+// that finds it busy asks again when the answer arrives. Without a worker (or if it fails) the
+// page computes the paths itself, as before, in the frame.
 
 import { dashPolyline } from './dashes.js';
 
@@ -20,6 +29,7 @@ const LINGER_MS = 700; // a keyboard change keeps the prediction up this long
 const DASH_PX = 7; // dashes and gaps, CSS px (cut by dashes.js, not setLineDash)
 const GAP_PX = 6;
 const NO_DASH = [];
+const MAX_CARS = 4;
 
 export class Prediction {
   /**
@@ -27,8 +37,9 @@ export class Prediction {
    * @param view the TopView: its colours, visible cars and redraw flag
    * @param tools the top view's camera tool group: the two toggle buttons go in a group of their own after it
    * @param inputs the element whose range inputs count as "being moved" (the sliders)
+   * @param options.useWorker compute the paths in a worker (default: where workers exist)
    */
-  constructor(bridge, view, tools, inputs) {
+  constructor(bridge, view, tools, inputs, { useWorker = typeof Worker === 'function' } = {}) {
     this.bridge = bridge;
     this.view = view;
     this.enabled = true;
@@ -45,6 +56,94 @@ export class Prediction {
     this._wasActive = false;
     this.buttons = tools ? this._buildButtons(tools) : null;
     if (inputs) this._watch(inputs);
+    // The worker (see the header); `_local` until it says it is ready, and for good if it fails.
+    this._local = true;
+    this._worker = null;
+    this._busy = false; // a request is in flight
+    this._again = false; // a frame came while it was: ask again on the answer
+    this._seq = 0;
+    this._since = 0; // answers to requests before this one are stale (the path was switched off)
+    this._seed = null; // Float64Array, sized on the first request
+    this._cars = 0; // vehicles in the worker's last answer
+    const pts = MAX_CARS * 2 * (Math.floor(this.horizon / this.dt + 1e-9) + 1);
+    this._shown = new Float64Array(pts); // the points drawn now, [vehicle][point][x, y] packed
+    this._spare = new Float64Array(pts); // the other buffer, sent to be filled
+    this._sentParams = null;
+    if (useWorker) this._startWorker();
+  }
+
+  _startWorker() {
+    let w;
+    try {
+      w = new Worker(new URL('./prediction-worker.js', import.meta.url), { type: 'module', name: 'fourws-prediction' });
+    } catch (e) {
+      console.warn('fourws: no prediction worker, predicting in the page:', e);
+      return;
+    }
+    const fail = (why) => {
+      if (this._worker !== w) return;
+      console.warn('fourws: the prediction worker failed, predicting in the page:', why);
+      this._worker = null;
+      this._local = true;
+      this._busy = false;
+      this.points = 0; // the page's own next prediction fills the adapter's buffer
+      w.terminate();
+    };
+    w.onerror = (e) => fail(e.message || e);
+    w.onmessageerror = () => fail('a message could not be read');
+    w.onmessage = (ev) => {
+      const m = ev.data;
+      if (m.type === 'ready') {
+        this._local = false;
+        this.points = 0; // until the worker's first answer (the page's own paths are in another buffer)
+        this._since = this._seq + 1;
+      } else if (m.type === 'init-error') {
+        fail(m.message);
+      } else if (m.type === 'points' || m.type === 'error') {
+        this._answer(m);
+        if (m.type === 'error') fail(m.message);
+      }
+    };
+    this._worker = w;
+  }
+
+  /** Posts the live state to the worker (at most one request in flight). */
+  _request() {
+    if (this._busy) {
+      this._again = true;
+      return;
+    }
+    const bridge = this.bridge;
+    if (bridge.params !== this._sentParams) {
+      this._sentParams = bridge.params;
+      this._worker.postMessage({ type: 'params', params: bridge.params });
+    }
+    const sim = bridge.sim;
+    const len = sim.writePredictionSeed();
+    if (!this._seed) this._seed = new Float64Array(len);
+    const at = sim.predictionSeedPtr() >>> 3;
+    this._seed.set(bridge.mem.subarray(at, at + len));
+    const seed = this._seed, out = this._spare;
+    this._seed = this._spare = null; // both go to the worker and come back with the answer
+    this._busy = true;
+    this._again = false;
+    this._worker.postMessage({ type: 'predict', seq: ++this._seq, seed, out, horizonS: this.horizon, dtS: this.dt },
+      [seed.buffer, out.buffer]);
+  }
+
+  _answer(m) {
+    this._seed = m.seed;
+    this._busy = false;
+    if (m.type === 'points' && m.seq >= this._since) {
+      this._spare = this._shown;
+      this._shown = m.out;
+      this.points = m.points;
+      this._cars = m.vehicles;
+      this.view.dirty = true;
+    } else {
+      this._spare = m.out;
+    }
+    if (this._again && this.active && !this._local) this._request();
   }
 
   _buildButtons(camera) {
@@ -123,8 +222,17 @@ export class Prediction {
     if (active !== this._wasActive) {
       this._wasActive = active;
       this.view.dirty = true;
+      if (active && !this._local) {
+        // Switched on: draw nothing until the worker answers for the state now.
+        this.points = 0;
+        this._since = this._seq + 1;
+      }
     }
     if (!active) return;
+    if (!this._local) {
+      this._request();
+      return;
+    }
     const bridge = this.bridge;
     const sim = bridge.sim;
     try {
@@ -147,7 +255,7 @@ export class Prediction {
   draw(ctx, view) {
     let drawn = 0;
     if (this._wasActive && this.points > 1) {
-      const mem = this.bridge.mem;
+      const { mem, at, stride, cars } = this._source();
       const px = 1 / view.camera.scale;
       ctx.save();
       ctx.lineWidth = 2 * px;
@@ -155,9 +263,9 @@ export class Prediction {
       ctx.lineCap = 'butt';
       ctx.setLineDash(NO_DASH);
       ctx.globalAlpha = 0.6;
-      for (let v = 0; v < view.nveh; v++) {
+      for (let v = 0; v < Math.min(view.nveh, cars); v++) {
         if (!view.isShown(v)) continue;
-        const base = this._at + v * this._stride;
+        const base = at + v * stride;
         const colour = view.trailColour(v);
         ctx.strokeStyle = colour;
         ctx.beginPath();
@@ -181,14 +289,23 @@ export class Prediction {
 
   /** The last prediction as plain arrays, for tests (rare path: allocates). */
   snapshot() {
-    const mem = this.bridge.mem;
+    const { mem, at, stride, cars: n } = this._source();
     const cars = [];
-    for (let v = 0; v < this.bridge.nveh; v++) {
+    for (let v = 0; v < Math.min(this.bridge.nveh, n); v++) {
       const pts = [];
-      const base = this._at + v * this._stride;
+      const base = at + v * stride;
       for (let k = 0; k < this.points; k++) pts.push([mem[base + 2 * k], mem[base + 2 * k + 1]]);
       cars.push(pts);
     }
-    return { mode: this.mode, active: this._wasActive, drawn: this.drawn, horizonS: this.horizon, dtS: this.dt, points: this.points, cars };
+    return {
+      mode: this.mode, active: this._wasActive, drawn: this.drawn, horizonS: this.horizon, dtS: this.dt, points: this.points, cars,
+      worker: !this._local,
+    };
+  }
+
+  /** Where the last paths are: the worker's answer, or the adapter's buffer in wasm memory. */
+  _source() {
+    if (!this._local) return { mem: this._shown, at: 0, stride: 2 * this.points, cars: this._cars };
+    return { mem: this.bridge.mem, at: this._at, stride: this._stride, cars: this.bridge.nveh };
   }
 }

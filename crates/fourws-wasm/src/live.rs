@@ -28,6 +28,12 @@ const PREDICT_SLOW_M_S: f64 = 5.0;
 const PREDICT_SLOW_DT_S: f64 = 0.025;
 /// |sideslip| beyond which a vehicle counts as spun, rad (30°).
 const SPUN_SIDESLIP_RAD: f64 = 30.0 * core::f64::consts::PI / 180.0;
+/// A prediction seed (writePredictionSeed / predictFromSeed): the vehicle count, the steering as
+/// frozen for the prediction, the target speed and the time, then per vehicle slot its state
+/// (t, X, Y, ψ, u, v, r, φ, p, θ, q), Kl and status code.
+const SEED_HEAD: usize = 4;
+const SEED_PER_VEHICLE: usize = 13;
+const SEED_LEN: usize = SEED_HEAD + MAX_VEHICLES * SEED_PER_VEHICLE;
 
 /// Vehicle status codes (see `statusMessage`).
 const OK: u8 = 0;
@@ -78,6 +84,7 @@ pub struct Simulator {
     samples: Vec<f64>,
     latest: Vec<f64>,
     prediction: Vec<f64>,
+    seed: Vec<f64>,
     status_codes: Vec<f64>,
 }
 
@@ -127,6 +134,7 @@ impl Simulator {
             samples: vec![0.0; MAX_SUBSTEPS * MAX_VEHICLES * N_CHANNELS],
             latest: vec![0.0; MAX_VEHICLES * N_CHANNELS],
             prediction: vec![0.0; MAX_VEHICLES * PREDICT_MAX_POINTS * 2],
+            seed: vec![0.0; SEED_LEN],
             status_codes: vec![0.0; MAX_VEHICLES],
         };
         sim.refresh_latest();
@@ -376,6 +384,71 @@ impl Simulator {
             }
         }
         points
+    }
+
+    /// Writes what `predict` starts from into the seed buffer at `predictionSeedPtr()` (no
+    /// allocation) and returns its length in f64s: a worker's Simulator with the same parameters
+    /// predicts the same paths from it with `predictFromSeed`, off the page's main thread.
+    #[wasm_bindgen(js_name = writePredictionSeed)]
+    pub fn write_prediction_seed(&mut self) -> usize {
+        let steer = self.drive(0).inputs_at(self.time_s).steer_front_rad;
+        self.seed[..SEED_HEAD].copy_from_slice(&[self.vehicles as f64, steer, self.target_m_s, self.time_s]);
+        for v in 0..MAX_VEHICLES {
+            let s = &self.states[v];
+            let at = SEED_HEAD + v * SEED_PER_VEHICLE;
+            self.seed[at..at + SEED_PER_VEHICLE].copy_from_slice(&[
+                s.t_s, s.x_m, s.y_m, s.psi_rad, s.u_m_s, s.v_m_s, s.r_rad_s, s.phi_rad, s.p_rad_s, s.theta_rad, s.q_rad_s,
+                self.kl[v],
+                self.status[v] as f64,
+            ]);
+        }
+        SEED_LEN
+    }
+
+    /// Byte offset of the seed written by `writePredictionSeed` (fixed for the Simulator's life).
+    #[wasm_bindgen(js_name = predictionSeedPtr)]
+    pub fn prediction_seed_ptr(&self) -> usize {
+        self.seed.as_ptr() as usize
+    }
+
+    /// Takes the vehicles, their states, Kl and status, the steering and the target speed from a
+    /// seed written by `writePredictionSeed` (of a Simulator with the same parameters), then
+    /// predicts as `predict` does; the same seed gives the same points bit for bit. Throws, and
+    /// changes nothing, if the seed is not one: its length, the vehicle count (1–4), a
+    /// non-finite number, a status code.
+    #[wasm_bindgen(js_name = predictFromSeed)]
+    pub fn predict_from_seed(&mut self, seed: &[f64], horizon_s: f64, dt_s: f64) -> Result<usize, JsError> {
+        if seed.len() != SEED_LEN {
+            return Err(JsError::new(&format!("prediction seed: {} numbers, expected {SEED_LEN}", seed.len())));
+        }
+        let n = seed[0];
+        if !(1.0..=MAX_VEHICLES as f64).contains(&n) || n.fract() != 0.0 {
+            return Err(JsError::new(&format!("prediction seed: vehicles = {}, allowed 1 to {MAX_VEHICLES}", crate::num::display(n))));
+        }
+        let n = n as usize;
+        if let Some(i) = seed[..SEED_HEAD + n * SEED_PER_VEHICLE].iter().position(|x| !x.is_finite()) {
+            return Err(JsError::new(&format!("prediction seed: number {i} is not finite")));
+        }
+        for v in 0..n {
+            let code = seed[SEED_HEAD + v * SEED_PER_VEHICLE + 12];
+            if ![OK, PAST_PEAK, SPUN, STOPPED].iter().any(|&c| c as f64 == code) {
+                return Err(JsError::new(&format!("prediction seed: status of vehicle {v} = {}, allowed 0 to 3", crate::num::display(code))));
+            }
+        }
+        self.vehicles = n;
+        self.steer_rad = seed[1];
+        self.preset = None;
+        self.target_m_s = seed[2];
+        self.time_s = seed[3];
+        for v in 0..n {
+            let f = &seed[SEED_HEAD + v * SEED_PER_VEHICLE..SEED_HEAD + (v + 1) * SEED_PER_VEHICLE];
+            let s = &mut self.states[v];
+            (s.t_s, s.x_m, s.y_m, s.psi_rad, s.u_m_s, s.v_m_s) = (f[0], f[1], f[2], f[3], f[4], f[5]);
+            (s.r_rad_s, s.phi_rad, s.p_rad_s, s.theta_rad, s.q_rad_s) = (f[6], f[7], f[8], f[9], f[10]);
+            self.kl[v] = f[11];
+            self.status[v] = f[12] as u8;
+        }
+        Ok(self.predict(horizon_s, dt_s))
     }
 
     /// Byte offset of the prediction: `[vehicle][point][x, y]` f64, 2001 points per vehicle slot.

@@ -143,3 +143,41 @@ fn prediction_extends_the_current_turn() {
     assert!(dist > 20.0 && dist < 110.0, "moved {dist} m in 5 s at 20 m/s on a curve");
     assert!(yn > y0, "a right turn moves towards +Y");
 }
+
+#[wasm_bindgen_test]
+fn prediction_from_a_seed_is_bit_identical_and_bad_seeds_throw() {
+    // Three cars, a ramp preset part-way (its steering is frozen into the seed), one stopped.
+    let mut a = Simulator::new(JsValue::UNDEFINED, Some(3)).unwrap();
+    a.set_kl(0, -0.3).unwrap();
+    a.set_kl(2, 0.3).unwrap();
+    a.set_preset("ramp", 2.0).unwrap();
+    for _ in 0..60 {
+        a.advance(1.0 / 60.0);
+    }
+    let n = a.predict(5.0, 0.1);
+    let len = a.write_prediction_seed();
+    let seed: Vec<f64> = unsafe { core::slice::from_raw_parts(a.prediction_seed_ptr() as *const f64, len) }.to_vec();
+    let mut b = Simulator::new(JsValue::UNDEFINED, Some(1)).unwrap(); // other count, other state
+    b.set_steer_deg(-5.0).unwrap();
+    assert_eq!(b.predict_from_seed(&seed, 5.0, 0.1).unwrap(), n);
+    assert_eq!(b.vehicles(), 3);
+    let stride = a.prediction_stride() * 2;
+    for v in 0..3 {
+        let pa = unsafe { core::slice::from_raw_parts((a.prediction_ptr() as *const f64).add(v * stride), 2 * n) };
+        let pb = unsafe { core::slice::from_raw_parts((b.prediction_ptr() as *const f64).add(v * stride), 2 * n) };
+        assert!(pa.iter().zip(pb).all(|(x, y)| x.to_bits() == y.to_bits()), "vehicle {v}: the paths differ");
+    }
+    // A wrong length, a vehicle count out of range, a NaN, a status that is not one: each named.
+    assert!(message(b.predict_from_seed(&seed[1..], 5.0, 0.1).err().unwrap()).contains("expected"));
+    let mut bad = seed.clone();
+    bad[0] = 5.0;
+    assert!(message(b.predict_from_seed(&bad, 5.0, 0.1).err().unwrap()).contains("vehicles = 5, allowed 1 to 4"));
+    let mut bad = seed.clone();
+    bad[5] = f64::NAN;
+    assert!(message(b.predict_from_seed(&bad, 5.0, 0.1).err().unwrap()).contains("number 5 is not finite"));
+    let mut bad = seed.clone();
+    bad[4 + 12] = 7.0;
+    assert!(message(b.predict_from_seed(&bad, 5.0, 0.1).err().unwrap()).contains("status of vehicle 0 = 7"));
+    // Refused seeds changed nothing: the same seed still gives the same paths.
+    assert_eq!(b.predict_from_seed(&seed, 5.0, 0.1).unwrap(), n);
+}
