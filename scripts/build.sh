@@ -54,7 +54,13 @@ fourws_say "wasm-opt -O3"
   --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
   --enable-mutable-globals --enable-reference-types --enable-multivalue \
   "$bg" -o "$bg.opt" || fourws_die "wasm-opt failed on $bg"
-mv "$bg.opt" "$bg"
+# Then the custom sections browsers ignore (the tools' names and versions, the feature list wasm-opt
+# read above): 260 bytes.
+"$FOURWS_NODE_BIN/wasm-opt" --strip-producers --strip-target-features \
+  --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+  --enable-mutable-globals --enable-reference-types --enable-multivalue \
+  "$bg.opt" -o "$bg" || fourws_die "wasm-opt could not strip the custom sections of $bg"
+rm -f "$bg.opt"
 node -e '
   const fs = require("fs");
   const bytes = fs.readFileSync(process.argv[1]);

@@ -49,7 +49,8 @@ self.onmessage = async (ev) => {
   }
   let points;
   try {
-    points = sim.predictFromSeed(seed, m.horizonS, m.dtS);
+    new Float64Array(wasm.memory.buffer).set(seed, sim.predictionSeedPtr() >>> 3); // no allocation
+    points = sim.predictFromSeed(m.horizonS, m.dtS);
   } catch (e) {
     postMessage({ type: 'error', seq, message: text(e), seed, out }, [seed.buffer, out.buffer]);
     return;

@@ -4,7 +4,7 @@
 //! milliseconds long, far above its resolution). Not used by the page; small (they reuse the
 //! code the page runs anyway).
 
-use fourws_core::experiments::{INPUTS, KL_CASES};
+use fourws_core::experiments::{Input, INPUTS, KL_CASES};
 use fourws_core::workloads::{self, Checksum, RampMethod};
 use fourws_core::Params;
 use wasm_bindgen::prelude::*;
@@ -39,6 +39,8 @@ pub fn bench_ramp(method: &str) -> Result<Vec<f64>, JsError> {
 pub fn bench_experiment(dense: bool) -> Result<Vec<f64>, JsError> {
     let mut sum = Checksum::yaw_rate();
     let kls = KL_CASES.map(|k| k.kl);
-    let ev = workloads::experiment(&Params::paper(), &INPUTS[0], &kls, dense, &mut |s| sum.add(s)).map_err(crate::js_err)?;
+    // The ramp without its catalog texts: they would ship in the wasm (~1.5 KB) for nothing.
+    let ramp = Input { title: "", paper: "", note: "", ..INPUTS[0] };
+    let ev = workloads::experiment(&Params::paper(), &ramp, &kls, dense, &mut |s| sum.add(s)).map_err(crate::js_err)?;
     Ok(vec![ev as f64, sum.sum])
 }

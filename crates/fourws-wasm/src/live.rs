@@ -84,7 +84,7 @@ pub struct Simulator {
     samples: Vec<f64>,
     latest: Vec<f64>,
     prediction: Vec<f64>,
-    seed: Vec<f64>,
+    seed: [f64; SEED_LEN],
     status_codes: Vec<f64>,
 }
 
@@ -134,7 +134,7 @@ impl Simulator {
             samples: vec![0.0; MAX_SUBSTEPS * MAX_VEHICLES * N_CHANNELS],
             latest: vec![0.0; MAX_VEHICLES * N_CHANNELS],
             prediction: vec![0.0; MAX_VEHICLES * PREDICT_MAX_POINTS * 2],
-            seed: vec![0.0; SEED_LEN],
+            seed: [0.0; SEED_LEN],
             status_codes: vec![0.0; MAX_VEHICLES],
         };
         sim.refresh_latest();
@@ -353,13 +353,93 @@ impl Simulator {
     /// slower than 5 m/s is stepped in substeps of at most 25 ms between the points, as there the
     /// tyres' and the standstill blend's fast modes make longer RK4 steps inaccurate or unstable.
     pub fn predict(&mut self, horizon_s: f64, dt_s: f64) -> usize {
+        self.predict_paths(horizon_s, dt_s)
+    }
+
+    /// Writes what `predict` starts from into the seed buffer at `predictionSeedPtr()` (no
+    /// allocation) and returns its length in f64s: a worker's Simulator with the same parameters
+    /// predicts the same paths from it with `predictFromSeed`, off the page's main thread.
+    #[wasm_bindgen(js_name = writePredictionSeed)]
+    pub fn write_prediction_seed(&mut self) -> usize {
+        let head = [self.vehicles as f64, self.frozen_steer(), self.target_m_s, self.time_s];
+        self.seed[..SEED_HEAD].copy_from_slice(&head);
+        for v in 0..self.vehicles {
+            let s = &self.states[v];
+            let d = &mut self.seed[SEED_HEAD + v * SEED_PER_VEHICLE..][..SEED_PER_VEHICLE];
+            (d[0], d[1], d[2], d[3], d[4], d[5]) = (s.t_s, s.x_m, s.y_m, s.psi_rad, s.u_m_s, s.v_m_s);
+            (d[6], d[7], d[8], d[9], d[10]) = (s.r_rad_s, s.phi_rad, s.p_rad_s, s.theta_rad, s.q_rad_s);
+            (d[11], d[12]) = (self.kl[v], self.status[v] as f64);
+        }
+        SEED_LEN
+    }
+
+    /// Byte offset of the seed written by `writePredictionSeed` (fixed for the Simulator's life).
+    #[wasm_bindgen(js_name = predictionSeedPtr)]
+    pub fn prediction_seed_ptr(&self) -> usize {
+        self.seed.as_ptr() as usize
+    }
+
+    /// Takes the vehicles, their states, Kl and status, the steering and the target speed from the
+    /// seed at `predictionSeedPtr()`, put there by the caller (copied from the buffer of another
+    /// Simulator with the same parameters after its `writePredictionSeed`), then predicts as
+    /// `predict` does; the same seed gives the same points bit for bit, and nothing is allocated.
+    /// Throws, and changes nothing, if the seed is not one: the vehicle count (1–4), a non-finite
+    /// number, a status code.
+    #[wasm_bindgen(js_name = predictFromSeed)]
+    pub fn predict_from_seed(&mut self, horizon_s: f64, dt_s: f64) -> Result<usize, JsError> {
+        let seed = &self.seed;
+        let n = seed[0];
+        let slots = &seed[SEED_HEAD..SEED_HEAD + (n.clamp(0.0, MAX_VEHICLES as f64) as usize) * SEED_PER_VEHICLE];
+        let ok = (1.0..=MAX_VEHICLES as f64).contains(&n)
+            && n.fract() == 0.0
+            && seed[..SEED_HEAD].iter().chain(slots).all(|x| x.is_finite())
+            && slots.chunks_exact(SEED_PER_VEHICLE).all(|f| (0.0..=3.0).contains(&f[12]) && f[12].fract() == 0.0);
+        if !ok {
+            return Err(JsError::new("prediction seed: needs 1-4 vehicles, finite numbers, status codes 0-3"));
+        }
+        let n = n as usize;
+        (self.vehicles, self.steer_rad, self.preset, self.target_m_s, self.time_s) = (n, seed[1], None, seed[2], seed[3]);
+        for v in 0..n {
+            let f = &seed[SEED_HEAD + v * SEED_PER_VEHICLE..][..SEED_PER_VEHICLE];
+            let s = &mut self.states[v];
+            (s.t_s, s.x_m, s.y_m, s.psi_rad, s.u_m_s, s.v_m_s) = (f[0], f[1], f[2], f[3], f[4], f[5]);
+            (s.r_rad_s, s.phi_rad, s.p_rad_s, s.theta_rad, s.q_rad_s) = (f[6], f[7], f[8], f[9], f[10]);
+            self.kl[v] = f[11];
+            self.status[v] = f[12] as u8;
+        }
+        Ok(self.predict_paths(horizon_s, dt_s))
+    }
+
+    /// Byte offset of the prediction: `[vehicle][point][x, y]` f64, 2001 points per vehicle slot.
+    #[wasm_bindgen(js_name = predictionPtr)]
+    pub fn prediction_ptr(&self) -> usize {
+        self.prediction.as_ptr() as usize
+    }
+
+    /// Stride between vehicles in the prediction buffer, in points.
+    #[wasm_bindgen(getter, js_name = predictionStride)]
+    pub fn prediction_stride(&self) -> usize {
+        PREDICT_MAX_POINTS
+    }
+}
+
+impl Simulator {
+    /// "If the inputs stay as they are": the steering now, a preset's frozen at its current value.
+    #[inline(never)]
+    fn frozen_steer(&self) -> f64 {
+        self.drive(0).inputs_at(self.time_s).steer_front_rad
+    }
+
+    /// `predict`'s work, one copy of it for both exports (inlining it twice grew the wasm).
+    #[inline(never)]
+    fn predict_paths(&mut self, horizon_s: f64, dt_s: f64) -> usize {
         let horizon = if horizon_s.is_finite() { horizon_s.clamp(0.0, PREDICT_MAX_S) } else { 0.0 };
         let dt = if dt_s.is_finite() { dt_s.clamp(0.005, PREDICT_DT_MAX_S) } else { 0.02 };
         let points = ((horizon / dt + 1e-9) as usize + 1).min(PREDICT_MAX_POINTS);
+        let steer = self.frozen_steer();
         for v in 0..self.vehicles {
             let mut drive = self.drive(v);
-            // "If the inputs stay as they are": freeze a preset's steering at its current value.
-            drive.steer_rad = drive.inputs_at(self.time_s).steer_front_rad;
+            drive.steer_rad = steer;
             drive.preset = None;
             let mut s = self.states[v];
             let base = v * PREDICT_MAX_POINTS * 2;
@@ -386,85 +466,6 @@ impl Simulator {
         points
     }
 
-    /// Writes what `predict` starts from into the seed buffer at `predictionSeedPtr()` (no
-    /// allocation) and returns its length in f64s: a worker's Simulator with the same parameters
-    /// predicts the same paths from it with `predictFromSeed`, off the page's main thread.
-    #[wasm_bindgen(js_name = writePredictionSeed)]
-    pub fn write_prediction_seed(&mut self) -> usize {
-        let steer = self.drive(0).inputs_at(self.time_s).steer_front_rad;
-        self.seed[..SEED_HEAD].copy_from_slice(&[self.vehicles as f64, steer, self.target_m_s, self.time_s]);
-        for v in 0..MAX_VEHICLES {
-            let s = &self.states[v];
-            let at = SEED_HEAD + v * SEED_PER_VEHICLE;
-            self.seed[at..at + SEED_PER_VEHICLE].copy_from_slice(&[
-                s.t_s, s.x_m, s.y_m, s.psi_rad, s.u_m_s, s.v_m_s, s.r_rad_s, s.phi_rad, s.p_rad_s, s.theta_rad, s.q_rad_s,
-                self.kl[v],
-                self.status[v] as f64,
-            ]);
-        }
-        SEED_LEN
-    }
-
-    /// Byte offset of the seed written by `writePredictionSeed` (fixed for the Simulator's life).
-    #[wasm_bindgen(js_name = predictionSeedPtr)]
-    pub fn prediction_seed_ptr(&self) -> usize {
-        self.seed.as_ptr() as usize
-    }
-
-    /// Takes the vehicles, their states, Kl and status, the steering and the target speed from a
-    /// seed written by `writePredictionSeed` (of a Simulator with the same parameters), then
-    /// predicts as `predict` does; the same seed gives the same points bit for bit. Throws, and
-    /// changes nothing, if the seed is not one: its length, the vehicle count (1–4), a
-    /// non-finite number, a status code.
-    #[wasm_bindgen(js_name = predictFromSeed)]
-    pub fn predict_from_seed(&mut self, seed: &[f64], horizon_s: f64, dt_s: f64) -> Result<usize, JsError> {
-        if seed.len() != SEED_LEN {
-            return Err(JsError::new(&format!("prediction seed: {} numbers, expected {SEED_LEN}", seed.len())));
-        }
-        let n = seed[0];
-        if !(1.0..=MAX_VEHICLES as f64).contains(&n) || n.fract() != 0.0 {
-            return Err(JsError::new(&format!("prediction seed: vehicles = {}, allowed 1 to {MAX_VEHICLES}", crate::num::display(n))));
-        }
-        let n = n as usize;
-        if let Some(i) = seed[..SEED_HEAD + n * SEED_PER_VEHICLE].iter().position(|x| !x.is_finite()) {
-            return Err(JsError::new(&format!("prediction seed: number {i} is not finite")));
-        }
-        for v in 0..n {
-            let code = seed[SEED_HEAD + v * SEED_PER_VEHICLE + 12];
-            if ![OK, PAST_PEAK, SPUN, STOPPED].iter().any(|&c| c as f64 == code) {
-                return Err(JsError::new(&format!("prediction seed: status of vehicle {v} = {}, allowed 0 to 3", crate::num::display(code))));
-            }
-        }
-        self.vehicles = n;
-        self.steer_rad = seed[1];
-        self.preset = None;
-        self.target_m_s = seed[2];
-        self.time_s = seed[3];
-        for v in 0..n {
-            let f = &seed[SEED_HEAD + v * SEED_PER_VEHICLE..SEED_HEAD + (v + 1) * SEED_PER_VEHICLE];
-            let s = &mut self.states[v];
-            (s.t_s, s.x_m, s.y_m, s.psi_rad, s.u_m_s, s.v_m_s) = (f[0], f[1], f[2], f[3], f[4], f[5]);
-            (s.r_rad_s, s.phi_rad, s.p_rad_s, s.theta_rad, s.q_rad_s) = (f[6], f[7], f[8], f[9], f[10]);
-            self.kl[v] = f[11];
-            self.status[v] = f[12] as u8;
-        }
-        Ok(self.predict(horizon_s, dt_s))
-    }
-
-    /// Byte offset of the prediction: `[vehicle][point][x, y]` f64, 2001 points per vehicle slot.
-    #[wasm_bindgen(js_name = predictionPtr)]
-    pub fn prediction_ptr(&self) -> usize {
-        self.prediction.as_ptr() as usize
-    }
-
-    /// Stride between vehicles in the prediction buffer, in points.
-    #[wasm_bindgen(getter, js_name = predictionStride)]
-    pub fn prediction_stride(&self) -> usize {
-        PREDICT_MAX_POINTS
-    }
-}
-
-impl Simulator {
     fn drive(&self, v: usize) -> LiveDrive {
         LiveDrive { steer_rad: self.steer_rad, preset: self.preset, kl: self.kl[v], target_m_s: self.target_m_s }
     }

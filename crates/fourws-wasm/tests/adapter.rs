@@ -146,7 +146,7 @@ fn prediction_extends_the_current_turn() {
 
 #[wasm_bindgen_test]
 fn prediction_from_a_seed_is_bit_identical_and_bad_seeds_throw() {
-    // Three cars, a ramp preset part-way (its steering is frozen into the seed), one stopped.
+    // Three cars, a ramp preset part-way (its steering is frozen into the seed).
     let mut a = Simulator::new(JsValue::UNDEFINED, Some(3)).unwrap();
     a.set_kl(0, -0.3).unwrap();
     a.set_kl(2, 0.3).unwrap();
@@ -156,10 +156,13 @@ fn prediction_from_a_seed_is_bit_identical_and_bad_seeds_throw() {
     }
     let n = a.predict(5.0, 0.1);
     let len = a.write_prediction_seed();
+    assert_eq!(len, 56);
     let seed: Vec<f64> = unsafe { core::slice::from_raw_parts(a.prediction_seed_ptr() as *const f64, len) }.to_vec();
     let mut b = Simulator::new(JsValue::UNDEFINED, Some(1)).unwrap(); // other count, other state
     b.set_steer_deg(-5.0).unwrap();
-    assert_eq!(b.predict_from_seed(&seed, 5.0, 0.1).unwrap(), n);
+    let put = |b: &Simulator, s: &[f64]| unsafe { core::ptr::copy_nonoverlapping(s.as_ptr(), b.prediction_seed_ptr() as *mut f64, len) };
+    put(&b, &seed);
+    assert_eq!(b.predict_from_seed(5.0, 0.1).unwrap(), n);
     assert_eq!(b.vehicles(), 3);
     let stride = a.prediction_stride() * 2;
     for v in 0..3 {
@@ -167,17 +170,16 @@ fn prediction_from_a_seed_is_bit_identical_and_bad_seeds_throw() {
         let pb = unsafe { core::slice::from_raw_parts((b.prediction_ptr() as *const f64).add(v * stride), 2 * n) };
         assert!(pa.iter().zip(pb).all(|(x, y)| x.to_bits() == y.to_bits()), "vehicle {v}: the paths differ");
     }
-    // A wrong length, a vehicle count out of range, a NaN, a status that is not one: each named.
-    assert!(message(b.predict_from_seed(&seed[1..], 5.0, 0.1).err().unwrap()).contains("expected"));
-    let mut bad = seed.clone();
-    bad[0] = 5.0;
-    assert!(message(b.predict_from_seed(&bad, 5.0, 0.1).err().unwrap()).contains("vehicles = 5, allowed 1 to 4"));
-    let mut bad = seed.clone();
-    bad[5] = f64::NAN;
-    assert!(message(b.predict_from_seed(&bad, 5.0, 0.1).err().unwrap()).contains("number 5 is not finite"));
-    let mut bad = seed.clone();
-    bad[4 + 12] = 7.0;
-    assert!(message(b.predict_from_seed(&bad, 5.0, 0.1).err().unwrap()).contains("status of vehicle 0 = 7"));
-    // Refused seeds changed nothing: the same seed still gives the same paths.
-    assert_eq!(b.predict_from_seed(&seed, 5.0, 0.1).unwrap(), n);
+    // A vehicle count out of range or not whole, a NaN, a status that is not one: refused, saying
+    // what a seed must be, and nothing changes.
+    for (at, value) in [(0, 5.0), (0, 0.0), (0, 1.5), (5, f64::NAN), (4 + 13 + 3, f64::INFINITY), (4 + 12, 7.0), (4 + 12, 0.5)] {
+        let mut bad = seed.clone();
+        bad[at] = value;
+        put(&b, &bad);
+        let m = message(b.predict_from_seed(5.0, 0.1).expect_err("a bad seed must throw"));
+        assert!(m.contains("prediction seed: needs 1-4 vehicles, finite numbers, status codes 0-3"), "seed[{at}] = {value}: {m}");
+        assert_eq!(b.vehicles(), 3, "a refused seed changes nothing");
+    }
+    put(&b, &seed);
+    assert_eq!(b.predict_from_seed(5.0, 0.1).unwrap(), n);
 }
