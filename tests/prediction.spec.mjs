@@ -49,6 +49,16 @@ async function canvasPixels(page) {
   });
 }
 
+/** Compare mode, four cars steering 2°, paused, prediction "Always": the snapshot once four paths are drawn. */
+async function fourPaths(page) {
+  await openPage(page, '?compare=1&kls=-0.3,0,0.3,0.19&steer=2');
+  await page.waitForTimeout(1000);
+  await pauseAndSettle(page);
+  await setAlways(page, true);
+  await expect.poll(() => drawnPaths(page), { message: 'four paths drawn' }).toBe('4');
+  return snapshot(page);
+}
+
 test('the predicted path starts at the car, curves the way it turns, follows the steering and can be switched off', async ({ page, baseURL }) => {
   const watch = await watchPage(page, baseURL);
   await openPage(page, '?steer=3');
@@ -133,12 +143,7 @@ test('by default the path shows while a slider is dragged, and updates every fra
 
 test('compare mode: one path per visible car, each from its own car', async ({ page, baseURL }) => {
   const watch = await watchPage(page, baseURL);
-  await openPage(page, '?compare=1&kls=-0.3,0,0.3,0.19&steer=2');
-  await page.waitForTimeout(1000);
-  await pauseAndSettle(page);
-  await setAlways(page, true);
-  await expect.poll(() => drawnPaths(page), { message: 'four paths drawn' }).toBe('4');
-  const snap = await snapshot(page);
+  const snap = await fourPaths(page);
   const ends = [];
   for (let v = 0; v < 4; v++) {
     const car = await pose(page, v);
@@ -160,12 +165,7 @@ test('without workers the page predicts in the frame itself: the same path, draw
   await page.addInitScript(() => {
     window.Worker = undefined; // as where workers are not available
   });
-  await openPage(page, '?compare=1&kls=-0.3,0,0.3,0.19&steer=2');
-  await page.waitForTimeout(1000);
-  await pauseAndSettle(page);
-  await setAlways(page, true);
-  await expect.poll(() => drawnPaths(page), { message: 'four paths drawn' }).toBe('4');
-  const snap = await snapshot(page);
+  const snap = await fourPaths(page);
   expect(snap.worker, 'no worker').toBe(false);
   for (let v = 0; v < 4; v++) {
     const car = await pose(page, v);
