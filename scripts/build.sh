@@ -48,18 +48,15 @@ bg="$stage/fourws_wasm_bg.wasm"
 
 # rustc's wasm32-unknown-unknown output uses these post-MVP features (it also
 # records them in its target_features section, which wasm-opt reads).
+wasm_features=(--enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext
+  --enable-mutable-globals --enable-reference-types --enable-multivalue)
 # -O3 rather than -Oz: measured within 0.5 % in size, and the page is compute-bound.
 fourws_say "wasm-opt -O3"
-"$FOURWS_NODE_BIN/wasm-opt" -O3 \
-  --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
-  --enable-mutable-globals --enable-reference-types --enable-multivalue \
-  "$bg" -o "$bg.opt" || fourws_die "wasm-opt failed on $bg"
-# Then the custom sections browsers ignore (the tools' names and versions, the feature list wasm-opt
-# read above): 260 bytes.
-"$FOURWS_NODE_BIN/wasm-opt" --strip-producers --strip-target-features \
-  --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
-  --enable-mutable-globals --enable-reference-types --enable-multivalue \
-  "$bg.opt" -o "$bg" || fourws_die "wasm-opt could not strip the custom sections of $bg"
+"$FOURWS_NODE_BIN/wasm-opt" -O3 "${wasm_features[@]}" "$bg" -o "$bg.opt" || fourws_die "wasm-opt failed on $bg"
+# Then the custom sections browsers ignore (the tools' names and versions, and the feature list
+# that the pass above read).
+"$FOURWS_NODE_BIN/wasm-opt" --strip-producers --strip-target-features "${wasm_features[@]}" "$bg.opt" -o "$bg" \
+  || fourws_die "wasm-opt could not strip the custom sections of $bg"
 rm -f "$bg.opt"
 node -e '
   const fs = require("fs");

@@ -20,7 +20,7 @@ const ready = init().then(
     wasm = w;
     postMessage({ type: 'ready' });
   },
-  (e) => postMessage({ type: 'init-error', message: String(e && e.message ? e.message : e) }),
+  (e) => postMessage({ type: 'init-error', message: text(e) }),
 );
 
 function text(e) {

@@ -69,6 +69,7 @@ export class Prediction {
     this._shown = new Float64Array(pts); // the points drawn now, [vehicle][point][x, y] packed
     this._spare = new Float64Array(pts); // the other buffer, sent to be filled
     this._sentParams = null;
+    this._src = { mem: null, at: 0, stride: 0, cars: 0 }; // what _source() returns (no allocation a frame)
     if (useWorker) this._startWorker();
   }
 
@@ -95,8 +96,7 @@ export class Prediction {
       const m = ev.data;
       if (m.type === 'ready') {
         this._local = false;
-        this.points = 0; // until the worker's first answer (the page's own paths are in another buffer)
-        this._since = this._seq + 1;
+        this._awaitFresh(); // the page's own paths are in another buffer
       } else if (m.type === 'init-error') {
         fail(m.message);
       } else if (m.type === 'points' || m.type === 'error') {
@@ -222,11 +222,7 @@ export class Prediction {
     if (active !== this._wasActive) {
       this._wasActive = active;
       this.view.dirty = true;
-      if (active && !this._local) {
-        // Switched on: draw nothing until the worker answers for the state now.
-        this.points = 0;
-        this._since = this._seq + 1;
-      }
+      if (active && !this._local) this._awaitFresh(); // switched on: the state now, not the last shown
     }
     if (!active) return;
     if (!this._local) {
@@ -305,7 +301,24 @@ export class Prediction {
 
   /** Where the last paths are: the worker's answer, or the adapter's buffer in wasm memory. */
   _source() {
-    if (!this._local) return { mem: this._shown, at: 0, stride: 2 * this.points, cars: this._cars };
-    return { mem: this.bridge.mem, at: this._at, stride: this._stride, cars: this.bridge.nveh };
+    const src = this._src;
+    if (!this._local) {
+      src.mem = this._shown;
+      src.at = 0;
+      src.stride = 2 * this.points;
+      src.cars = this._cars;
+    } else {
+      src.mem = this.bridge.mem;
+      src.at = this._at;
+      src.stride = this._stride;
+      src.cars = this.bridge.nveh;
+    }
+    return src;
+  }
+
+  /** Draws nothing until the worker answers a request made from now on (its earlier answers are stale). */
+  _awaitFresh() {
+    this.points = 0;
+    this._since = this._seq + 1;
   }
 }
