@@ -3,20 +3,16 @@
 // (a segment, cut only where it is in view, the pattern anchored at its start so that the dashes
 // stay put while the clipping changes). Run in Chromium on the built page's module.
 import { test, expect } from '@playwright/test';
+import { addPathRecorder } from './helpers/path-recorder.mjs';
+
+test.beforeEach(({ page }) => addPathRecorder(page));
 
 test('dashed polyline (the predicted paths): the pattern\'s lengths, carried across vertices, on the line', async ({ page }) => {
   await page.goto('./');
   const r = await page.evaluate(async () => {
     const { dashPolyline: dashes } = await import('./js/dashes.js');
-    const subpaths = [];
-    const rec = {
-      moveTo(x, y) {
-        subpaths.push([[x, y]]);
-      },
-      lineTo(x, y) {
-        subpaths[subpaths.length - 1].push([x, y]);
-      },
-    };
+    const rec = new PathRecorder();
+    const subpaths = rec.subpaths;
     // A bent line with a repeated point: 10 + 0 + 7.5 + 20 long.
     const pts = [0, 0, 10, 0, 10, 0, 10, 7.5, 30, 7.5];
     dashes(rec, Float64Array.from(pts), 0, 5, 3, 2);
@@ -44,15 +40,8 @@ test('dashed polyline (the predicted paths): the pattern\'s lengths, carried acr
     // A far point (a car flung off at speed) with the view's rectangle: the dashes are cut only
     // within it, so there are few of them, all inside.
     const far = Float64Array.from([0, 0, 50, 0, 1e12, 3e11, -1e15, 0]);
-    const farPaths = [];
-    const farRec = {
-      moveTo(x, y) {
-        farPaths.push([[x, y]]);
-      },
-      lineTo(x, y) {
-        farPaths[farPaths.length - 1].push([x, y]);
-      },
-    };
+    const farRec = new PathRecorder();
+    const farPaths = farRec.subpaths;
     const rect = [-10, -10, 100, 60];
     dashes(farRec, far, 0, 4, 0.07, 0.06, rect);
     const outside = farPaths.flat().filter(([x, y]) => x < rect[0] - 1e-6 || x > rect[2] + 1e-6 || y < rect[1] - 1e-6 || y > rect[3] + 1e-6).length;
@@ -83,31 +72,19 @@ test('dashed segment, clipped: the same dashes as the whole line, only within th
   await page.goto('./');
   const r = await page.evaluate(async () => {
     const { dashSegment } = await import('./js/dashes.js');
-    const rec = () => {
-      const segs = [];
-      return {
-        segs,
-        moveTo(x, y) {
-          segs.push([[x, y]]);
-        },
-        lineTo(x, y) {
-          segs[segs.length - 1].push([x, y]);
-        },
-      };
-    };
     // A to B: 100 long along a diagonal, dashes 3 on 2 off.
     const [ax, ay, bx, by] = [10, 20, 10 + 60, 20 + 80];
     const along = ([x, y]) => Math.hypot(x - ax, y - ay);
-    const whole = rec();
+    const whole = new PathRecorder();
     dashSegment(whole, ax, ay, bx, by, 3, 2);
-    const part = rec();
+    const part = new PathRecorder();
     dashSegment(part, ax, ay, bx, by, 3, 2, 0.333, 0.5);
-    const none = rec();
+    const none = new PathRecorder();
     dashSegment(none, ax, ay, bx, by, 3, 2, 0.5, 0.5);
     return {
-      whole: whole.segs.map((s) => s.map(along)),
-      part: part.segs.map((s) => s.map(along)),
-      none: none.segs.length,
+      whole: whole.subpaths.map((s) => s.map(along)),
+      part: part.subpaths.map((s) => s.map(along)),
+      none: none.subpaths.length,
     };
   });
   expect(r.whole.length).toBe(20);
@@ -121,10 +98,9 @@ test('dashed segment, clipped: the same dashes as the whole line, only within th
   expect(r.part[2][1]).toBeCloseTo(48, 9);
   const r2 = await page.evaluate(async () => {
     const { dashSegment } = await import('./js/dashes.js');
-    const segs = [];
-    const ctx = { moveTo: (x, y) => segs.push([x, y]), lineTo: (x, y) => segs.push([x, y]) };
+    const ctx = new PathRecorder();
     dashSegment(ctx, 0, 0, 100, 0, 3, 2, 0.36, 0.5); // starts inside the dash at 35–38
-    return segs;
+    return ctx.pts;
   });
   expect(r2[0][0]).toBeCloseTo(36, 9);
   expect(r2[1][0]).toBeCloseTo(38, 9);

@@ -3,22 +3,14 @@
 // peaks, steps and noise look as they would at full resolution. Run in Chromium on the built page's
 // own module, with Path2D replaced by a recorder of the vertices.
 import { test, expect } from '@playwright/test';
+import { addPathRecorder } from './helpers/path-recorder.mjs';
+
+test.beforeEach(({ page }) => addPathRecorder(page));
 
 test('decimated plot traces: few vertices, every sample within a pixel of the drawn line', async ({ page }) => {
   await page.goto('./');
   const results = await page.evaluate(async () => {
     const { decimatedPath } = await import('./js/plots.js');
-    class Recorder {
-      constructor() {
-        this.pts = [];
-      }
-      moveTo(x, y) {
-        this.pts.push([x, y]);
-      }
-      lineTo(x, y) {
-        this.pts.push([x, y]);
-      }
-    }
     const n = 2001;
     let seed = 7;
     const rand = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
@@ -32,7 +24,7 @@ test('decimated plot traces: few vertices, every sample within a pixel of the dr
     const bbox = { left: 10, top: 5, width: 600, height: 200 };
     const out = {};
     const saved = window.Path2D;
-    window.Path2D = Recorder;
+    window.Path2D = PathRecorder;
     try {
       for (const [name, f] of Object.entries(signals)) {
         const xs = new Float64Array(n), ys = new Float64Array(n);

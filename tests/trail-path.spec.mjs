@@ -3,23 +3,15 @@
 // on smooth paths, spins, back-and-forth, noise, a full ring that drops its oldest points, a clear,
 // and a zoom in that needs a finer tolerance. Run in Chromium on the built page's own modules.
 import { test, expect } from '@playwright/test';
+import { addPathRecorder } from './helpers/path-recorder.mjs';
+
+test.beforeEach(({ page }) => addPathRecorder(page));
 
 test('thinned trail: few vertices, every stored point within a fraction of a pixel of the line', async ({ page }) => {
   await page.goto('./');
   const results = await page.evaluate(async () => {
     const { Trail } = await import('./js/trail.js');
     const { TrailPath, TOL_DEVICE_PX } = await import('./js/trail-path.js');
-    class Recorder {
-      constructor() {
-        this.pts = [];
-      }
-      moveTo(x, y) {
-        this.pts.push([x, y]);
-      }
-      lineTo(x, y) {
-        this.pts.push([x, y]);
-      }
-    }
     const segDist = (px, py, a, b) => {
       const dx = b[0] - a[0], dy = b[1] - a[1];
       const L = dx * dx + dy * dy;
@@ -72,7 +64,7 @@ test('thinned trail: few vertices, every stored point within a fraction of a pix
           if (k % 8 === 7) path.sync(t, scale);
         }
         path.sync(t, scale);
-        const rec = new Recorder();
+        const rec = new PathRecorder();
         path.trace(rec, t);
         out[`${name} @${scale}`] = { points: t.length, vertices: rec.pts.length, worstPx: worst(t, rec.pts, scale), full: t.length === t.capacity };
       }
@@ -84,7 +76,7 @@ test('thinned trail: few vertices, every stored point within a fraction of a pix
       for (let k = 0; k < 3000; k++) t.push(...paths.circle(k * 0.05));
       path.sync(t, 2);
       path.sync(t, 40);
-      const rec = new Recorder();
+      const rec = new PathRecorder();
       path.trace(rec, t);
       out['zoomed in'] = { points: t.length, vertices: rec.pts.length, worstPx: worst(t, rec.pts, 40) };
     }
@@ -97,7 +89,7 @@ test('thinned trail: few vertices, every stored point within a fraction of a pix
       t.clear();
       for (let k = 0; k < 100; k++) t.push(100 + k * 0.05, 50);
       path.sync(t, 10);
-      const rec = new Recorder();
+      const rec = new PathRecorder();
       path.trace(rec, t);
       out['after clear'] = { points: t.length, vertices: rec.pts.length, worstPx: worst(t, rec.pts, 10), minX: Math.min(...rec.pts.map((p) => p[0])) };
     }
