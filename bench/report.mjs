@@ -8,6 +8,7 @@
 import { readdirSync, readFileSync, writeFileSync, mkdirSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { median } from './stats.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const dir = resolve(process.argv[2] || join(root, '.cache', 'bench'));
@@ -22,11 +23,6 @@ const frames = files.includes('frames.json') ? read('frames.json').frames : null
 const paired = files.includes('paired.json') ? read('paired.json').paired : null;
 const commonroad = files.includes('commonroad.txt') ? readFileSync(join(dir, 'commonroad.txt'), 'utf8').trim() : null;
 
-const median = (v) => {
-  const s = [...v].sort((a, b) => a - b);
-  const n = s.length;
-  return n === 0 ? NaN : n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
-};
 const pool = (rounds, pick) => {
   const all = [];
   let meta = null;

@@ -28,6 +28,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { summarize } from '../web/js/frame-stats.js';
+import { median, quantile } from './stats.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const args = process.argv.slice(2);
@@ -238,11 +239,9 @@ async function pairedTimings(browser, url, bin, n) {
         wasm.push(b);
         ratio.push(b / a);
       }
-      const q = (v, p) => { const s = [...v].sort((x, y) => x - y); return s[Math.min(s.length - 1, Math.floor(p * s.length))]; };
-      const med = (v) => { const s = [...v].sort((x, y) => x - y); const m = s.length; return m % 2 ? s[(m - 1) / 2] : (s[m / 2 - 1] + s[m / 2]) / 2; };
       rows[row] = {
-        pairs: count, ratio_median: med(ratio), ratio_q1: q(ratio, 0.25), ratio_q3: q(ratio, 0.75),
-        native_s_median: med(nat), wasm_s_median: med(wasm), native_s: nat, wasm_s: wasm,
+        pairs: count, ratio_median: median(ratio), ratio_q1: quantile(ratio, 0.25), ratio_q3: quantile(ratio, 0.75),
+        native_s_median: median(nat), wasm_s_median: median(wasm), native_s: nat, wasm_s: wasm,
       };
     }
   } finally {
