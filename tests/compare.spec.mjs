@@ -7,6 +7,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { watchPage } from './helpers/page-watch.mjs';
+import { grabTopView } from './helpers/top-view-pixels.mjs';
 import { openPage as open, pauseAndSettle, setRunning, simTime, value } from './helpers/sim-page.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
@@ -36,10 +37,9 @@ async function readCars(page, n, ids = ['radius', 'yaw-rate', 'lat-accel', 'side
 
 /** Pixels of the top view within `tol` of an RGB colour. */
 async function colourPixels(page, rgb, tol = 30) {
+  await grabTopView(page);
   return page.evaluate(([r0, g0, b0, t]) => {
-    const canvas = document.querySelector('[data-testid="top-view"]');
-    const { width, height } = canvas;
-    const data = canvas.getContext('2d').getImageData(0, 0, width, height).data;
+    const { data } = window.topViewPixels;
     let n = 0;
     for (let i = 0; i < data.length; i += 4) {
       if (Math.abs(data[i] - r0) < t && Math.abs(data[i + 1] - g0) < t && Math.abs(data[i + 2] - b0) < t) n++;
@@ -305,7 +305,8 @@ test.describe('compare 2WS and 4WS', () => {
       if (id === 'export-png-view') {
         // The view itself, ground and all: most of the image below the header is the ground
         // colour, opaque (not black, not transparent).
-        const share = await page.evaluate(async (arr) => {
+        const { height: viewH } = await grabTopView(page);
+        const share = await page.evaluate(async ([arr, viewH]) => {
           const bmp = await createImageBitmap(new Blob([new Uint8Array(arr)], { type: 'image/png' }));
           const c = document.createElement('canvas');
           c.width = bmp.width;
@@ -314,13 +315,12 @@ test.describe('compare 2WS and 4WS', () => {
           ctx.drawImage(bmp, 0, 0);
           const ground = getComputedStyle(document.documentElement).getPropertyValue('--ground').trim();
           const [r0, g0, b0] = [1, 3, 5].map((i) => parseInt(ground.slice(i, i + 2), 16));
-          const view = document.querySelector('[data-testid="top-view"]');
-          const top = c.height - view.height; // the header's height
+          const top = c.height - viewH; // the header's height
           const d = ctx.getImageData(0, top, c.width, c.height - top).data;
           let n = 0;
           for (let i = 0; i < d.length; i += 4) if (d[i] === r0 && d[i + 1] === g0 && d[i + 2] === b0 && d[i + 3] === 255) n++;
           return n / (d.length / 4);
-        }, [...bytes]);
+        }, [[...bytes], viewH]);
         expect(share, 'share of the exported view that is the ground colour').toBeGreaterThan(0.5);
       }
     }

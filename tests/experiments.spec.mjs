@@ -332,8 +332,10 @@ test('the experiments page works under a sub-path with the strict CSP, linked fr
   try {
     const watch = await watchPage(page, server.url);
     await page.goto(server.url);
-    // Leave the live page only once it runs: navigating away mid-load aborts its wasm request.
+    // Leave the live page only once it runs and its top view's worker has drawn: navigating away
+    // mid-load aborts the requests still in flight (the wasm, the worker's modules).
     await expect(page.getByTestId('play')).toBeEnabled({ timeout: 30_000 });
+    await expect(page.getByTestId('top-view')).toHaveAttribute('data-camera', 'follow', { timeout: 30_000 });
     await page.getByTestId('nav-experiments').click();
     await expect(page).toHaveURL(/\/course\/4ws\/experiments\.html/);
     await waitReady(page, watch, 'ramp');

@@ -3,6 +3,7 @@
 // values are read from the readouts' data-value (SI units) and from the canvas pixels.
 import { test, expect } from '@playwright/test';
 import { watchPage } from './helpers/page-watch.mjs';
+import { grabTopView } from './helpers/top-view-pixels.mjs';
 import { LOAD_TIMEOUT, openPage as open, pauseAndSettle, setRunning, simTime, value } from './helpers/sim-page.mjs';
 
 const DEG = Math.PI / 180;
@@ -35,11 +36,9 @@ async function runTo(page, { steer = 0, kl = 0, speed = 20, until = 4, timeScale
  * mean screen y of the leftmost and of the rightmost fifth of them.
  */
 async function trailShape(page) {
+  await grabTopView(page);
   return page.evaluate(() => {
-    const canvas = document.querySelector('[data-testid="top-view"]');
-    const ctx = canvas.getContext('2d');
-    const { width, height } = canvas;
-    const data = ctx.getImageData(0, 0, width, height).data;
+    const { width, height, data } = window.topViewPixels;
     const xs = [];
     const ys = [];
     // #ffb020 (the --trail colour): strong red, middling green, little blue.

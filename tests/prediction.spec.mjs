@@ -4,6 +4,7 @@
 // top view's data-prediction-paths (paths drawn in its last frame); one test compares pixels.
 import { test, expect } from '@playwright/test';
 import { watchPage } from './helpers/page-watch.mjs';
+import { grabTopView } from './helpers/top-view-pixels.mjs';
 import { openPage, pauseAndSettle } from './helpers/sim-page.mjs';
 
 const snapshot = (page) => page.evaluate(() => window.fourws.prediction());
@@ -43,10 +44,8 @@ async function setAlways(page, on) {
 }
 
 async function canvasPixels(page) {
-  return page.evaluate(() => {
-    const c = document.querySelector('[data-testid="top-view"]');
-    return Array.from(c.getContext('2d').getImageData(0, 0, c.width, c.height).data);
-  });
+  await grabTopView(page);
+  return page.evaluate(() => Array.from(window.topViewPixels.data));
 }
 
 /** Compare mode, four cars steering 2°, paused, prediction "Always": the snapshot once four paths are drawn. */

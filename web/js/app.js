@@ -2,8 +2,9 @@
 //
 // Per frame: one call into wasm, `advance(wallDt × timeScale)`; the samples it wrote are read from
 // wasm memory (sim-bridge.js) into the path ring buffers, the plot buffers and the run history;
-// then the top view, the plots (at most once per frame, only if changed) and the readouts are
-// redrawn. The vehicles' status codes are read from wasm memory too (no call).
+// then the top view (drawn in a worker: top-view-host.js), the plots (at most once per frame, only
+// if changed) and the readouts are redrawn. The vehicles' status codes are read from wasm memory
+// too (no call).
 //
 // Single mode drives one car with the Kl slider; compare mode (compare.js) up to four, each with
 // its own Kl and colour. Every setting that differs from its default is mirrored in the address
@@ -13,7 +14,7 @@ import { loadSimulator } from './sim-bridge.js';
 import { boot } from './boot.js';
 import { buildSliders } from './sliders.js';
 import { Trail } from './trail.js';
-import { TopView } from './top-view.js';
+import { TopViewHost } from './top-view-host.js';
 import { PlotBuffer, Plots } from './plots.js';
 import { Readouts } from './readouts.js';
 import { Controls } from './controls.js';
@@ -69,8 +70,8 @@ function start(bridge, uPlot) {
   const banner = new StatusBanner($('status-banner'), $('status-title'), $('status-detail'));
   const trails = [];
   for (let v = 0; v < MAX_VEHICLES; v++) trails.push(new Trail());
-  const view = new TopView($('top-view'), trails, geometryOf(paper), colours, document.querySelector('.view-legend'));
-  view.camera.attach($('top-view'));
+  // The top view: drawn in a worker where the browser can (top-view-host.js), else on the page.
+  const view = new TopViewHost($('top-view'), trails, geometryOf(paper), colours, document.querySelector('.view-legend'));
   const readouts = new Readouts($('readouts'));
   const compareReadouts = new CompareReadouts($('compare-readouts'), MAX_VEHICLES);
   const sampleDt = bridge.sampleEvery * 0.001;
@@ -413,8 +414,8 @@ function start(bridge, uPlot) {
     return true;
   }
 
-  const canvas = $('top-view');
   function updateReadouts() {
+    const canvas = view.canvas; // a fresh element if the worker failed
     readouts.update(bridge);
     if (state.compare) compareReadouts.update(bridge, bridge.nveh);
     // The car's ground position and heading, SI, for tests and debugging (not shown).
@@ -650,10 +651,10 @@ function start(bridge, uPlot) {
       'fourws-' + c.input + '-kl' + fileNum(c.kl) + '-u' + fileNum(c.speed) + '-a' + fileNum(c.amplitudeDeg) + '.csv');
   });
 
-  async function exportPng(source, title, name) {
+  async function exportPng(source, title, name, dpr) {
     try {
       const blob = await composePng(source, {
-        title, detail: settingsLine(), legend: legendItems(),
+        title, detail: settingsLine(), legend: legendItems(), dpr,
         background: view.colours.panel, text: view.colours.text, dim: view.colours.textDim,
       });
       download(blob, name + '-' + stamp() + '.png');
@@ -661,10 +662,15 @@ function start(bridge, uPlot) {
       banner.error('The image could not be made.', errorText(e));
     }
   }
-  $('export-png-view').addEventListener('click', () => {
-    view.dirty = true;
-    view.draw();
-    exportPng(canvas, 'fourws · top view (to scale, seen from above; X = start heading, Y to its right)', 'fourws-top-view');
+  $('export-png-view').addEventListener('click', async () => {
+    let image;
+    try {
+      image = await view.snapshot(); // the view as drawn now, from the worker or the page's canvas
+    } catch (e) {
+      banner.error('The image could not be made.', errorText(e));
+      return;
+    }
+    exportPng(image, 'fourws · top view (to scale, seen from above; X = start heading, Y to its right)', 'fourws-top-view', view.dpr);
   });
   $('export-png-yaw').addEventListener('click', async () => {
     plots.flush(); // draw the latest data (the two plots take turns per frame)
@@ -758,6 +764,7 @@ function start(bridge, uPlot) {
     },
     wasm: bridge.wasm, api: bridge.api, bridge, settings, fastForward,
     prediction: () => prediction.snapshot(),
+    topView: () => ({ worker: view.inWorker, image: view.snapshot() }),
     setPrediction: (mode) => prediction.setMode(mode),
     frameStats: (opts) => {
       if (opts && opts.reset) frameStats.reset();

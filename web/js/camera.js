@@ -23,8 +23,6 @@ export class Camera {
     this.offX = 0; // follow mode: centre − car, eased to 0 after a mode change
     this.offY = 0;
     this.onModeChange = null;
-    this._pointers = new Map();
-    this._pinch = 0;
   }
 
   setMode(mode) {
@@ -141,64 +139,66 @@ export class Camera {
     this.cy -= dyCss / this.scale;
     this.view.dirty = true;
   }
+}
 
-  /** Mouse wheel, drag to pan, two-finger pinch to zoom; double-click: follow the car again. */
-  attach(canvas) {
-    canvas.addEventListener(
-      'wheel',
-      (e) => {
-        e.preventDefault();
-        const unit = e.deltaMode === 1 ? 16 : e.deltaMode === 2 ? 400 : 1;
-        const rect = canvas.getBoundingClientRect();
-        this.zoomBy(Math.exp(-e.deltaY * unit * 0.0015), e.clientX - rect.left, e.clientY - rect.top);
-      },
-      { passive: false },
-    );
-    canvas.addEventListener('pointerdown', (e) => {
-      canvas.setPointerCapture(e.pointerId);
-      this._pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
-      this._pinch = this._pointers.size === 2 ? this._spread() : 0;
-      canvas.classList.add('is-dragging');
-    });
-    canvas.addEventListener('pointermove', (e) => {
-      const p = this._pointers.get(e.pointerId);
-      if (!p) return;
-      if (this._pointers.size === 1) {
-        const dx = e.clientX - p.x, dy = e.clientY - p.y;
-        if (dx !== 0 || dy !== 0) this.panBy(dx, dy);
-        p.x = e.clientX;
-        p.y = e.clientY;
-      } else if (this._pointers.size === 2) {
-        const before = this._mid();
-        p.x = e.clientX;
-        p.y = e.clientY;
-        const spread = this._spread();
-        const after = this._mid();
-        const rect = canvas.getBoundingClientRect();
-        if (this._pinch > 0 && spread > 0) {
-          this.zoomBy(spread / this._pinch, after.x - rect.left, after.y - rect.top);
-        }
-        if (this.mode !== 'follow') this.panBy(after.x - before.x, after.y - before.y);
-        this._pinch = spread;
-      }
-    });
-    const end = (e) => {
-      this._pointers.delete(e.pointerId);
-      this._pinch = this._pointers.size === 2 ? this._spread() : 0;
-      if (this._pointers.size === 0) canvas.classList.remove('is-dragging');
-    };
-    canvas.addEventListener('pointerup', end);
-    canvas.addEventListener('pointercancel', end);
-    canvas.addEventListener('dblclick', () => this.setMode('follow'));
-  }
-
-  _spread() {
-    const [a, b] = this._pointers.values();
+/**
+ * The canvas's gestures: mouse wheel, drag to pan, two-finger pinch to zoom; double-click: follow
+ * the car again. `camera` is a Camera, or the page's stand-in for the one in the top view's worker
+ * (top-view-host.js): anything with `mode`, zoomBy(factor, x, y), panBy(dx, dy) and setMode(mode).
+ */
+export function attachGestures(canvas, camera) {
+  const pointers = new Map();
+  let pinch = 0;
+  const spread = () => {
+    const [a, b] = pointers.values();
     return a && b ? Math.hypot(a.x - b.x, a.y - b.y) : 0;
-  }
-
-  _mid() {
-    const [a, b] = this._pointers.values();
+  };
+  const mid = () => {
+    const [a, b] = pointers.values();
     return { x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 };
-  }
+  };
+  canvas.addEventListener(
+    'wheel',
+    (e) => {
+      e.preventDefault();
+      const unit = e.deltaMode === 1 ? 16 : e.deltaMode === 2 ? 400 : 1;
+      const rect = canvas.getBoundingClientRect();
+      camera.zoomBy(Math.exp(-e.deltaY * unit * 0.0015), e.clientX - rect.left, e.clientY - rect.top);
+    },
+    { passive: false },
+  );
+  canvas.addEventListener('pointerdown', (e) => {
+    canvas.setPointerCapture(e.pointerId);
+    pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+    pinch = pointers.size === 2 ? spread() : 0;
+    canvas.classList.add('is-dragging');
+  });
+  canvas.addEventListener('pointermove', (e) => {
+    const p = pointers.get(e.pointerId);
+    if (!p) return;
+    if (pointers.size === 1) {
+      const dx = e.clientX - p.x, dy = e.clientY - p.y;
+      if (dx !== 0 || dy !== 0) camera.panBy(dx, dy);
+      p.x = e.clientX;
+      p.y = e.clientY;
+    } else if (pointers.size === 2) {
+      const before = mid();
+      p.x = e.clientX;
+      p.y = e.clientY;
+      const now = spread();
+      const after = mid();
+      const rect = canvas.getBoundingClientRect();
+      if (pinch > 0 && now > 0) camera.zoomBy(now / pinch, after.x - rect.left, after.y - rect.top);
+      if (camera.mode !== 'follow') camera.panBy(after.x - before.x, after.y - before.y);
+      pinch = now;
+    }
+  });
+  const end = (e) => {
+    pointers.delete(e.pointerId);
+    pinch = pointers.size === 2 ? spread() : 0;
+    if (pointers.size === 0) canvas.classList.remove('is-dragging');
+  };
+  canvas.addEventListener('pointerup', end);
+  canvas.addEventListener('pointercancel', end);
+  canvas.addEventListener('dblclick', () => camera.setMode('follow'));
 }

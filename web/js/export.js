@@ -37,11 +37,12 @@ function wrap(ctx, text, width) {
 }
 
 /**
- * A PNG of `source` (a canvas) under a header: `title`, a line of `detail`, and `legend`
- * entries {colour, text}, each wrapped to the image's width. Resolves to a Blob.
+ * A PNG of `source` (a canvas, or an ImageBitmap with its `dpr`) under a header: `title`, a line
+ * of `detail`, and `legend` entries {colour, text}, each wrapped to the image's width. Resolves to
+ * a Blob.
  */
-export function composePng(source, { title, detail, legend = [], background = '#161e2a', text = '#e7edf5', dim = '#9aa8ba' }) {
-  const dpr = Math.max(1, source.width / Math.max(1, source.clientWidth || source.width));
+export function composePng(source, { title, detail, legend = [], background = '#161e2a', text = '#e7edf5', dim = '#9aa8ba', dpr }) {
+  if (!(dpr > 0)) dpr = Math.max(1, source.width / Math.max(1, source.clientWidth || source.width));
   const pad = 10 * dpr;
   const W = source.width;
   const inner = W - 2 * pad;

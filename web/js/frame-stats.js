@@ -1,5 +1,6 @@
 // Main-thread time of the frame loop's own work, measured with performance.now() around it: the
-// physics (the one wasm call and reading its samples), the prediction, the top view, the plots
+// physics (the one wasm call and reading its samples), the prediction, the top view (handing its
+// frame to the worker that draws it, or drawing it where there is none), the plots
 // (including uPlot's drawing, which it defers to a microtask: the frame ends after that) and the
 // rest (readouts).
 // Kept in ring buffers (no allocation per frame) and read by `npm run bench` (bench/wasm-bench.mjs)

@@ -31,10 +31,47 @@ const GAP_PX = 6;
 const NO_DASH = [];
 const MAX_CARS = 4;
 
+/**
+ * Strokes the predicted paths of the cars `view` shows, dashed, with a ring where each ends: `src`
+ * {mem, at, stride, cars} holds [vehicle][point][x, y] from mem[at], `stride` numbers a vehicle,
+ * `points` points each (null: none). Returns the number of paths drawn. Used on the page and in
+ * the top view's worker alike.
+ */
+export function drawPaths(ctx, view, src, points) {
+  if (!src || points < 2) return 0;
+  const { mem, at, stride, cars } = src;
+  let drawn = 0;
+  const px = 1 / view.camera.scale;
+  ctx.save();
+  ctx.lineWidth = 2 * px;
+  ctx.lineJoin = 'round';
+  ctx.lineCap = 'butt';
+  ctx.setLineDash(NO_DASH);
+  ctx.globalAlpha = 0.6;
+  for (let v = 0; v < Math.min(view.nveh, cars); v++) {
+    if (!view.isShown(v)) continue;
+    const base = at + v * stride;
+    const colour = view.trailColour(v);
+    ctx.strokeStyle = colour;
+    ctx.beginPath();
+    dashPolyline(ctx, mem, base, points, DASH_PX * px, GAP_PX * px, view.viewRect(4 * px));
+    ctx.stroke();
+    // A ring where the car will be at the end of the horizon.
+    const e = base + 2 * (points - 1);
+    ctx.fillStyle = colour;
+    ctx.beginPath();
+    ctx.arc(mem[e], mem[e + 1], 3.5 * px, 0, Math.PI * 2);
+    ctx.fill();
+    drawn++;
+  }
+  ctx.restore();
+  return drawn;
+}
+
 export class Prediction {
   /**
    * @param bridge the SimBridge (sim-bridge.js)
-   * @param view the TopView: its colours, visible cars and redraw flag
+   * @param view the top view (TopViewHost, top-view-host.js): its redraw flag
    * @param tools the top view's camera tool group: the two toggle buttons go in a group of their own after it
    * @param inputs the element whose range inputs count as "being moved" (the sliders)
    * @param options.useWorker compute the paths in a worker (default: where workers exist)
@@ -247,40 +284,18 @@ export class Prediction {
     this.view.dirty = true;
   }
 
-  /** Draws the paths in the top view's world transform (called by TopView.draw before the cars). */
+  /**
+   * What draw() would draw: {mem, at, stride, cars} (see _source) with `points` points a car, or
+   * null when no path is shown. The page's top-view host sends it to the top view's worker.
+   */
+  shownPaths() {
+    return this._wasActive && this.points > 1 ? this._source() : null;
+  }
+
+  /** Draws the paths in the top view's world transform (TopView.draw, before the cars); returns how many. */
   draw(ctx, view) {
-    let drawn = 0;
-    if (this._wasActive && this.points > 1) {
-      const { mem, at, stride, cars } = this._source();
-      const px = 1 / view.camera.scale;
-      ctx.save();
-      ctx.lineWidth = 2 * px;
-      ctx.lineJoin = 'round';
-      ctx.lineCap = 'butt';
-      ctx.setLineDash(NO_DASH);
-      ctx.globalAlpha = 0.6;
-      for (let v = 0; v < Math.min(view.nveh, cars); v++) {
-        if (!view.isShown(v)) continue;
-        const base = at + v * stride;
-        const colour = view.trailColour(v);
-        ctx.strokeStyle = colour;
-        ctx.beginPath();
-        dashPolyline(ctx, mem, base, this.points, DASH_PX * px, GAP_PX * px, view.viewRect(4 * px));
-        ctx.stroke();
-        // A ring where the car will be at the end of the horizon.
-        const e = base + 2 * (this.points - 1);
-        ctx.fillStyle = colour;
-        ctx.beginPath();
-        ctx.arc(mem[e], mem[e + 1], 3.5 * px, 0, Math.PI * 2);
-        ctx.fill();
-        drawn++;
-      }
-      ctx.restore();
-    }
-    if (drawn !== this.drawn) {
-      this.drawn = drawn;
-      view.canvas.dataset.predictionPaths = String(drawn);
-    }
+    this.drawn = drawPaths(ctx, view, this.shownPaths(), this.points);
+    return this.drawn;
   }
 
   /** The last prediction as plain arrays, for tests (rare path: allocates). */

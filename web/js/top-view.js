@@ -8,10 +8,15 @@
 // the car starts heading to the right of the screen and a right turn (r > 0) curves downwards,
 // i.e. clockwise on screen — as seen from above. Canvas rotations are clockwise for a positive
 // angle, so the body is simply rotated by ψ and a wheel by its steer angle δ.
+//
+// No DOM here: the page's TopViewHost (top-view-host.js) measures the canvas, reads the colours
+// (viewStyle) and mirrors the camera's state on the element, so that the same class draws on the
+// page's canvas or, in a worker (top-view-worker.js), on the OffscreenCanvas it was handed.
 
 import { Camera } from './camera.js';
 import { TrailPath } from './trail-path.js';
 import { clipSegment, dashSegment } from './dashes.js';
+import { CAR_FIELDS, MAX_CARS } from './top-view-frame.js';
 
 const TAU = Math.PI * 2;
 const NO_DASH = [];
@@ -23,7 +28,6 @@ const WHEEL_WIDTH_M = 0.21;
 const INSET_W = 150; // close-up box, CSS px (one car)
 const INSET_H = 214;
 const INSET_COL_W = 66; // compare mode: width per car in the close-up
-const MAX_CARS = 4;
 
 function newCar() {
   return { x: 0, y: 0, psi: 0, u: 0, v: 0, r: 0, deltaF: 0, deltaR: 0, kl: 0, speed: 0 };
@@ -32,6 +36,32 @@ function newCar() {
 function cssColour(style, name, fallback) {
   const v = style.getPropertyValue(name).trim();
   return v || fallback;
+}
+
+/** The view's colours and fonts from the page's CSS custom properties (main thread only). */
+export function viewStyle() {
+  const style = getComputedStyle(document.documentElement);
+  const font = cssColour(style, '--font', 'system-ui, sans-serif');
+  return {
+    colours: {
+      ground: cssColour(style, '--ground', '#1a212c'),
+      gridMinor: cssColour(style, '--grid-minor', '#232c39'),
+      gridMajor: cssColour(style, '--grid-major', '#303c4d'),
+      text: cssColour(style, '--text', '#e7edf5'),
+      textDim: cssColour(style, '--text-dim', '#9aa8ba'),
+      trail: cssColour(style, '--trail', '#ffb020'),
+      front: cssColour(style, '--accent', '#ffd166'),
+      neg: cssColour(style, '--neg', '#ff4f8b'),
+      pos: cssColour(style, '--pos', '#2ec4f1'),
+      neutral: cssColour(style, '--neutral', '#a7b3c2'),
+      vel: cssColour(style, '--vel', '#7cf29c'),
+      centre: cssColour(style, '--centre', '#c39bff'),
+      panel: cssColour(style, '--panel', '#161e2a'),
+      line: cssColour(style, '--line', '#2a3647'),
+    },
+    font: '12px ' + font,
+    fontSmall: '11px ' + font,
+  };
 }
 
 /** Nice 1-2-5 number at or above `x`. */
@@ -47,11 +77,11 @@ export class TopView {
    * @param trails a Trail per vehicle slot (the first is the single car's)
    * @param geometry {a, b, track, wheelRadius} in metres
    * @param vehicleColours the slots' colours (compare mode)
+   * @param style {colours, font, fontSmall} (viewStyle())
    */
-  constructor(canvas, trails, geometry, vehicleColours, legend = null) {
-    this.canvas = canvas;
-    this.legend = legend; // the HTML legend over the canvas: the close-up stays below it
-    this.legendBottom = 0;
+  constructor(canvas, trails, geometry, vehicleColours, style) {
+    this.canvas = canvas; // an HTMLCanvasElement or an OffscreenCanvas
+    this.legendBottom = 0; // CSS px: the HTML legend over the canvas ends here (the close-up stays below it)
     this.ctx = canvas.getContext('2d', { alpha: false });
     this.trails = trails;
     this._clip = new Float64Array(2);
@@ -67,7 +97,9 @@ export class TopView {
     this.cssH = 1;
     this.dpr = 1;
     this.dirty = true;
-    this.overlay = null; // {draw(ctx, view)} drawn in world coordinates after the paths (prediction.js)
+    this.cameraMoving = false; // the camera was still easing towards its target in the last draw()
+    this.overlay = null; // {draw(ctx, view) → paths drawn} in world coordinates after the paths (prediction.js)
+    this.overlayDrawn = 0; // what the overlay's last draw returned
     this.camera = new Camera(this);
 
     // The cars' current pose and motion, set by update(); `car` is the first.
@@ -77,25 +109,9 @@ export class TopView {
     // Where the camera looks: the visible cars' centre and bounding box (see focus()).
     this._focus = { x: 0, y: 0, x0: 0, y0: 0, x1: 0, y1: 0, count: 0 };
 
-    const style = getComputedStyle(document.documentElement);
-    this.colours = {
-      ground: cssColour(style, '--ground', '#1a212c'),
-      gridMinor: cssColour(style, '--grid-minor', '#232c39'),
-      gridMajor: cssColour(style, '--grid-major', '#303c4d'),
-      text: cssColour(style, '--text', '#e7edf5'),
-      textDim: cssColour(style, '--text-dim', '#9aa8ba'),
-      trail: cssColour(style, '--trail', '#ffb020'),
-      front: cssColour(style, '--accent', '#ffd166'),
-      neg: cssColour(style, '--neg', '#ff4f8b'),
-      pos: cssColour(style, '--pos', '#2ec4f1'),
-      neutral: cssColour(style, '--neutral', '#a7b3c2'),
-      vel: cssColour(style, '--vel', '#7cf29c'),
-      centre: cssColour(style, '--centre', '#c39bff'),
-      panel: cssColour(style, '--panel', '#161e2a'),
-      line: cssColour(style, '--line', '#2a3647'),
-    };
-    this.font = '12px ' + cssColour(style, '--font', 'system-ui, sans-serif');
-    this.fontSmall = '11px ' + cssColour(style, '--font', 'system-ui, sans-serif');
+    this.colours = style.colours;
+    this.font = style.font;
+    this.fontSmall = style.fontSmall;
 
     // The close-up, drawn into a canvas of its own and copied in: redrawn only when what it shows
     // changes (its size and place, the cars shown, their steer angles, Kl and colours), not every frame.
@@ -107,13 +123,6 @@ export class TopView {
     this._bounds = new Float64Array(4);
     this._fitBounds = new Float64Array(4);
     this._pad = { left: 24, right: 24, top: 40, bottom: 44 }; // see fitPadding (reused: no allocation per frame)
-    this._resizeObserver = new ResizeObserver((entries) => this._onResize(entries));
-    try {
-      this._resizeObserver.observe(canvas, { box: 'device-pixel-content-box' });
-    } catch {
-      this._resizeObserver.observe(canvas);
-    }
-    this._measure(null);
   }
 
   setGeometry(geometry) {
@@ -121,31 +130,16 @@ export class TopView {
     this.dirty = true;
   }
 
-  _onResize(entries) {
-    this._measure(entries[entries.length - 1]);
-    this._measureLegend();
-    this.dirty = true;
-    this.draw(); // redraw at once so a resize never shows a stretched or blank frame
-  }
-
-  _measure(entry) {
-    const rect = this.canvas.getBoundingClientRect();
-    this.cssW = Math.max(1, rect.width);
-    this.cssH = Math.max(1, rect.height);
-    this.dpr = window.devicePixelRatio || 1;
-    let w = Math.round(this.cssW * this.dpr);
-    let h = Math.round(this.cssH * this.dpr);
-    const box = entry && entry.devicePixelContentBoxSize && entry.devicePixelContentBoxSize[0];
-    // The exact device-pixel size, when the browser reports one that agrees with CSS size × dpr
-    // (emulated or zoomed screens may not).
-    if (box && Math.abs(box.inlineSize - w) <= 2 && Math.abs(box.blockSize - h) <= 2) {
-      w = box.inlineSize;
-      h = box.blockSize;
-    }
+  /** The canvas's size: CSS px, device pixels per CSS px, and its backing store in device px. */
+  resize(cssW, cssH, dpr, w, h) {
+    this.cssW = Math.max(1, cssW);
+    this.cssH = Math.max(1, cssH);
+    this.dpr = dpr > 0 ? dpr : 1;
     if (this.canvas.width !== w || this.canvas.height !== h) {
       this.canvas.width = w;
       this.canvas.height = h;
     }
+    this.dirty = true;
   }
 
   /** Single car, or compare mode with `n` cars shown where `shown[v]` (rare path). */
@@ -153,13 +147,7 @@ export class TopView {
     this.compare = compare;
     this.nveh = compare ? n : 1;
     for (let v = 0; v < MAX_CARS; v++) this.shown[v] = !compare || (v < n && !!shown[v]);
-    this._measureLegend();
     this.dirty = true;
-  }
-
-  _measureLegend() {
-    const l = this.legend;
-    this.legendBottom = l && l.offsetParent ? l.offsetTop + l.offsetHeight : 0;
   }
 
   /** Whether vehicle `v` is drawn. */
@@ -172,16 +160,7 @@ export class TopView {
     const ch = bridge.ch;
     for (let v = 0; v < this.nveh; v++) {
       const c = this.cars[v];
-      c.x = bridge.latest(ch.x, v);
-      c.y = bridge.latest(ch.y, v);
-      c.psi = bridge.latest(ch.psi, v);
-      c.u = bridge.latest(ch.u, v);
-      c.v = bridge.latest(ch.v, v);
-      c.r = bridge.latest(ch.r, v);
-      c.deltaF = bridge.latest(ch.deltaF, v);
-      c.deltaR = bridge.latest(ch.deltaR, v);
-      c.kl = bridge.latest(ch.kl, v);
-      c.speed = bridge.latest(ch.speed, v);
+      for (const f of CAR_FIELDS) c[f] = bridge.latest(ch[f], v);
     }
     this.dirty = true;
   }
@@ -269,9 +248,7 @@ export class TopView {
   /** Draws the whole view if anything changed (at most once per frame). */
   draw() {
     const animating = this.camera.tick();
-    const moving = animating ? 'true' : 'false';
-    if (this.canvas.dataset.cameraMoving !== moving) this.canvas.dataset.cameraMoving = moving;
-    if (this.canvas.dataset.camera !== this.camera.mode) this.canvas.dataset.camera = this.camera.mode;
+    this.cameraMoving = animating;
     if (!this.dirty && !animating) return;
     this.dirty = false;
 
@@ -292,7 +269,7 @@ export class TopView {
     for (let v = 0; v < this.nveh; v++) {
       if (this.isShown(v)) this._drawTrail(ctx, v, this.cars[v], this.trailColour(v));
     }
-    if (this.overlay) this.overlay.draw(ctx, this); // the predicted paths (prediction.js), under the cars
+    if (this.overlay) this.overlayDrawn = this.overlay.draw(ctx, this); // the predicted paths (prediction.js), under the cars
     for (let v = 0; v < this.nveh; v++) {
       if (this.isShown(v) && this.finite(this.cars[v])) this._drawTurnCentre(ctx, this.cars[v]);
     }
@@ -650,7 +627,7 @@ export class TopView {
     const ox = Math.floor((x0 - 1) * dpr), oy = Math.floor((y0 - 1) * dpr);
     const lw = Math.ceil((x0 + W + 2) * dpr) - ox, lh = Math.ceil((y0 + IH + 2) * dpr) - oy;
     if (!this._inset) {
-      const canvas = document.createElement('canvas');
+      const canvas = typeof document === 'object' ? document.createElement('canvas') : new OffscreenCanvas(1, 1);
       this._inset = { canvas, ctx: canvas.getContext('2d') };
     }
     const layer = this._inset;

@@ -1,0 +1,148 @@
+// The top view drawn in a worker (web/js/top-view-host.js, top-view-worker.js): the camera's
+// gestures reach it, it draws what the page would draw itself, and where the canvas cannot go to a
+// worker, or the worker fails, the page draws the view on its own canvas instead.
+import { test, expect } from '@playwright/test';
+import { watchPage } from './helpers/page-watch.mjs';
+import { grabTopView } from './helpers/top-view-pixels.mjs';
+import { openPage, pauseAndSettle } from './helpers/sim-page.mjs';
+
+const canvasOf = (page) => page.getByTestId('top-view');
+
+/** Paused at the start (Reset): the same state, whatever the frames so far. */
+async function atStart(page, query = '?compare=1&kls=-0.3,0,0.3,0.19&steer=2') {
+  await openPage(page, query);
+  await page.waitForTimeout(500);
+  await pauseAndSettle(page);
+  await page.getByTestId('reset').click();
+  await pauseAndSettle(page);
+  await expect(canvasOf(page)).toHaveAttribute('data-camera-moving', 'false', { timeout: 10_000 });
+}
+
+/** Share of pixels that differ by more than `tol` in any channel between two grabs. */
+async function differs(page, before, tol = 24) {
+  return page.evaluate(([a, t]) => {
+    const b = window.topViewPixels.data;
+    let n = 0;
+    for (let i = 0; i < a.length; i += 4) {
+      if (Math.abs(a[i] - b[i]) > t || Math.abs(a[i + 1] - b[i + 1]) > t || Math.abs(a[i + 2] - b[i + 2]) > t) n++;
+    }
+    return n / (a.length / 4);
+  }, [before, tol]);
+}
+
+const pixels = (page) => page.evaluate(() => Array.from(window.topViewPixels.data));
+
+/** Wheel, drag and double-click on the canvas, checked through data-camera and the pixels. */
+async function cameraGestures(page) {
+  const canvas = canvasOf(page);
+  await expect(canvas).toHaveAttribute('data-camera', 'follow');
+  await grabTopView(page);
+  const start = await pixels(page);
+  const box = await canvas.boundingBox();
+  const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+  // The wheel zooms (out: four cars side by side already fill the view as far as "follow" zooms in).
+  await page.mouse.move(cx, cy);
+  await page.mouse.wheel(0, 400);
+  await expect(canvas).toHaveAttribute('data-camera-moving', 'false', { timeout: 10_000 });
+  await grabTopView(page);
+  expect(await differs(page, start), 'the zoomed view differs').toBeGreaterThan(0.02);
+  await expect(canvas).toHaveAttribute('data-camera', 'follow');
+  const zoomed = await pixels(page);
+  // A drag pans, leaving "follow" for "free" (the buttons say so).
+  await page.mouse.down();
+  await page.mouse.move(cx + 120, cy + 40, { steps: 5 });
+  await page.mouse.up();
+  await expect(canvas).toHaveAttribute('data-camera', 'free');
+  await expect(page.getByTestId('camera-follow')).toHaveAttribute('aria-pressed', 'false');
+  await grabTopView(page);
+  expect(await differs(page, zoomed), 'the panned view differs').toBeGreaterThan(0.01);
+  // A double-click follows the cars again: the view eases back to the zoomed one.
+  await canvas.dblclick({ position: { x: box.width / 2, y: box.height / 2 } });
+  await expect(canvas).toHaveAttribute('data-camera', 'follow');
+  await expect(page.getByTestId('camera-follow')).toHaveAttribute('aria-pressed', 'true');
+  await expect(canvas).toHaveAttribute('data-camera-moving', 'false', { timeout: 10_000 });
+  await grabTopView(page);
+  expect(await differs(page, zoomed), 'back on the cars').toBeLessThan(0.002);
+}
+
+test('the top view is drawn in a worker, and the camera answers the wheel, a drag and a double-click', async ({ page, baseURL }) => {
+  const watch = await watchPage(page, baseURL);
+  await atStart(page);
+  expect((await grabTopView(page)).worker, 'drawn in a worker').toBe(true);
+  await cameraGestures(page);
+  watch.expectClean();
+});
+
+test('where the canvas cannot go to a worker the page draws the same view itself', async ({ browser, baseURL }) => {
+  const context = await browser.newContext({ baseURL, viewport: { width: 1280, height: 900 } });
+  const inWorker = await context.newPage();
+  const onPage = await context.newPage();
+  await onPage.addInitScript(() => {
+    delete HTMLCanvasElement.prototype.transferControlToOffscreen; // as in browsers without it
+  });
+  const watch = await watchPage(onPage, baseURL);
+  await atStart(inWorker);
+  await atStart(onPage);
+  expect((await grabTopView(inWorker)).worker).toBe(true);
+  const grab = await grabTopView(onPage);
+  expect(grab.worker, 'drawn on the page').toBe(false);
+  const fromWorker = await pixels(inWorker);
+  expect(fromWorker.length, 'the same size').toBe(grab.width * grab.height * 4);
+  // The same drawing; text may be rasterised a shade differently in a worker.
+  expect(await differs(onPage, fromWorker), 'pixels that differ').toBeLessThan(0.002);
+  await cameraGestures(onPage);
+  watch.expectClean();
+  await context.close();
+});
+
+test('if the top view\'s worker fails, the page draws on a fresh canvas and keeps going', async ({ page }) => {
+  await page.route('**/js/top-view-worker.js', (route) => route.abort());
+  const warnings = [];
+  page.on('console', (m) => {
+    if (m.type() === 'warning') warnings.push(m.text());
+  });
+  await atStart(page);
+  await expect.poll(async () => (await grabTopView(page)).worker).toBe(false);
+  expect(warnings.join('\n')).toContain('the top view worker failed, drawing on the page');
+  await expect(canvasOf(page)).toHaveCount(1);
+  // Drawn: the ground and the four cars' colours are there.
+  const share = await page.evaluate(() => {
+    const d = window.topViewPixels.data;
+    let lit = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] + d[i + 1] + d[i + 2] > 200) lit++;
+    return lit / (d.length / 4);
+  });
+  expect(share, 'something bright drawn (cars, legend, text)').toBeGreaterThan(0.002);
+  await cameraGestures(page);
+  // The run goes on, drawn on the page.
+  await page.getByTestId('play').click();
+  await expect.poll(async () => Number(await canvasOf(page).getAttribute('data-trail-points')), { timeout: 10_000 })
+    .toBeGreaterThan(5);
+});
+
+test('the view keeps to the canvas\'s size at the screen\'s pixel density when the window changes', async ({ browser, baseURL }) => {
+  const context = await browser.newContext({ baseURL, viewport: { width: 1280, height: 900 }, deviceScaleFactor: 2 });
+  const page = await context.newPage();
+  const watch = await watchPage(page, baseURL);
+  await atStart(page);
+  const fits = async () => {
+    const g = await grabTopView(page);
+    const b = await canvasOf(page).boundingBox();
+    return Math.abs(g.width - 2 * b.width) <= 2 && Math.abs(g.height - 2 * b.height) <= 2 ? 'fits' : `${g.width}×${g.height} for ${b.width}×${b.height} CSS px`;
+  };
+  await expect.poll(fits).toBe('fits');
+  const before = (await grabTopView(page)).width;
+  await page.setViewportSize({ width: 1000, height: 760 });
+  await expect.poll(fits, { message: 'the view redrawn at its new size' }).toBe('fits');
+  expect((await grabTopView(page)).width).toBeLessThan(before);
+  // Drawn at that size: the cars and the text are there, not a blank or stretched frame.
+  const lit = await page.evaluate(() => {
+    const d = window.topViewPixels.data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] + d[i + 1] + d[i + 2] > 200) n++;
+    return n / (d.length / 4);
+  });
+  expect(lit).toBeGreaterThan(0.002);
+  watch.expectClean();
+  await context.close();
+});

@@ -1,0 +1,103 @@
+// What the page sends the top view's worker each frame (top-view-host.js → top-view-worker.js), one
+// Float64Array, transferred and sent back for reuse:
+//
+//   [0]                 1 if the cars moved or anything else changed (redraw), else 0
+//   [1, 1 + 4 × 10)     each car slot's pose and motion, CAR_FIELDS in order
+//   then                the predicted paths: shown (1/0), points a car, cars, and
+//                       cars × points × [x, y] (prediction.js)
+//   then, per car slot  the path driven: reset (1: clear first), count, count × [x, y], the points
+//                       kept since the last frame (all of them after a reset; trail.js)
+
+/** A car's fields, as TopView's cars hold them and as the sample channels are named (sim-bridge.js). */
+export const CAR_FIELDS = ['x', 'y', 'psi', 'u', 'v', 'r', 'deltaF', 'deltaR', 'kl', 'speed'];
+export const MAX_CARS = 4;
+export const CARS_AT = 1;
+export const PATHS_AT = CARS_AT + MAX_CARS * CAR_FIELDS.length;
+
+/** Reads the frame `buf` into the view's cars, `paths` ({points, cars, xy}) and the trails. */
+export function unpackFrame(buf, view, paths, trails) {
+  let k = CARS_AT;
+  for (let v = 0; v < MAX_CARS; v++) {
+    const c = view.cars[v];
+    for (const f of CAR_FIELDS) c[f] = buf[k++];
+  }
+  const shown = buf[k++], points = buf[k++], cars = buf[k++];
+  const n = shown ? cars * points * 2 : 0;
+  if (paths.xy.length < n) paths.xy = new Float64Array(n);
+  paths.xy.set(buf.subarray(k, k + n));
+  k += n;
+  paths.points = shown ? points : 0;
+  paths.cars = shown ? cars : 0;
+  for (let v = 0; v < MAX_CARS; v++) {
+    const t = trails[v];
+    const reset = buf[k++], count = buf[k++];
+    if (reset) t.clear();
+    for (let i = 0; i < count; i++, k += 2) t.push(buf[k], buf[k + 1]);
+  }
+  return buf[0] !== 0;
+}
+
+/** Per trail, what the worker already has: {epoch, pushed} (see packFrame). */
+export function newTrailMarks() {
+  const marks = [];
+  for (let v = 0; v < MAX_CARS; v++) marks.push({ epoch: -1, pushed: 0 });
+  return marks;
+}
+
+/** Points of trail `t` not yet sent, and whether the worker must clear its copy first. */
+function unsent(t, mark) {
+  const fresh = t.pushed - mark.pushed;
+  if (t.epoch !== mark.epoch || fresh > t.length || fresh < 0) return -t.length - 1; // reset: all of them
+  return fresh;
+}
+
+/** Numbers packFrame will write. */
+export function frameLength(paths, points, trails, marks) {
+  let n = PATHS_AT + 3 + (paths ? Math.min(paths.cars, MAX_CARS) * points * 2 : 0);
+  for (let v = 0; v < MAX_CARS; v++) {
+    const u = unsent(trails[v], marks[v]);
+    n += 2 + 2 * (u < 0 ? -u - 1 : u);
+  }
+  return n;
+}
+
+/**
+ * Writes a frame into `buf` (at least frameLength() long): `cars` a Float64Array of MAX_CARS ×
+ * CAR_FIELDS, `paths` {mem, at, stride, cars} with `points` a car or null, the trails' new points
+ * (and updates `marks`).
+ */
+export function packFrame(buf, dirty, cars, paths, points, trails, marks) {
+  buf[0] = dirty ? 1 : 0;
+  buf.set(cars, CARS_AT);
+  let k = PATHS_AT;
+  if (paths) {
+    const n = Math.min(paths.cars, MAX_CARS);
+    buf[k++] = 1;
+    buf[k++] = points;
+    buf[k++] = n;
+    for (let v = 0; v < n; v++) {
+      const from = paths.at + v * paths.stride;
+      buf.set(paths.mem.subarray(from, from + 2 * points), k);
+      k += 2 * points;
+    }
+  } else {
+    buf[k++] = 0;
+    buf[k++] = 0;
+    buf[k++] = 0;
+  }
+  for (let v = 0; v < MAX_CARS; v++) {
+    const t = trails[v], mark = marks[v];
+    const u = unsent(t, mark);
+    const count = u < 0 ? -u - 1 : u;
+    buf[k++] = u < 0 ? 1 : 0;
+    buf[k++] = count;
+    for (let i = t.length - count; i < t.length; i++) {
+      const j = t.index(i);
+      buf[k++] = t.x[j];
+      buf[k++] = t.y[j];
+    }
+    mark.epoch = t.epoch;
+    mark.pushed = t.pushed;
+  }
+  return k;
+}

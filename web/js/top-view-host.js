@@ -1,0 +1,334 @@
+// The page's side of the top view. Where the browser can (HTMLCanvasElement.transferControlToOffscreen
+// and module workers), the canvas is handed to a worker (top-view-worker.js) that owns the TopView,
+// its camera and a copy of the paths: each frame the page posts one buffer with the cars' state, the
+// predicted paths and the points the paths gained (top-view-frame.js), so the drawing and its
+// rasterisation leave the page's main thread. Elsewhere, or if the worker fails (the canvas is then
+// replaced by a fresh one), the TopView draws on the page as before. Either way this class measures
+// the canvas, forwards its gestures to the camera and mirrors the camera's state on the element:
+// data-camera (follow | fit | free), data-camera-moving, data-prediction-paths.
+
+import { TopView, viewStyle } from './top-view.js';
+import { attachGestures } from './camera.js';
+import { CAR_FIELDS, MAX_CARS, frameLength, packFrame, newTrailMarks } from './top-view-frame.js';
+
+const POOL = 4; // frame buffers kept for reuse (two are normally enough: one here, one there)
+
+/** Whether this browser can draw the top view in a worker. */
+export function canDrawInWorker() {
+  return typeof Worker === 'function' && typeof OffscreenCanvas === 'function' &&
+    typeof HTMLCanvasElement.prototype.transferControlToOffscreen === 'function';
+}
+
+/** The canvas's size: CSS px, device pixel ratio and device pixels (from a ResizeObserver entry if any). */
+function measure(canvas, entry) {
+  const rect = canvas.getBoundingClientRect();
+  const cssW = Math.max(1, rect.width), cssH = Math.max(1, rect.height);
+  const dpr = window.devicePixelRatio || 1;
+  let w = Math.round(cssW * dpr), h = Math.round(cssH * dpr);
+  const box = entry && entry.devicePixelContentBoxSize && entry.devicePixelContentBoxSize[0];
+  // The exact device-pixel size, when the browser reports one that agrees with CSS size × dpr
+  // (emulated or zoomed screens may not).
+  if (box && Math.abs(box.inlineSize - w) <= 2 && Math.abs(box.blockSize - h) <= 2) {
+    w = box.inlineSize;
+    h = box.blockSize;
+  }
+  return { cssW, cssH, dpr, w, h };
+}
+
+/** The camera's stand-in on the page while the real one lives in the worker. */
+class RemoteCamera {
+  constructor(host) {
+    this.host = host;
+    this.mode = 'follow'; // as the worker last said, or as just asked
+    this.onModeChange = null;
+  }
+
+  setMode(mode) {
+    this._post({ op: 'mode', mode });
+    this.shown(mode);
+  }
+
+  zoomBy(factor, x, y) {
+    this._post({ op: 'zoom', factor, x, y });
+  }
+
+  panBy(dx, dy) {
+    this._post({ op: 'pan', dx, dy });
+  }
+
+  /** The worker's (or the page's) mode: tells the page's buttons when it changed. */
+  shown(mode) {
+    if (mode === this.mode) return;
+    this.mode = mode;
+    if (this.onModeChange) this.onModeChange(mode);
+  }
+
+  _post(m) {
+    m.type = 'camera';
+    this.host._worker.postMessage(m);
+    this.host._dirty = true;
+  }
+}
+
+export class TopViewHost {
+  /**
+   * @param canvas the <canvas>; @param trails a Trail per vehicle slot (trail.js), filled by the page
+   * @param geometry {a, b, track, wheelRadius} in metres; @param vehicleColours the slots' colours
+   * @param legend the HTML legend over the canvas (the close-up keeps below it)
+   * @param options.useWorker draw in a worker (default: where the browser can)
+   */
+  constructor(canvas, trails, geometry, vehicleColours, legend, { useWorker = canDrawInWorker() } = {}) {
+    this.canvas = canvas;
+    this.trails = trails;
+    this.geometry = geometry;
+    this.vehicleColours = vehicleColours;
+    this.legend = legend;
+    this.style = viewStyle();
+    this.colours = this.style.colours;
+    this._overlay = null; // the predicted paths (prediction.js): drawn by the TopView, wherever it is
+    this.compare = false;
+    this.n = 1;
+    this.shownCars = [true, true, true, true];
+    this.size = measure(canvas, null);
+    this.legendBottom = 0;
+    this._local = null; // the TopView when it draws on the page
+    this._worker = null;
+    this._dirty = true;
+    this._moving = false; // the worker's camera was still easing at its last frame
+    this._cars = new Float64Array(MAX_CARS * CAR_FIELDS.length);
+    this._marks = newTrailMarks();
+    this._pool = [];
+    this._snapshots = new Map(); // id → {resolve, reject}
+    this._snapshotId = 0;
+    this._shownState = { camera: '', moving: '', paths: '' };
+    this._resize = new ResizeObserver((entries) => this._onResize(entries[entries.length - 1]));
+    this._observe();
+    this._measureLegend();
+    if (useWorker) this._startWorker();
+    if (!this._worker) this._startLocal();
+  }
+
+  /** Whether the view is drawn in the worker. */
+  get inWorker() {
+    return this._worker !== null;
+  }
+
+  get dirty() {
+    return this._local ? this._local.dirty : this._dirty;
+  }
+
+  set dirty(v) {
+    if (this._local) this._local.dirty = v;
+    else this._dirty = v;
+  }
+
+  get overlay() {
+    return this._overlay;
+  }
+
+  set overlay(o) {
+    this._overlay = o;
+    if (this._local) this._local.overlay = o;
+    this._dirty = true;
+  }
+
+  /** Device pixels per CSS pixel of the canvas. */
+  get dpr() {
+    return this.size.dpr;
+  }
+
+  _observe() {
+    try {
+      this._resize.observe(this.canvas, { box: 'device-pixel-content-box' });
+    } catch {
+      this._resize.observe(this.canvas);
+    }
+  }
+
+  _startLocal() {
+    const view = new TopView(this.canvas, this.trails, this.geometry, this.vehicleColours, this.style);
+    const s = this.size;
+    view.resize(s.cssW, s.cssH, s.dpr, s.w, s.h);
+    view.legendBottom = this.legendBottom;
+    view.configure(this.compare, this.n, this.shownCars);
+    view.overlay = this.overlay;
+    if (this.camera) {
+      view.camera.onModeChange = this.camera.onModeChange;
+      view.camera.setMode(this.camera.mode);
+    }
+    this._local = view;
+    this.camera = view.camera;
+    attachGestures(this.canvas, this.camera);
+  }
+
+  _startWorker() {
+    let w, canvas;
+    try {
+      w = new Worker(new URL('./top-view-worker.js', import.meta.url), { type: 'module', name: 'fourws-top-view' });
+      canvas = this.canvas.transferControlToOffscreen();
+    } catch (e) {
+      console.warn('fourws: no top view worker, drawing on the page:', e);
+      if (w) w.terminate();
+      return;
+    }
+    w.onerror = (e) => this._fallBack(e.message || 'it did not start');
+    w.onmessageerror = () => this._fallBack('a message could not be read');
+    w.onmessage = (ev) => this._onMessage(ev.data);
+    this._worker = w;
+    this.camera = new RemoteCamera(this);
+    const s = this.size;
+    w.postMessage({
+      type: 'init', canvas, trailCapacity: this.trails[0].capacity, geometry: this.geometry,
+      vehicleColours: this.vehicleColours, style: this.style, size: s, legendBottom: this.legendBottom,
+    }, [canvas]);
+    attachGestures(this.canvas, this.camera);
+  }
+
+  _onMessage(m) {
+    if (m.type === 'drawn' || m.type === 'status') {
+      if (m.buf && this._pool.length < POOL) this._pool.push(m.buf);
+      this._moving = m.moving;
+      this.camera.shown(m.camera);
+      this._show(m.camera, m.moving, m.paths);
+    } else if (m.type === 'snapshot') {
+      const p = this._snapshots.get(m.id);
+      this._snapshots.delete(m.id);
+      if (p) {
+        if (m.bitmap) p.resolve(m.bitmap);
+        else p.reject(new Error(m.error));
+      }
+    } else if (m.type === 'error') {
+      this._fallBack(m.message);
+    }
+  }
+
+  /** The worker failed: a fresh canvas in place of the transferred one, drawn on the page from now on. */
+  _fallBack(why) {
+    const w = this._worker;
+    if (!w) return;
+    console.warn('fourws: the top view worker failed, drawing on the page:', why);
+    w.terminate();
+    this._worker = null;
+    this._resize.unobserve(this.canvas);
+    const fresh = this.canvas.cloneNode(false);
+    this.canvas.replaceWith(fresh);
+    this.canvas = fresh;
+    this._observe();
+    this._shownState.camera = this._shownState.moving = this._shownState.paths = '';
+    this._startLocal();
+    this._local.draw();
+    for (const [id, p] of this._snapshots) {
+      this._snapshots.delete(id);
+      this.snapshot().then(p.resolve, p.reject);
+    }
+  }
+
+  /** Mirrors the camera's state and the paths drawn on the element (only what changed). */
+  _show(camera, moving, paths) {
+    const d = this.canvas.dataset, s = this._shownState;
+    const mv = moving ? 'true' : 'false', ps = String(paths);
+    if (s.camera !== camera) d.camera = s.camera = camera;
+    if (s.moving !== mv) d.cameraMoving = s.moving = mv;
+    if (s.paths !== ps) d.predictionPaths = s.paths = ps;
+    if (this.overlay) this.overlay.drawn = paths;
+  }
+
+  _onResize(entry) {
+    this.size = measure(this.canvas, entry);
+    this._measureLegend();
+    const s = this.size;
+    if (this._local) {
+      this._local.resize(s.cssW, s.cssH, s.dpr, s.w, s.h);
+      this._local.draw(); // at once: a resize never shows a stretched or blank frame
+      this._showLocal();
+    } else {
+      this._worker.postMessage({ type: 'resize', size: s });
+    }
+  }
+
+  _measureLegend() {
+    const l = this.legend;
+    const px = l && l.offsetParent ? l.offsetTop + l.offsetHeight : 0;
+    if (px === this.legendBottom) return;
+    this.legendBottom = px;
+    if (this._local) {
+      this._local.legendBottom = px;
+      this._local.dirty = true;
+    } else if (this._worker) {
+      this._worker.postMessage({ type: 'legend', px });
+      this._dirty = true;
+    }
+  }
+
+  /** Single car, or compare mode with `n` cars shown where `shown[v]` (rare path). */
+  configure(compare, n, shown) {
+    this.compare = compare;
+    this.n = n;
+    for (let v = 0; v < MAX_CARS; v++) this.shownCars[v] = !!shown[v];
+    if (this._local) this._local.configure(compare, n, shown);
+    else this._worker.postMessage({ type: 'configure', compare, n, shown: this.shownCars });
+    this._dirty = true;
+    this._measureLegend();
+  }
+
+  setGeometry(geometry) {
+    this.geometry = geometry;
+    if (this._local) this._local.setGeometry(geometry);
+    else this._worker.postMessage({ type: 'geometry', geometry });
+    this._dirty = true;
+  }
+
+  /** Copies the cars' state from the latest sample (once per frame). */
+  update(bridge) {
+    if (this._local) {
+      this._local.update(bridge);
+      return;
+    }
+    const ch = bridge.ch, cars = this._cars, nf = CAR_FIELDS.length;
+    const n = Math.min(bridge.nveh, MAX_CARS);
+    for (let v = 0; v < n; v++) {
+      for (let f = 0; f < nf; f++) cars[v * nf + f] = bridge.latest(ch[CAR_FIELDS[f]], v);
+    }
+    this._dirty = true;
+  }
+
+  /** Draws the view, or sends the worker what it needs to, if anything changed (once per frame). */
+  draw() {
+    if (this._local) {
+      this._local.draw();
+      this._showLocal();
+      return;
+    }
+    if (!this._dirty && !this._moving) return;
+    const paths = this.overlay ? this.overlay.shownPaths() : null;
+    const points = paths ? this.overlay.points : 0;
+    const len = frameLength(paths, points, this.trails, this._marks);
+    let buf = this._pool.pop();
+    if (!buf || buf.length < len) buf = new Float64Array(Math.max(len, 2048));
+    packFrame(buf, this._dirty, this._cars, paths, points, this.trails, this._marks);
+    this._dirty = false;
+    this._worker.postMessage({ type: 'frame', buf }, [buf.buffer]);
+  }
+
+  _showLocal() {
+    const v = this._local;
+    this._show(v.camera.mode, v.cameraMoving, v.overlayDrawn);
+  }
+
+  /** The view as drawn now, with everything up to this moment: a Promise of an ImageBitmap (PNG export, tests). */
+  snapshot() {
+    if (this._local) {
+      this._local.dirty = true;
+      this._local.draw();
+      this._showLocal();
+      return createImageBitmap(this.canvas);
+    }
+    this._dirty = true;
+    this.draw();
+    const id = ++this._snapshotId;
+    return new Promise((resolve, reject) => {
+      this._snapshots.set(id, { resolve, reject });
+      this._worker.postMessage({ type: 'snapshot', id });
+    });
+  }
+}

@@ -1,0 +1,109 @@
+// Module worker: the top view drawn off the main thread, on the OffscreenCanvas the page handed over
+// (HTMLCanvasElement.transferControlToOffscreen); the same TopView, camera and trails as on the page.
+// Its strokes are rasterised here, not in the page's frame, and shown by the compositor.
+//
+// Messages in:  {type: 'init', canvas, trailCapacity, geometry, vehicleColours, style, size, legendBottom}
+//               {type: 'frame', buf}     (layout: top-view-frame.js; buf is sent back)
+//               {type: 'resize', size}   size {cssW, cssH, dpr, w, h}
+//               {type: 'legend', px} · {type: 'configure', compare, n, shown} · {type: 'geometry', geometry}
+//               {type: 'camera', op: 'mode' | 'zoom' | 'pan', ...}
+//               {type: 'snapshot', id}
+// Messages out: {type: 'drawn', buf, camera, moving, paths} after each frame (camera: its mode;
+//               moving: still easing, so more frames are wanted; paths: predicted paths drawn);
+//               {type: 'status', camera, moving, paths} after a resize or a camera input;
+//               {type: 'snapshot', id, bitmap} (an ImageBitmap of the view, transferred);
+//               {type: 'error', message} when something failed here (the page then draws itself).
+import { TopView } from './top-view.js';
+import { Trail } from './trail.js';
+import { drawPaths } from './prediction.js';
+import { MAX_CARS, unpackFrame } from './top-view-frame.js';
+
+let view = null;
+let trails = null;
+// The predicted paths of the last frame, kept for redraws between frames (camera, resize).
+const paths = {
+  xy: new Float64Array(0), points: 0, cars: 0,
+  src: { mem: null, at: 0, stride: 0, cars: 0 },
+  draw(ctx, v) {
+    const s = this.src;
+    s.mem = this.xy;
+    s.stride = 2 * this.points;
+    s.cars = this.cars;
+    return drawPaths(ctx, v, this.points > 1 ? s : null, this.points);
+  },
+};
+
+function status(type, extra) {
+  postMessage({ type, camera: view.camera.mode, moving: view.cameraMoving, paths: view.overlayDrawn, ...extra });
+}
+
+function handle(m) {
+  if (m.type === 'init') {
+    trails = [];
+    for (let v = 0; v < MAX_CARS; v++) trails.push(new Trail(m.trailCapacity));
+    view = new TopView(m.canvas, trails, m.geometry, m.vehicleColours, m.style);
+    view.overlay = paths;
+    view.legendBottom = m.legendBottom;
+    const s = m.size;
+    view.resize(s.cssW, s.cssH, s.dpr, s.w, s.h);
+    return;
+  }
+  if (!view) throw new Error('the top view worker got "' + m.type + '" before "init"');
+  switch (m.type) {
+    case 'frame': {
+      if (unpackFrame(m.buf, view, paths, trails)) view.dirty = true;
+      view.draw();
+      status('drawn', { buf: m.buf });
+      return;
+    }
+    case 'resize': {
+      const s = m.size;
+      view.resize(s.cssW, s.cssH, s.dpr, s.w, s.h);
+      view.draw(); // at once: a resize never shows a stretched or blank frame for long
+      status('status');
+      return;
+    }
+    case 'legend':
+      view.legendBottom = m.px;
+      view.dirty = true;
+      return;
+    case 'configure':
+      view.configure(m.compare, m.n, m.shown);
+      return;
+    case 'geometry':
+      view.setGeometry(m.geometry);
+      return;
+    case 'camera': {
+      const cam = view.camera;
+      if (m.op === 'mode') cam.setMode(m.mode);
+      else if (m.op === 'zoom') cam.zoomBy(m.factor, m.x, m.y);
+      else if (m.op === 'pan') cam.panBy(m.dx, m.dy);
+      view.draw();
+      status('status');
+      return;
+    }
+    case 'snapshot': {
+      view.dirty = true;
+      view.draw();
+      createImageBitmap(view.canvas).then(
+        (bitmap) => postMessage({ type: 'snapshot', id: m.id, bitmap }, [bitmap]),
+        (e) => postMessage({ type: 'snapshot', id: m.id, error: text(e) }),
+      );
+      return;
+    }
+    default:
+      throw new Error('the top view worker does not know "' + m.type + '"');
+  }
+}
+
+function text(e) {
+  return String(e && e.message ? e.message : e);
+}
+
+self.onmessage = (ev) => {
+  try {
+    handle(ev.data);
+  } catch (e) {
+    postMessage({ type: 'error', message: text(e) });
+  }
+};
