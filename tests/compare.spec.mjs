@@ -7,7 +7,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { watchPage } from './helpers/page-watch.mjs';
-import { grabTopView } from './helpers/top-view-pixels.mjs';
+import { grabTopView } from './helpers/canvas-pixels.mjs';
 import { openPage as open, pauseAndSettle, setRunning, simTime, value } from './helpers/sim-page.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');

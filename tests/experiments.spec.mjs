@@ -335,7 +335,7 @@ test('the experiments page works under a sub-path with the strict CSP, linked fr
     // Leave the live page only once it runs and its top view's worker has drawn: navigating away
     // mid-load aborts the requests still in flight (the wasm, the worker's modules).
     await expect(page.getByTestId('play')).toBeEnabled({ timeout: 30_000 });
-    await expect(page.getByTestId('top-view')).toHaveAttribute('data-camera', 'follow', { timeout: 30_000 });
+    await page.evaluate(() => window.fourws.ready);
     await page.getByTestId('nav-experiments').click();
     await expect(page).toHaveURL(/\/course\/4ws\/experiments\.html/);
     await waitReady(page, watch, 'ramp');

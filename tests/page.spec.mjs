@@ -3,7 +3,7 @@
 // values are read from the readouts' data-value (SI units) and from the canvas pixels.
 import { test, expect } from '@playwright/test';
 import { watchPage } from './helpers/page-watch.mjs';
-import { grabTopView } from './helpers/top-view-pixels.mjs';
+import { grabTopView } from './helpers/canvas-pixels.mjs';
 import { LOAD_TIMEOUT, openPage as open, pauseAndSettle, setRunning, simTime, value } from './helpers/sim-page.mjs';
 
 const DEG = Math.PI / 180;

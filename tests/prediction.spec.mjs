@@ -4,7 +4,7 @@
 // top view's data-prediction-paths (paths drawn in its last frame); one test compares pixels.
 import { test, expect } from '@playwright/test';
 import { watchPage } from './helpers/page-watch.mjs';
-import { grabTopView } from './helpers/top-view-pixels.mjs';
+import { grabTopView } from './helpers/canvas-pixels.mjs';
 import { openPage, pauseAndSettle } from './helpers/sim-page.mjs';
 
 const snapshot = (page) => page.evaluate(() => window.fourws.prediction());

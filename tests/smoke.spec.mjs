@@ -24,6 +24,11 @@ async function expectRunning(page, watch, what) {
   ).toHaveAttribute('data-value', { timeout: 1_000 });
   // Let a few animation frames run, so errors from the frame loop show up too.
   await page.waitForTimeout(500);
+  // The top view, the plots and the prediction each run in their worker (under the CSP too).
+  await page.evaluate(() => window.fourws.ready);
+  expect(await page.evaluate(() => ({
+    view: window.fourws.topView().worker, plots: window.fourws.plots(0).worker, prediction: window.fourws.prediction().worker,
+  })), `${what}: the workers`).toEqual({ view: true, plots: true, prediction: true });
   watch.expectClean(what);
 }
 

@@ -3,7 +3,7 @@
 // worker, or the worker fails, the page draws the view on its own canvas instead.
 import { test, expect } from '@playwright/test';
 import { watchPage } from './helpers/page-watch.mjs';
-import { grabTopView } from './helpers/top-view-pixels.mjs';
+import { grabPlot, grabTopView } from './helpers/canvas-pixels.mjs';
 import { openPage, pauseAndSettle } from './helpers/sim-page.mjs';
 
 const canvasOf = (page) => page.getByTestId('top-view');
@@ -120,15 +120,21 @@ test('if the top view\'s worker fails, the page draws on a fresh canvas and keep
     .toBeGreaterThan(5);
 });
 
-test('the view keeps to the canvas\'s size at the screen\'s pixel density when the window changes', async ({ browser, baseURL }) => {
+test('the view and the plots keep to their canvases\' sizes at the screen\'s pixel density when the window changes', async ({ browser, baseURL }) => {
   const context = await browser.newContext({ baseURL, viewport: { width: 1280, height: 900 }, deviceScaleFactor: 2 });
   const page = await context.newPage();
   const watch = await watchPage(page, baseURL);
   await atStart(page);
+  // The top view and both plots (plots-host.js: the same measuring).
   const fits = async () => {
-    const g = await grabTopView(page);
-    const b = await canvasOf(page).boundingBox();
-    return Math.abs(g.width - 2 * b.width) <= 2 && Math.abs(g.height - 2 * b.height) <= 2 ? 'fits' : `${g.width}×${g.height} for ${b.width}×${b.height} CSS px`;
+    const out = [];
+    for (const [grab, el] of [[grabTopView, canvasOf(page)], [(p) => grabPlot(p, 0), page.getByTestId('plot-yaw-rate').locator('canvas')],
+      [(p) => grabPlot(p, 1), page.getByTestId('plot-lat-accel').locator('canvas')]]) {
+      const g = await grab(page);
+      const b = await el.boundingBox();
+      if (!(Math.abs(g.width - 2 * b.width) <= 2 && Math.abs(g.height - 2 * b.height) <= 2)) out.push(`${g.width}×${g.height} for ${b.width}×${b.height} CSS px`);
+    }
+    return out.length ? out.join('; ') : 'fits';
   };
   await expect.poll(fits).toBe('fits');
   const before = (await grabTopView(page)).width;

@@ -6,11 +6,15 @@ import { expect } from '@playwright/test';
 export const LOAD_TIMEOUT = 30_000;
 export const READOUTS = ['speed', 'yaw-rate', 'lat-accel', 'sideslip', 'radius', 'roll', 'heading', 'rear-steer'];
 
-/** Opens the page (optionally with a query) and waits until the simulation runs. */
+/**
+ * Opens the page (optionally with a query) and waits until the simulation runs and its workers
+ * have started (leaving the page earlier would abort their module requests still in flight).
+ */
 export async function openPage(page, query = '') {
   await page.goto('./' + query);
   await expect(page.getByTestId('play')).toBeEnabled({ timeout: LOAD_TIMEOUT });
   await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'true');
+  await page.evaluate(() => window.fourws.ready);
 }
 
 export async function value(page, testid) {

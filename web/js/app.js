@@ -15,7 +15,8 @@ import { boot } from './boot.js';
 import { buildSliders } from './sliders.js';
 import { Trail } from './trail.js';
 import { TopViewHost } from './top-view-host.js';
-import { PlotBuffer, Plots } from './plots.js';
+import { PlotBuffer } from './plots.js';
+import { PlotsHost } from './plots-host.js';
 import { Readouts } from './readouts.js';
 import { Controls } from './controls.js';
 import { StatusBanner, BEYOND } from './status-banner.js';
@@ -44,7 +45,7 @@ function $(id) {
   return document.getElementById(id);
 }
 
-function start(bridge, uPlot) {
+function start(bridge) {
   const ch = bridge.ch;
   const api = bridge.api;
   const paper = { ...bridge.params };
@@ -84,12 +85,8 @@ function start(bridge, uPlot) {
     ay: rootStyle.getPropertyValue('--ay').trim() || '#ff9f5a',
     vehicles: colours,
   };
-  let plots;
-  if (uPlot) {
-    plots = new Plots(uPlot, $('plot-yaw'), $('plot-ay'), plotBuffer, plotColours);
-  } else {
-    plots = new PlotsUnavailable($('plot-yaw'), $('plot-ay'), plotBuffer);
-  }
+  // The plots: drawn in a worker where the browser can (plots-host.js), else on the page.
+  const plots = new PlotsHost($('plot-yaw'), $('plot-ay'), plotBuffer, plotColours);
   const simTime = document.querySelector('[data-testid="sim-time"]');
   const simTimeText = $('sim-time-text');
   const yawNow = $('plot-yaw-now');
@@ -672,18 +669,20 @@ function start(bridge, uPlot) {
     }
     exportPng(image, 'fourws · top view (to scale, seen from above; X = start heading, Y to its right)', 'fourws-top-view', view.dpr);
   });
-  $('export-png-yaw').addEventListener('click', async () => {
-    plots.flush(); // draw the latest data (the two plots take turns per frame)
-    await Promise.resolve(); // after uPlot's drawing, which it queues as a microtask
-    const c = plots.canvases[0];
-    if (c) exportPng(c, 'fourws · yaw rate r (deg/s, right axis rad/s) against simulated time (s)', 'fourws-yaw-rate');
-  });
-  $('export-png-ay').addEventListener('click', async () => {
-    plots.flush(); // draw the latest data (the two plots take turns per frame)
-    await Promise.resolve(); // after uPlot's drawing, which it queues as a microtask
-    const c = plots.canvases[1];
-    if (c) exportPng(c, 'fourws · lateral acceleration ay (m/s², right axis g) against simulated time (s)', 'fourws-lat-accel');
-  });
+  const exportPlot = (k, title, name) => async () => {
+    let image;
+    try {
+      image = await plots.snapshot(k); // with every sample so far, from the worker or the page's canvas
+    } catch (e) {
+      banner.error('The image could not be made.', errorText(e));
+      return;
+    }
+    exportPng(image, title, name, plots.dpr);
+  };
+  $('export-png-yaw').addEventListener('click',
+    exportPlot(0, 'fourws · yaw rate r (deg/s, right axis rad/s) against simulated time (s)', 'fourws-yaw-rate'));
+  $('export-png-ay').addEventListener('click',
+    exportPlot(1, 'fourws · lateral acceleration ay (m/s², right axis g) against simulated time (s)', 'fourws-lat-accel'));
 
   $('copy-link').addEventListener('click', async () => {
     address.flush();
@@ -714,13 +713,8 @@ function start(bridge, uPlot) {
     frameStats.begin();
     tick(dt);
     frameStats.lap(4);
-    // uPlot draws in a microtask queued by plots.render(): end the frame's timing after it.
-    queueMicrotask(endFrame);
-  }
-  const endFrame = () => {
-    frameStats.lap(3);
     frameStats.end();
-  };
+  }
 
   /** One frame's update for `dt` s of wall time: the frame loop's, and fastForward's (fast-forward.js). */
   function tick(dt) {
@@ -765,6 +759,8 @@ function start(bridge, uPlot) {
     wasm: bridge.wasm, api: bridge.api, bridge, settings, fastForward,
     prediction: () => prediction.snapshot(),
     topView: () => ({ worker: view.inWorker, image: view.snapshot() }),
+    plots: (k) => ({ worker: plots.inWorker, image: plots.snapshot(k) }),
+    ready: Promise.all([view.ready, plots.ready, prediction.ready]).then(() => true), // the workers started (or are not used)
     setPrediction: (mode) => prediction.setMode(mode),
     frameStats: (opts) => {
       if (opts && opts.reset) frameStats.reset();
@@ -773,43 +769,11 @@ function start(bridge, uPlot) {
   });
 }
 
-/** Stand-in when uPlot could not load: keeps the point counters, says why there is no plot. */
-class PlotsUnavailable {
-  constructor(yawEl, ayEl, buffer) {
-    this.els = [yawEl, ayEl];
-    this.buffer = buffer;
-    for (const e of this.els) {
-      const p = document.createElement('p');
-      p.className = 'muted small';
-      p.textContent = 'Plot unavailable: vendor/uPlot.esm.js did not load. The readouts above still work.';
-      e.append(p);
-    }
-  }
-
-  configure() {}
-
-  flush() {
-    this.render();
-  }
-
-  get canvases() {
-    return [];
-  }
-
-  render() {
-    if (!this.buffer.changed) return;
-    this.buffer.changed = false;
-    for (const e of this.els) {
-      e.dataset.points = String(this.buffer.count);
-      e.dataset.pointsTotal = String(this.buffer.total);
-    }
-  }
-}
-
 boot({
   what: 'The simulator',
   load: loadSimulator,
   start,
   hint: 'You can still read "What am I looking at?" below.',
   bodyClass: 'sim-unavailable',
+  uPlot: false, // the plots are drawn by plots.js
 });

@@ -86,15 +86,16 @@ export function showBootError(title, detail, { hint = '', bodyClass = '' } = {})
 
 /**
  * Runs a page's start-up: `load()` (resolves to what `start` needs; may throw a BootError) while
- * uPlot loads, then `start(loaded, uPlot)`; on success hides the loading box. `what` names the
- * page in messages ("The simulator"); `onError` runs after an error box is shown.
+ * uPlot loads (unless `uPlot` is false: the live page draws its own plots), then
+ * `start(loaded, uPlot)`; on success hides the loading box. `what` names the page in messages
+ * ("The simulator"); `onError` runs after an error box is shown.
  */
-export async function boot({ what, load, start, hint = '', bodyClass = '', onError = () => {} }) {
+export async function boot({ what, load, start, hint = '', bodyClass = '', onError = () => {}, uPlot = true }) {
   const fail = (title, detail) => {
     showBootError(title, detail, { hint, bodyClass });
     onError();
   };
-  const uPlotPromise = loadUPlot();
+  const uPlotPromise = uPlot ? loadUPlot() : Promise.resolve(null);
   let loaded;
   try {
     loaded = await load();

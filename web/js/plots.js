@@ -1,16 +1,22 @@
-// Live plots of yaw rate and lateral acceleration over a sliding window of simulated time (uPlot),
-// one trace per vehicle (compare mode overlays up to four, in the vehicles' colours).
+// Live plots of yaw rate and lateral acceleration over a sliding window of simulated time, one
+// trace per vehicle (compare mode overlays up to four, in the vehicles' colours).
 //
-// The data live in preallocated, fixed-length Float64Arrays used as shift registers: each frame the
-// new samples are appended at the end and the rest shifted left once. Slots not yet filled repeat
-// the oldest point, so they draw nothing. uPlot gets the same array objects every time (no copy).
+// The data live in preallocated, fixed-length Float64Arrays used as shift registers (PlotBuffer):
+// each frame the new samples are appended at the end and the rest shifted left once. Slots not yet
+// filled repeat the oldest point, so they draw nothing.
 //
-// Per frame at most one of the two plots is redrawn, only when something changed: while the run
-// plays they take turns, each at 30 fps at 60 fps (half the per-frame work). A trace is built by
-// decimatedPath below: about one vertex per device-pixel column (2001 samples over a few hundred
+// PlotCanvas draws one plot, without DOM, so that it runs in the plots' worker (plots-worker.js,
+// fed a copy of the buffer by plots-host.js) or on the page alike. A trace is built by
+// decimatedPath: about one vertex per device-pixel column (2001 samples over a few hundred
 // columns), keeping every extreme that would stand out of the drawn line by half a pixel.
 
 import { G, DEG_PER_RAD } from './format.js';
+
+/** The two plots: what each shows and how its axes read. */
+export const PLOT_SPECS = [
+  { series: 'yaw', yLabel: 'deg/s', floor: 2, unit: 'deg/s', second: { label: 'rad/s', perUnit: DEG_PER_RAD } },
+  { series: 'ay', yLabel: 'm/s²', floor: 0.5, unit: 'm/s²', second: { label: 'g', perUnit: G } },
+];
 
 const STAGE = 1024; // samples one frame may bring (0.25 s at 1 sample per 1 ms substep is 250)
 
@@ -21,15 +27,6 @@ function niceUp(x) {
   return (m <= 1 ? 1 : m <= 2 ? 2 : m <= 2.5 ? 2.5 : m <= 5 ? 5 : 10) * e;
 }
 
-/** Symmetric range about 0, at least ±floor, in nice steps (so the axis rarely jumps). */
-function symmetricRange(floor) {
-  return (u, min, max) => {
-    const m = Math.max(Math.abs(min || 0), Math.abs(max || 0), floor);
-    const top = niceUp(m * 1.12);
-    return [-top, top];
-  };
-}
-
 export class PlotBuffer {
   /**
    * @param windowS the window, s; @param sampleDtS the sample period, s;
@@ -37,6 +34,7 @@ export class PlotBuffer {
    */
   constructor(windowS, sampleDtS, vehicles = 1) {
     this.windowS = windowS;
+    this.sampleDtS = sampleDtS;
     this.vehicles = vehicles;
     this.capacity = Math.ceil(windowS / sampleDtS) + 1;
     this.t = new Float64Array(this.capacity);
@@ -54,10 +52,12 @@ export class PlotBuffer {
     }
     this._st = new Float64Array(STAGE);
     this._staged = 0;
+    this.epoch = 0; // clear() count, so that a copy of the buffer (plots-host.js) knows to start again
     this.clear();
   }
 
   clear() {
+    this.epoch++;
     this.total = 0; // points appended since the last clear
     this.count = 0; // points in the buffer (≤ capacity)
     this.tNow = 0;
@@ -84,7 +84,12 @@ export class PlotBuffer {
   /** Vehicle `v`'s values of staged sample `k`: yaw rate rad/s, lateral acceleration m/s². */
   put(k, v, rRadS, ayMS2) {
     // A non-finite value repeats the vehicle's last one (never a NaN in the plot).
-    const yaw = Number.isFinite(rRadS) ? rRadS * DEG_PER_RAD : this._lastYaw[v];
+    this.putPlotted(k, v, Number.isFinite(rRadS) ? rRadS * DEG_PER_RAD : NaN, ayMS2);
+  }
+
+  /** The same in the plotted units (yaw rate in deg/s): how the plots' worker fills its copy. */
+  putPlotted(k, v, yawDegS, ayMS2) {
+    const yaw = Number.isFinite(yawDegS) ? yawDegS : this._lastYaw[v];
     const ay = Number.isFinite(ayMS2) ? ayMS2 : this._lastAy[v];
     this._lastYaw[v] = yaw;
     this._lastAy[v] = ay;
@@ -128,6 +133,52 @@ export class PlotBuffer {
     this.changed = true;
   }
 
+  /** Numbers writeNew() needs: 2, then per sample its time and each vehicle's two values. */
+  newLength(mark) {
+    const fresh = this._unsent(mark);
+    return 2 + (fresh < 0 ? -fresh - 1 : fresh) * (1 + 2 * this.vehicles);
+  }
+
+  _unsent(mark) {
+    const fresh = this.total - mark.total;
+    if (mark.epoch !== this.epoch || fresh > this.count || fresh < 0) return -this.count - 1; // again from the start
+    return fresh;
+  }
+
+  /**
+   * Writes into `out` what a copy made by readNew() lacks since `mark` ({epoch, total}, updated):
+   * [restart (1/0), n, n × (t, yaw of each vehicle, ay of each vehicle)], the newest n samples.
+   */
+  writeNew(out, mark) {
+    const fresh = this._unsent(mark);
+    const n = fresh < 0 ? -fresh - 1 : fresh;
+    out[0] = fresh < 0 ? 1 : 0;
+    out[1] = n;
+    let k = 2;
+    for (let i = this.capacity - n; i < this.capacity; i++) {
+      out[k++] = this.t[i];
+      for (let v = 0; v < this.vehicles; v++) out[k++] = this.yaw[v][i];
+      for (let v = 0; v < this.vehicles; v++) out[k++] = this.ay[v][i];
+    }
+    mark.epoch = this.epoch;
+    mark.total = this.total;
+    return k;
+  }
+
+  /** Appends what writeNew() wrote (clearing first if it says so); true if anything changed. */
+  readNew(src) {
+    const n = src[1];
+    if (src[0]) this.clear();
+    let k = 2;
+    for (let j = 0; j < n; j++) {
+      const s = this.begin(src[k++]);
+      for (let v = 0; v < this.vehicles; v++) if (s >= 0) this.putPlotted(s, v, src[k + v], src[k + this.vehicles + v]);
+      k += 2 * this.vehicles;
+    }
+    this.flush();
+    return src[0] !== 0 || n > 0;
+  }
+
   get xMax() {
     return Math.max(this.tNow, this.windowS);
   }
@@ -137,14 +188,15 @@ export class PlotBuffer {
   }
 }
 
-const BAND_CLIP_FILL = 1; // uPlot's flag for a plain line (as its own linear() path builder returns)
+const BAND_CLIP_FILL = 1; // uPlot's flag for a plain line (the result keeps the shape of its path builders')
 const TOLERANCE_PX = 0.5; // an extreme closer than this to the chord drawn is not a vertex of its own
 
 /**
- * uPlot path builder (series.paths): the line through the samples idx0…idx1, decimated to one vertex
- * per device-pixel column (the column's last sample) plus, in order, the column's lowest and highest
- * sample wherever they lie more than TOLERANCE_PX outside the segment from the last vertex to it, so
- * that peaks and steps look as with every sample drawn. Linear scales, x horizontal (this page's).
+ * The line through the samples idx0…idx1, decimated to one vertex per device-pixel column (the
+ * column's last sample) plus, in order, the column's lowest and highest sample wherever they lie
+ * more than TOLERANCE_PX outside the segment from the last vertex to it, so that peaks and steps
+ * look as with every sample drawn. `u` in the shape of a uPlot instance: data [xs, …, ys], scales
+ * x and y {min, max}, bbox {left, top, width, height} in device px. Linear scales, x horizontal.
  */
 export function decimatedPath(u, si, idx0, idx1) {
   const stroke = new Path2D();
@@ -196,195 +248,267 @@ export function decimatedPath(u, si, idx0, idx1) {
   return paths;
 }
 
-const CHAR_PX = 6.5; // one tick-label character, 11px system-ui digits
+
+// ---------- drawing (no DOM: on the page's canvas or, in plots-worker.js, an OffscreenCanvas) ----------
+
+const X_SPACE_PX = 40; // at least this far apart: the time axis's ticks
+const Y_SPACE_PX = 22; // and the value axes'
+const TICK_PX = 4;
+const AXIS_LABEL_PX = 14; // the band of an axis's own label ("deg/s", "simulated time (s)")
+const X_AXIS_PX = 30; // the time axis's ticks and values, below the plot
+const MIN_Y_AXIS_PX = 44; // a value axis's ticks and values, at least (so both plots usually line up)
+const TOP_PX = 8;
+const INCREMENTS = [1, 2, 2.5, 5];
+
+/** Smallest 1-2-2.5-5 step that puts ticks at least `minPx` apart at `pxPerUnit`. */
+function tickStep(pxPerUnit, minPx) {
+  const want = minPx / pxPerUnit;
+  let e = Math.pow(10, Math.floor(Math.log10(want)));
+  for (;;) {
+    for (const m of INCREMENTS) if (m * e >= want * (1 - 1e-12)) return m * e;
+    e *= 10;
+  }
+}
+
+/** The multiples of `step` in [lo, hi] (written into `out`, which is returned). */
+function splits(lo, hi, step, out) {
+  out.length = 0;
+  for (let k = Math.ceil(lo / step - 1e-9); k * step <= hi + step * 1e-9; k++) out.push(k * step);
+  return out;
+}
+
+const minus = (text) => text.replace('-', '−');
 
 /**
- * An axis's width: wide enough for its longest tick label (at least 44 px, so both plots usually
- * line up), narrowing only when two characters could go. Each change of width makes uPlot resize
- * its canvases, a layout of the whole page; while a slider is dragged the labels come and go.
+ * One live plot: a quantity of every shown vehicle against the window's time, with a value axis on
+ * the left, the same scale in other units on the right, grid, and a cursor line with the values
+ * under the pointer. Sizes in CSS px, drawn at `dpr` device pixels each.
+ *
+ * spec: {yLabel, floor (the range is at least ±floor), series ('yaw' | 'ay': the PlotBuffer's),
+ *        second: {label, perUnit (plotted units per right-axis unit)}, unit (the cursor's value text)}
+ * style: {axis, grid, tick, text, font, labelFont, cursor} colours and CSS fonts
  */
-function axisSizer() {
-  let size = 0;
-  return (u, values) => {
-    let n = 0;
-    if (values) for (const v of values) n = Math.max(n, String(v).length);
-    const fit = Math.max(44, 14 + 16 + n * CHAR_PX);
-    if (fit > size || fit <= size - 2 * CHAR_PX) size = fit;
-    return size;
-  };
-}
-
-const AXIS_STYLE = {
-  stroke: '#9aa8ba',
-  grid: { stroke: '#253041', width: 1 },
-  ticks: { stroke: '#33415a', width: 1, size: 4 },
-  font: '11px system-ui, sans-serif',
-  labelFont: '12px system-ui, sans-serif',
-};
-
-function makePlot(uPlot, el, buffer, { yLabel, stroke, floor, seriesLabel, second, data }) {
-  const axes = [
-    { ...AXIS_STYLE, label: 'simulated time (s)', labelSize: 14, size: 30, space: 40 },
-    { ...AXIS_STYLE, label: yLabel, labelSize: 14, size: axisSizer(), space: 22 },
-  ];
-  if (second) {
-    // A second axis on the right: the same scale in other units (g, rad/s), with ticks at round values.
-    const f = second.perUnit; // plotted units per second-axis unit
-    axes.push({
-      ...AXIS_STYLE,
-      scale: 'y',
-      side: 1,
-      label: second.label,
-      labelSize: 14,
-      size: axisSizer(),
-      space: 22,
-      grid: { show: false },
-      splits: (u, i, min, max) => {
-        const lo = min / f, hi = max / f;
-        const step = niceUp((hi - lo) / 4);
-        const out = [];
-        for (let k = Math.ceil(lo / step - 1e-9); k * step <= hi + 1e-12; k++) out.push(k * step * f);
-        return out;
-      },
-      values: (u, splits) => {
-        const span = (u.scales.y.max - u.scales.y.min) / f;
-        const digits = span < 0.02 ? 3 : span < 0.2 ? 2 : span < 2 ? 1 : 0;
-        return splits.map((v) => (v / f).toFixed(digits).replace('-', '−'));
-      },
-    });
-  }
-  axes[1].values = (u, splits) => splits.map((v) => String(+v.toFixed(6)).replace('-', '−'));
-  axes[0].values = (u, splits) => splits.map((v) => String(+v.toFixed(3)));
-
-  const opts = {
-    width: Math.max(200, el.clientWidth),
-    height: Math.max(100, el.clientHeight),
-    pxAlign: 0,
-    legend: { show: false },
-    cursor: { drag: { x: false, y: false }, points: { size: 6 } },
-    scales: {
-      x: { time: false, range: () => [buffer.xMin, buffer.xMax] },
-      y: { range: symmetricRange(floor) },
-    },
-    series: [{ label: 'time, s' }],
-    axes,
-  };
-  for (let v = 1; v < data.length; v++) {
-    opts.series.push({ label: seriesLabel + ' ' + v, stroke, width: 2, points: { show: false }, show: v === 1, paths: decimatedPath });
-  }
-  return new uPlot(opts, data, el);
-}
-
-export class Plots {
-  /**
-   * @param colours {yaw, ay}: the single-vehicle trace colours; compare mode uses the vehicles'.
-   */
-  constructor(uPlot, yawEl, ayEl, buffer, colours) {
-    this.buffer = buffer;
-    this.els = [yawEl, ayEl];
-    this.single = colours;
-    this.vehicleColours = colours.vehicles || [];
-    this.yawColours = [colours.yaw];
-    this.ayColours = [colours.ay];
+export class PlotCanvas {
+  constructor(canvas, spec, style) {
+    this.canvas = canvas;
+    this.ctx = canvas.getContext('2d', { alpha: false });
+    this.spec = spec;
+    this.style = style;
+    this.cssW = 1;
+    this.cssH = 1;
+    this.dpr = 1;
+    this.cursor = null; // {x, y} in CSS px, or null
+    this.colours = [];
     this.shown = [true];
-    this.yawData = [buffer.t, ...buffer.yaw];
-    this.ayData = [buffer.t, ...buffer.ay];
-    this.yaw = makePlot(uPlot, yawEl, buffer, {
-      yLabel: 'deg/s',
-      stroke: (u, si) => this.yawColours[si - 1] || '#fff',
-      floor: 2,
-      seriesLabel: 'yaw rate, deg/s, vehicle',
-      second: { label: 'rad/s', perUnit: DEG_PER_RAD },
-      data: this.yawData,
-    });
-    this.ay = makePlot(uPlot, ayEl, buffer, {
-      yLabel: 'm/s²',
-      stroke: (u, si) => this.ayColours[si - 1] || '#fff',
-      floor: 0.5,
-      seriesLabel: 'lateral acceleration, m/s², vehicle',
-      second: { label: 'g', perUnit: G },
-      data: this.ayData,
-    });
-    this._lastCount = -1;
-    this._pending = [false, false]; // yaw, ay: data changed since the plot was last drawn
-    this._next = 0; // the plot whose turn it is
-    this._resize = new ResizeObserver(() => this._onResize());
-    this._resize.observe(yawEl);
-    this._resize.observe(ayEl);
+    this._leftPx = MIN_Y_AXIS_PX;
+    this._rightPx = MIN_Y_AXIS_PX;
+    this._xs = [];
+    this._ys = [];
+    this._ys2 = [];
+    this._labels = [];
+    this._u = { data: [null, null], scales: { x: { min: 0, max: 1 }, y: { min: -1, max: 1 } }, bbox: { left: 0, top: 0, width: 1, height: 1 } };
   }
 
-  /** The canvases uPlot draws on (yaw, ay), for the PNG export. */
-  get canvases() {
-    return [this.yaw.ctx.canvas, this.ay.ctx.canvas];
-  }
-
-  /**
-   * Which traces to draw (rare path: mode changes, legend checkboxes). `shown[v]` for the
-   * vehicle slots; `compare` picks the vehicles' colours instead of the single trace colours.
-   */
-  configure(shown, compare) {
-    const n = this.yawData.length - 1;
-    for (let v = 0; v < n; v++) {
-      this.yawColours[v] = compare ? this.vehicleColours[v] : this.single.yaw;
-      this.ayColours[v] = compare ? this.vehicleColours[v] : this.single.ay;
-    }
-    for (const plot of [this.yaw, this.ay]) {
-      plot.batch(() => {
-        for (let v = 0; v < n; v++) {
-          const on = !!shown[v];
-          if (plot.series[v + 1].show !== on) plot.setSeries(v + 1, { show: on });
-        }
-      });
-      plot.redraw(false, true);
-    }
-    const visible = shown.slice(0, n).map((x) => (x ? '1' : '0')).join(',');
-    for (const el of this.els) el.dataset.shown = visible;
-  }
-
-  _onResize() {
-    for (const [plot, el] of [[this.yaw, this.els[0]], [this.ay, this.els[1]]]) {
-      const w = Math.max(200, Math.floor(el.clientWidth));
-      const h = Math.max(100, Math.floor(el.clientHeight));
-      if (plot.width !== w || plot.height !== h) plot.setSize({ width: w, height: h });
+  resize(cssW, cssH, dpr, w, h) {
+    this.cssW = Math.max(1, cssW);
+    this.cssH = Math.max(1, cssH);
+    this.dpr = dpr > 0 ? dpr : 1;
+    if (this.canvas.width !== w || this.canvas.height !== h) {
+      this.canvas.width = w;
+      this.canvas.height = h;
     }
   }
 
-  /**
-   * Redraws a plot whose data changed (call once per frame): at most one per call, the two in turn,
-   * so that while the run plays each is redrawn every other frame. The point counters follow the
-   * buffer at once.
-   */
-  render() {
-    const b = this.buffer;
-    if (b.changed) {
-      b.changed = false;
-      this._pending[0] = this._pending[1] = true;
-      if (b.count !== this._lastCount) {
-        this._lastCount = b.count;
-        const s = String(b.count);
-        this.els[0].dataset.points = s;
-        this.els[1].dataset.points = s;
+  /** The y range: symmetric about 0, at least ±floor, in nice steps (so the axis rarely jumps). */
+  _range(buffer) {
+    const series = buffer[this.spec.series];
+    let m = this.spec.floor;
+    for (let v = 0; v < series.length; v++) {
+      if (!this.shown[v]) continue;
+      const ys = series[v];
+      for (let i = buffer.capacity - buffer.count; i < buffer.capacity; i++) {
+        const a = Math.abs(ys[i]);
+        if (a > m) m = a;
       }
-      const total = String(b.total);
-      this.els[0].dataset.pointsTotal = total;
-      this.els[1].dataset.pointsTotal = total;
     }
-    let k = this._next;
-    if (!this._pending[k]) k ^= 1;
-    if (!this._pending[k]) return;
-    this._draw(k);
-    this._next = k ^ 1;
+    return niceUp(m * 1.12);
   }
 
-  /** Redraws both plots now if their data changed (before a PNG export). */
-  flush() {
-    this.render();
-    for (let k = 0; k < 2; k++) if (this._pending[k]) this._draw(k);
+  /** An axis's width for its widest value text: grows at once, shrinks only by two characters or more. */
+  _axisPx(current, texts, ctx) {
+    let w = 0;
+    for (const t of texts) w = Math.max(w, ctx.measureText(t).width);
+    const fit = Math.max(MIN_Y_AXIS_PX, TICK_PX + 6 + Math.ceil(w) + 4);
+    const char = ctx.measureText('0').width;
+    return fit > current || fit <= current - 2 * char ? fit : current;
   }
 
-  _draw(k) {
-    this._pending[k] = false;
-    if (k === 0) this.yaw.setData(this.yawData);
-    else this.ay.setData(this.ayData);
+  draw(buffer) {
+    const ctx = this.ctx, st = this.style, spec = this.spec, dpr = this.dpr;
+    const W = this.cssW, H = this.cssH;
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.fillStyle = st.background;
+    ctx.fillRect(0, 0, W, H);
+    const top = this._range(buffer);
+    const yMin = -top, yMax = top;
+    const xMin = buffer.xMin, xMax = buffer.xMax;
+
+    // Ticks first (the axes' widths depend on their texts).
+    ctx.font = st.font;
+    const plotH = Math.max(10, H - TOP_PX - X_AXIS_PX - AXIS_LABEL_PX);
+    const ys = splits(yMin, yMax, tickStep(plotH / (yMax - yMin), Y_SPACE_PX), this._ys);
+    const yTexts = this._labels;
+    yTexts.length = 0;
+    for (const v of ys) yTexts.push(minus(String(+v.toFixed(6))));
+    this._leftPx = this._axisPx(this._leftPx, yTexts, ctx);
+    const f = spec.second.perUnit;
+    const lo2 = yMin / f, hi2 = yMax / f;
+    const ys2 = splits(lo2, hi2, niceUp((hi2 - lo2) / 4), this._ys2);
+    const span2 = hi2 - lo2;
+    const digits = span2 < 0.02 ? 3 : span2 < 0.2 ? 2 : span2 < 2 ? 1 : 0;
+    const y2Texts = ys2.map((v) => minus(v.toFixed(digits)));
+    this._rightPx = this._axisPx(this._rightPx, y2Texts, ctx);
+
+    const left = AXIS_LABEL_PX + this._leftPx, right = W - AXIS_LABEL_PX - this._rightPx;
+    const plotW = Math.max(10, right - left);
+    const bottom = TOP_PX + plotH;
+    const kx = plotW / (xMax - xMin), ky = plotH / (yMax - yMin);
+    const X = (t) => left + (t - xMin) * kx;
+    const Y = (v) => bottom - (v - yMin) * ky;
+    const xs = splits(xMin, xMax, tickStep(kx, X_SPACE_PX), this._xs);
+
+    // Grid and ticks, at half pixels so that 1 px lines are sharp.
+    const half = 0.5 / dpr;
+    ctx.lineWidth = 1 / dpr;
+    ctx.strokeStyle = st.grid;
+    ctx.beginPath();
+    for (const t of xs) {
+      const x = Math.round(X(t) * dpr) / dpr + half;
+      ctx.moveTo(x, TOP_PX);
+      ctx.lineTo(x, bottom);
+    }
+    for (const v of ys) {
+      const y = Math.round(Y(v) * dpr) / dpr + half;
+      ctx.moveTo(left, y);
+      ctx.lineTo(left + plotW, y);
+    }
+    ctx.stroke();
+    ctx.strokeStyle = st.tick;
+    ctx.beginPath();
+    for (const t of xs) {
+      const x = Math.round(X(t) * dpr) / dpr + half;
+      ctx.moveTo(x, bottom);
+      ctx.lineTo(x, bottom + TICK_PX);
+    }
+    for (const v of ys) {
+      const y = Math.round(Y(v) * dpr) / dpr + half;
+      ctx.moveTo(left - TICK_PX, y);
+      ctx.lineTo(left, y);
+    }
+    for (const v of ys2) {
+      const y = Math.round(Y(v * f) * dpr) / dpr + half;
+      ctx.moveTo(left + plotW, y);
+      ctx.lineTo(left + plotW + TICK_PX, y);
+    }
+    ctx.stroke();
+
+    // Values and labels.
+    ctx.fillStyle = st.axis;
+    ctx.textBaseline = 'middle';
+    ctx.textAlign = 'right';
+    ys.forEach((v, i) => ctx.fillText(yTexts[i], left - TICK_PX - 4, Y(v)));
+    ctx.textAlign = 'left';
+    ys2.forEach((v, i) => ctx.fillText(y2Texts[i], left + plotW + TICK_PX + 4, Y(v * f)));
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'top';
+    for (const t of xs) ctx.fillText(String(+t.toFixed(3)), X(t), bottom + TICK_PX + 3);
+    ctx.font = st.labelFont;
+    ctx.textBaseline = 'bottom';
+    ctx.fillText('simulated time (s)', left + plotW / 2, H - 1);
+    ctx.save();
+    ctx.translate(AXIS_LABEL_PX - 2, TOP_PX + plotH / 2);
+    ctx.rotate(-Math.PI / 2);
+    ctx.fillText(spec.yLabel, 0, 0);
+    ctx.restore();
+    ctx.save();
+    ctx.translate(W - AXIS_LABEL_PX + 2, TOP_PX + plotH / 2);
+    ctx.rotate(Math.PI / 2);
+    ctx.fillText(spec.second.label, 0, 0);
+    ctx.restore();
+
+    // The traces, clipped to the plot area, decimated to about one vertex per device-pixel column
+    // (decimatedPath works in device pixels: draw them without the dpr transform).
+    const u = this._u, series = buffer[spec.series];
+    u.data[0] = buffer.t;
+    u.scales.x.min = xMin;
+    u.scales.x.max = xMax;
+    u.scales.y.min = yMin;
+    u.scales.y.max = yMax;
+    u.bbox.left = left * dpr;
+    u.bbox.top = TOP_PX * dpr;
+    u.bbox.width = plotW * dpr;
+    u.bbox.height = plotH * dpr;
+    const first = buffer.count > 0 ? buffer.capacity - buffer.count : buffer.capacity;
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(left, TOP_PX, plotW, plotH);
+    ctx.clip();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.lineWidth = 2 * dpr;
+    ctx.lineJoin = 'round';
+    ctx.lineCap = 'round';
+    for (let v = 0; v < series.length; v++) {
+      if (!this.shown[v] || first >= buffer.capacity) continue;
+      u.data[1] = series[v];
+      ctx.strokeStyle = this.colours[v] || st.axis;
+      ctx.stroke(decimatedPath(u, 1, first, buffer.capacity - 1).stroke);
+    }
+    ctx.restore();
+    this._drawCursor(buffer, series, left, plotW, X, Y, first);
+  }
+
+  /** The pointer's time: a line, a dot on each trace, and the values (nearest sample). */
+  _drawCursor(buffer, series, left, plotW, X, Y, first) {
+    const c = this.cursor;
+    if (!c || first >= buffer.capacity || c.x < left || c.x > left + plotW || c.y < TOP_PX || c.y > TOP_PX + (this.cssH - TOP_PX - X_AXIS_PX - AXIS_LABEL_PX)) return;
+    const ctx = this.ctx, st = this.style, t = buffer.t;
+    const want = buffer.xMin + (c.x - left) / plotW * (buffer.xMax - buffer.xMin);
+    // The nearest sample: t ascends.
+    let lo = first, hi = buffer.capacity - 1;
+    while (hi - lo > 1) {
+      const mid = (lo + hi) >> 1;
+      if (t[mid] < want) lo = mid;
+      else hi = mid;
+    }
+    const i = Math.abs(t[lo] - want) <= Math.abs(t[hi] - want) ? lo : hi;
+    if (Math.abs(t[i] - want) > 2 * buffer.sampleDtS) return; // beyond the data drawn so far
+    const x = X(t[i]);
+    ctx.strokeStyle = st.cursor;
+    ctx.lineWidth = 1;
+    ctx.setLineDash([3, 3]);
+    ctx.beginPath();
+    ctx.moveTo(x, TOP_PX);
+    ctx.lineTo(x, TOP_PX + (this.cssH - TOP_PX - X_AXIS_PX - AXIS_LABEL_PX));
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.font = st.font;
+    ctx.textBaseline = 'top';
+    const right = x > left + plotW / 2; // the values on the side away from the line's half
+    ctx.textAlign = right ? 'right' : 'left';
+    const tx = right ? x - 6 : x + 6;
+    let ty = TOP_PX + 2;
+    ctx.fillStyle = st.axis;
+    ctx.fillText('t ' + t[i].toFixed(2) + ' s', tx, ty);
+    for (let v = 0; v < series.length; v++) {
+      if (!this.shown[v]) continue;
+      const y = series[v][i];
+      const colour = this.colours[v] || st.axis;
+      ctx.fillStyle = colour;
+      ctx.beginPath();
+      ctx.arc(x, Y(y), 3, 0, Math.PI * 2);
+      ctx.fill();
+      ty += 13;
+      ctx.fillText(minus(y.toFixed(2)) + ' ' + this.spec.unit, tx, ty);
+    }
   }
 }

@@ -106,8 +106,11 @@ export class Prediction {
     this._shown = new Float64Array(pts); // the points drawn now, [vehicle][point][x, y] packed
     this._spare = new Float64Array(pts); // the other buffer, sent to be filled
     this._sentParams = null;
+    // Settles once the worker is up or the page predicts itself (tests wait for it: see TopViewHost.ready).
+    this.ready = new Promise((resolve) => (this._ready = resolve));
     this._src = { mem: null, at: 0, stride: 0, cars: 0 }; // what _source() returns (no allocation a frame)
     if (useWorker) this._startWorker();
+    if (!this._worker) this._ready();
   }
 
   _startWorker() {
@@ -126,12 +129,14 @@ export class Prediction {
       this._busy = false;
       this.points = 0; // the page's own next prediction fills the adapter's buffer
       w.terminate();
+      this._ready();
     };
     w.onerror = (e) => fail(e.message || e);
     w.onmessageerror = () => fail('a message could not be read');
     w.onmessage = (ev) => {
       const m = ev.data;
       if (m.type === 'ready') {
+        this._ready();
         this._local = false;
         this._awaitFresh(); // the page's own paths are in another buffer
       } else if (m.type === 'init-error') {

@@ -10,30 +10,9 @@
 import { TopView, viewStyle } from './top-view.js';
 import { attachGestures } from './camera.js';
 import { CAR_FIELDS, MAX_CARS, frameLength, packFrame, newTrailMarks } from './top-view-frame.js';
+import { canDrawInWorker, measureCanvas, observeSize, replaceCanvas, Snapshots } from './offscreen.js';
 
 const POOL = 4; // frame buffers kept for reuse (two are normally enough: one here, one there)
-
-/** Whether this browser can draw the top view in a worker. */
-export function canDrawInWorker() {
-  return typeof Worker === 'function' && typeof OffscreenCanvas === 'function' &&
-    typeof HTMLCanvasElement.prototype.transferControlToOffscreen === 'function';
-}
-
-/** The canvas's size: CSS px, device pixel ratio and device pixels (from a ResizeObserver entry if any). */
-function measure(canvas, entry) {
-  const rect = canvas.getBoundingClientRect();
-  const cssW = Math.max(1, rect.width), cssH = Math.max(1, rect.height);
-  const dpr = window.devicePixelRatio || 1;
-  let w = Math.round(cssW * dpr), h = Math.round(cssH * dpr);
-  const box = entry && entry.devicePixelContentBoxSize && entry.devicePixelContentBoxSize[0];
-  // The exact device-pixel size, when the browser reports one that agrees with CSS size × dpr
-  // (emulated or zoomed screens may not).
-  if (box && Math.abs(box.inlineSize - w) <= 2 && Math.abs(box.blockSize - h) <= 2) {
-    w = box.inlineSize;
-    h = box.blockSize;
-  }
-  return { cssW, cssH, dpr, w, h };
-}
 
 /** The camera's stand-in on the page while the real one lives in the worker. */
 class RemoteCamera {
@@ -89,7 +68,7 @@ export class TopViewHost {
     this.compare = false;
     this.n = 1;
     this.shownCars = [true, true, true, true];
-    this.size = measure(canvas, null);
+    this.size = measureCanvas(canvas, null);
     this.legendBottom = 0;
     this._local = null; // the TopView when it draws on the page
     this._worker = null;
@@ -98,9 +77,11 @@ export class TopViewHost {
     this._cars = new Float64Array(MAX_CARS * CAR_FIELDS.length);
     this._marks = newTrailMarks();
     this._pool = [];
-    this._snapshots = new Map(); // id → {resolve, reject}
-    this._snapshotId = 0;
+    this._snapshots = new Snapshots();
     this._shownState = { camera: '', moving: '', paths: '' };
+    // Settles once the worker has started (or the page draws the view itself): tests wait for it
+    // before leaving the page, which would abort the worker's module requests still in flight.
+    this.ready = new Promise((resolve) => (this._ready = resolve));
     this._resize = new ResizeObserver((entries) => this._onResize(entries[entries.length - 1]));
     this._observe();
     this._measureLegend();
@@ -138,11 +119,7 @@ export class TopViewHost {
   }
 
   _observe() {
-    try {
-      this._resize.observe(this.canvas, { box: 'device-pixel-content-box' });
-    } catch {
-      this._resize.observe(this.canvas);
-    }
+    observeSize(this._resize, this.canvas);
   }
 
   _startLocal() {
@@ -159,6 +136,7 @@ export class TopViewHost {
     this._local = view;
     this.camera = view.camera;
     attachGestures(this.canvas, this.camera);
+    this._ready();
   }
 
   _startWorker() {
@@ -185,18 +163,15 @@ export class TopViewHost {
   }
 
   _onMessage(m) {
-    if (m.type === 'drawn' || m.type === 'status') {
+    if (m.type === 'ready') {
+      this._ready();
+    } else if (m.type === 'drawn' || m.type === 'status') {
       if (m.buf && this._pool.length < POOL) this._pool.push(m.buf);
       this._moving = m.moving;
       this.camera.shown(m.camera);
       this._show(m.camera, m.moving, m.paths);
     } else if (m.type === 'snapshot') {
-      const p = this._snapshots.get(m.id);
-      this._snapshots.delete(m.id);
-      if (p) {
-        if (m.bitmap) p.resolve(m.bitmap);
-        else p.reject(new Error(m.error));
-      }
+      this._snapshots.answer(m);
     } else if (m.type === 'error') {
       this._fallBack(m.message);
     }
@@ -210,17 +185,12 @@ export class TopViewHost {
     w.terminate();
     this._worker = null;
     this._resize.unobserve(this.canvas);
-    const fresh = this.canvas.cloneNode(false);
-    this.canvas.replaceWith(fresh);
-    this.canvas = fresh;
+    this.canvas = replaceCanvas(this.canvas);
     this._observe();
     this._shownState.camera = this._shownState.moving = this._shownState.paths = '';
     this._startLocal();
     this._local.draw();
-    for (const [id, p] of this._snapshots) {
-      this._snapshots.delete(id);
-      this.snapshot().then(p.resolve, p.reject);
-    }
+    this._snapshots.redirect(() => this.snapshot());
   }
 
   /** Mirrors the camera's state and the paths drawn on the element (only what changed). */
@@ -234,7 +204,7 @@ export class TopViewHost {
   }
 
   _onResize(entry) {
-    this.size = measure(this.canvas, entry);
+    this.size = measureCanvas(this.canvas, entry);
     this._measureLegend();
     const s = this.size;
     if (this._local) {
@@ -325,10 +295,8 @@ export class TopViewHost {
     }
     this._dirty = true;
     this.draw();
-    const id = ++this._snapshotId;
-    return new Promise((resolve, reject) => {
-      this._snapshots.set(id, { resolve, reject });
-      this._worker.postMessage({ type: 'snapshot', id });
-    });
+    const [id, promise] = this._snapshots.ask();
+    this._worker.postMessage({ type: 'snapshot', id });
+    return promise;
   }
 }

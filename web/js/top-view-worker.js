@@ -12,6 +12,7 @@
 //               moving: still easing, so more frames are wanted; paths: predicted paths drawn);
 //               {type: 'status', camera, moving, paths} after a resize or a camera input;
 //               {type: 'snapshot', id, bitmap} (an ImageBitmap of the view, transferred);
+//               {type: 'ready'} once 'init' is done;
 //               {type: 'error', message} when something failed here (the page then draws itself).
 import { TopView } from './top-view.js';
 import { Trail } from './trail.js';
@@ -46,6 +47,7 @@ function handle(m) {
     view.legendBottom = m.legendBottom;
     const s = m.size;
     view.resize(s.cssW, s.cssH, s.dpr, s.w, s.h);
+    postMessage({ type: 'ready' });
     return;
   }
   if (!view) throw new Error('the top view worker got "' + m.type + '" before "init"');

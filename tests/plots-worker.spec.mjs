@@ -1,0 +1,131 @@
+// The live plots drawn in a worker (web/js/plots-host.js, plots-worker.js, plots.js PlotCanvas):
+// they show the run's traces, the cursor line under the pointer, draw the same as the page would
+// itself, and where canvases cannot go to a worker, or the worker fails, the page draws them.
+import { test, expect } from '@playwright/test';
+import { watchPage } from './helpers/page-watch.mjs';
+import { grabPlot } from './helpers/canvas-pixels.mjs';
+import { openPage, pauseAndSettle, setRunning } from './helpers/sim-page.mjs';
+
+const YAW = [0x7c, 0xf2, 0x9c]; // --yaw, the single car's yaw-rate trace
+const AY = [0xff, 0x9f, 0x5a]; // --ay
+
+/** Pixels of the last grabbed plot within `tol` of an RGB colour. */
+function colourCount(page, rgb, tol = 40) {
+  return page.evaluate(([r0, g0, b0, t]) => {
+    const d = window.plotPixels.data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      if (Math.abs(d[i] - r0) < t && Math.abs(d[i + 1] - g0) < t && Math.abs(d[i + 2] - b0) < t) n++;
+    }
+    return n;
+  }, [...rgb, tol]);
+}
+
+/** Share of the last grabbed plot's pixels that differ from `before` by more than `tol`. */
+function differs(page, before, tol = 24) {
+  return page.evaluate(([a, t]) => {
+    const b = window.plotPixels.data;
+    let n = 0;
+    for (let i = 0; i < a.length; i += 4) {
+      if (Math.abs(a[i] - b[i]) > t || Math.abs(a[i + 1] - b[i + 1]) > t || Math.abs(a[i + 2] - b[i + 2]) > t) n++;
+    }
+    return n / (a.length / 4);
+  }, [before, tol]);
+}
+
+const pixels = (page) => page.evaluate(() => Array.from(window.plotPixels.data));
+
+/** Steering 3° for 6 s or more (at 4×), so that both traces run across part of the plots; then paused. */
+async function aTurn(page, query = '?steer=3&timescale=4') {
+  await openPage(page, query);
+  await expect.poll(async () => Number(await page.getByTestId('plot-yaw-rate').getAttribute('data-points')), { timeout: 15_000 })
+    .toBeGreaterThan(600);
+  await pauseAndSettle(page);
+}
+
+/** The traces are drawn, and the cursor follows the pointer and goes with it. */
+async function tracesAndCursor(page) {
+  await grabPlot(page, 0);
+  expect(await colourCount(page, YAW), 'yaw-rate trace pixels').toBeGreaterThan(100);
+  await grabPlot(page, 1);
+  expect(await colourCount(page, AY), 'lateral-acceleration trace pixels').toBeGreaterThan(100);
+  const plot = page.getByTestId('plot-yaw-rate').locator('canvas');
+  await expect(plot).toHaveCount(1);
+  await grabPlot(page, 0);
+  const plain = await pixels(page);
+  const box = await plot.boundingBox();
+  await page.mouse.move(box.x + 80, box.y + box.height / 2);
+  await expect.poll(async () => {
+    await grabPlot(page, 0);
+    return differs(page, plain);
+  }, { message: 'the cursor line and values drawn' }).toBeGreaterThan(0.003);
+  await page.mouse.move(box.x + box.width / 2, box.y - 60); // off the plot
+  await expect.poll(async () => {
+    await grabPlot(page, 0);
+    return differs(page, plain);
+  }, { message: 'the cursor gone with the pointer' }).toBe(0);
+}
+
+test('the plots are drawn in a worker: the traces, and a cursor under the pointer', async ({ page, baseURL }) => {
+  const watch = await watchPage(page, baseURL);
+  await aTurn(page);
+  expect((await grabPlot(page, 0)).worker, 'drawn in a worker').toBe(true);
+  await tracesAndCursor(page);
+  // Hiding and showing cars in compare mode: one trace per shown car, in its colour.
+  await setRunning(page, true);
+  await page.getByTestId('compare').click();
+  await expect.poll(async () => Number(await page.getByTestId('plot-yaw-rate').getAttribute('data-points')), { timeout: 15_000 })
+    .toBeGreaterThan(600);
+  await pauseAndSettle(page);
+  await grabPlot(page, 0);
+  const car1 = [0xff, 0x4f, 0x8b]; // --neg: car 1, Kl −0.3
+  expect(await colourCount(page, car1, 30), 'car 1\'s trace').toBeGreaterThan(50);
+  await page.getByTestId('vis-0').click();
+  await expect(page.getByTestId('plot-yaw-rate')).toHaveAttribute('data-shown', /^0,/);
+  await expect.poll(async () => {
+    await grabPlot(page, 0);
+    return colourCount(page, car1, 30);
+  }, { message: 'car 1 hidden' }).toBeLessThan(5);
+  watch.expectClean();
+});
+
+test('where canvases cannot go to a worker the page draws the same plots itself', async ({ browser, baseURL }) => {
+  const context = await browser.newContext({ baseURL, viewport: { width: 1280, height: 900 } });
+  const inWorker = await context.newPage();
+  const onPage = await context.newPage();
+  await onPage.addInitScript(() => {
+    delete HTMLCanvasElement.prototype.transferControlToOffscreen; // as in browsers without it
+  });
+  const watch = await watchPage(onPage, baseURL);
+  // The same state in both: paused at the start, a single point (axes, grid and labels only).
+  for (const p of [inWorker, onPage]) {
+    await openPage(p);
+    await pauseAndSettle(p);
+    await p.getByTestId('reset').click();
+    await pauseAndSettle(p);
+  }
+  for (const k of [0, 1]) {
+    expect((await grabPlot(inWorker, k)).worker).toBe(true);
+    const fromWorker = await pixels(inWorker);
+    const grab = await grabPlot(onPage, k);
+    expect(grab.worker, 'drawn on the page').toBe(false);
+    expect(fromWorker.length, 'the same size').toBe(grab.width * grab.height * 4);
+    expect(await differs(onPage, fromWorker), `plot ${k}: pixels that differ`).toBeLessThan(0.002);
+  }
+  await onPage.getByTestId('play').click();
+  await expect.poll(async () => Number(await onPage.getByTestId('plot-yaw-rate').getAttribute('data-points'))).toBeGreaterThan(20);
+  watch.expectClean();
+  await context.close();
+});
+
+test('if the plots\' worker fails, the page draws them on fresh canvases and keeps going', async ({ page }) => {
+  await page.route('**/js/plots-worker.js', (route) => route.abort());
+  const warnings = [];
+  page.on('console', (m) => {
+    if (m.type() === 'warning') warnings.push(m.text());
+  });
+  await aTurn(page);
+  await expect.poll(async () => (await grabPlot(page, 0)).worker).toBe(false);
+  expect(warnings.join('\n')).toContain('the plots worker failed, drawing on the page');
+  await tracesAndCursor(page);
+});

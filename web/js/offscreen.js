@@ -1,0 +1,72 @@
+// What the top view's and the plots' hosts (top-view-host.js, plots-host.js) share: whether a canvas
+// can be drawn in a worker here, a canvas's size, and the snapshots a worker answers.
+
+/** Whether this browser can hand a canvas to a worker (HTMLCanvasElement.transferControlToOffscreen). */
+export function canDrawInWorker() {
+  return typeof Worker === 'function' && typeof OffscreenCanvas === 'function' &&
+    typeof HTMLCanvasElement.prototype.transferControlToOffscreen === 'function';
+}
+
+/** The canvas's size: CSS px, device pixel ratio and device pixels (from a ResizeObserver entry if any). */
+export function measureCanvas(canvas, entry) {
+  const rect = canvas.getBoundingClientRect();
+  const cssW = Math.max(1, rect.width), cssH = Math.max(1, rect.height);
+  const dpr = window.devicePixelRatio || 1;
+  let w = Math.round(cssW * dpr), h = Math.round(cssH * dpr);
+  const box = entry && entry.devicePixelContentBoxSize && entry.devicePixelContentBoxSize[0];
+  // The exact device-pixel size, when the browser reports one that agrees with CSS size × dpr
+  // (emulated or zoomed screens may not).
+  if (box && Math.abs(box.inlineSize - w) <= 2 && Math.abs(box.blockSize - h) <= 2) {
+    w = box.inlineSize;
+    h = box.blockSize;
+  }
+  return { cssW, cssH, dpr, w, h };
+}
+
+/** Observes `canvas`'s size in device pixels where the browser can, else in CSS px. */
+export function observeSize(observer, canvas) {
+  try {
+    observer.observe(canvas, { box: 'device-pixel-content-box' });
+  } catch {
+    observer.observe(canvas);
+  }
+}
+
+/** Snapshots asked of a worker: a Promise per id, settled by its {type: 'snapshot', id, bitmap | error}. */
+export class Snapshots {
+  constructor() {
+    this._pending = new Map();
+    this._id = 0;
+  }
+
+  /** A new request (`what`: what it asks for, kept for redirect): [id, promise]. */
+  ask(what) {
+    const id = ++this._id;
+    const promise = new Promise((resolve, reject) => this._pending.set(id, { resolve, reject, what }));
+    return [id, promise];
+  }
+
+  /** Settles the request the worker's answer `m` is for. */
+  answer(m) {
+    const p = this._pending.get(m.id);
+    this._pending.delete(m.id);
+    if (!p) return;
+    if (m.bitmap) p.resolve(m.bitmap);
+    else p.reject(new Error(m.error));
+  }
+
+  /** The worker is gone: each open request is answered by `retry(what)` (a Promise) instead. */
+  redirect(retry) {
+    for (const [id, p] of this._pending) {
+      this._pending.delete(id);
+      retry(p.what).then(p.resolve, p.reject);
+    }
+  }
+}
+
+/** A fresh, untransferred copy of `canvas` in its place (after its worker failed). */
+export function replaceCanvas(canvas) {
+  const fresh = canvas.cloneNode(false);
+  canvas.replaceWith(fresh);
+  return fresh;
+}
