@@ -188,13 +188,13 @@ if (frames) {
   if (traced.length) {
     L.push('### The whole frame as Chrome accounts it (thread CPU time)');
     L.push('');
-    L.push(`The same modes again for ${frames.seconds} s each under Chrome's tracing (CDP, categories toplevel, devtools.timeline, cc; it adds 10–20 % to the page's own work), timed in the renderer main thread's CPU time, so that what the OS gives to other processes on this shared 2-core machine is not counted. *main-frame task*: all of a frame's main-thread work (the frame callback above, style, layout, paint, and the commit, where a canvas without GPU raster, as in this headless Chromium, rasterises the strokes recorded during the callback); *commit*: that last part alone; *busy*: the main thread's total work per second, input events and timers included.`);
+    L.push(`The same modes again for ${frames.seconds} s each under Chrome's tracing (CDP, categories toplevel, devtools.timeline, cc; it adds 10–20 % to the page's own work), timed in the renderer main thread's CPU time, so that what the OS gives to other processes on this shared 2-core machine is not counted. *main-frame task*: all of a frame's main-thread work (the frame callback above, style, layout, paint, and the commit, where a canvas drawn on the page without GPU raster, as in this headless Chromium, would rasterise its strokes: the page's canvases are drawn in workers); *commit*: that last part alone; *busy*: the main thread's total work per second, input events and timers included; *workers*: the same for the page's workers together (the top view's, the plots' and the prediction's drawing and computing, on their own threads).`);
     L.push('');
-    L.push('| prediction | frames | main-frame task median, ms | p99, ms | frame callback median, ms | p99, ms | commit median, ms | p99, ms | busy, ms per s |');
-    L.push('|---|---:|---:|---:|---:|---:|---:|---:|---:|');
+    L.push('| prediction | frames | main-frame task median, ms | p99, ms | frame callback median, ms | p99, ms | commit median, ms | p99, ms | busy, ms per s | workers, ms per s |');
+    L.push('|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|');
     for (const [m, f] of traced) {
       const t = f.trace;
-      L.push(`| ${m} | ${t.frameTask.n} | ${fmt(t.frameTask.medianMs, 3)} | ${fmt(t.frameTask.p99Ms, 3)} | ${fmt(t.callback.medianMs, 3)} | ${fmt(t.callback.p99Ms, 3)} | ${fmt(t.commit.medianMs, 3)} | ${fmt(t.commit.p99Ms, 3)} | ${fmt(t.busyMsPerS, 0)} |`);
+      L.push(`| ${m} | ${t.frameTask.n} | ${fmt(t.frameTask.medianMs, 3)} | ${fmt(t.frameTask.p99Ms, 3)} | ${fmt(t.callback.medianMs, 3)} | ${fmt(t.callback.p99Ms, 3)} | ${fmt(t.commit.medianMs, 3)} | ${fmt(t.commit.p99Ms, 3)} | ${fmt(t.busyMsPerS, 0)} | ${fmt(t.workersBusyMsPerS, 0)} |`);
     }
     L.push('');
   }

@@ -255,8 +255,9 @@ async function pairedTimings(browser, url, bin, n) {
 // CPU time, so time the OS gave to other processes is not counted): per frame, the whole
 // main-frame task (the page's frame callback and its microtasks, style, layout, paint and the
 // commit, where a canvas without GPU raster draws its recorded strokes), the frame callback
-// alone and the commit alone; and the main thread's total busy time per second (input events
-// and timers included).
+// alone and the commit alone; the main thread's total busy time per second (input events and
+// timers included), and that of the page's workers (the top view, the plots, the prediction:
+// the work moved off the main thread is still work, on other threads).
 async function traceMainThread(context, page, during) {
   const cdp = await context.newCDPSession(page);
   const events = [];
@@ -277,12 +278,17 @@ async function traceMainThread(context, page, during) {
     .map((e) => (e.tdur ?? e.dur) / 1000);
   const stats = (v) => ({ n: v.length, ...summarize(v) });
   const busy = on('ThreadControllerImpl::RunTask').reduce((a, b) => a + b, 0);
+  const workers = new Set(events.filter((e) => e.name === 'thread_name' && e.pid === main.pid && e.args &&
+    /^DedicatedWorker/.test(e.args.name)).map((e) => e.tid));
+  const workerBusy = events.filter((e) => e.pid === main.pid && workers.has(e.tid) && e.ph === 'X' && e.name === 'ThreadControllerImpl::RunTask')
+    .reduce((a, e) => a + (e.tdur ?? e.dur) / 1000, 0);
   return {
     seconds,
     frameTask: stats(on('ProxyMain::BeginMainFrame')),
     callback: stats(on('FireAnimationFrame')),
     commit: stats(on('LayerTreeHost::DoUpdateLayers')),
     busyMsPerS: busy / seconds,
+    workersBusyMsPerS: workerBusy / seconds,
   };
 }
 
