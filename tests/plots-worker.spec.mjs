@@ -3,7 +3,7 @@
 // itself, and where canvases cannot go to a worker, or the worker fails, the page draws them.
 import { test, expect } from '@playwright/test';
 import { watchPage } from './helpers/page-watch.mjs';
-import { grabPlot } from './helpers/canvas-pixels.mjs';
+import { grabPlot, differsFrom, pixelsOf, workerAndPage } from './helpers/canvas-pixels.mjs';
 import { openPage, pauseAndSettle, setRunning } from './helpers/sim-page.mjs';
 
 const YAW = [0x7c, 0xf2, 0x9c]; // --yaw, the single car's yaw-rate trace
@@ -21,19 +21,8 @@ function colourCount(page, rgb, tol = 40) {
   }, [...rgb, tol]);
 }
 
-/** Share of the last grabbed plot's pixels that differ from `before` by more than `tol`. */
-function differs(page, before, tol = 24) {
-  return page.evaluate(([a, t]) => {
-    const b = window.plotPixels.data;
-    let n = 0;
-    for (let i = 0; i < a.length; i += 4) {
-      if (Math.abs(a[i] - b[i]) > t || Math.abs(a[i + 1] - b[i + 1]) > t || Math.abs(a[i + 2] - b[i + 2]) > t) n++;
-    }
-    return n / (a.length / 4);
-  }, [before, tol]);
-}
-
-const pixels = (page) => page.evaluate(() => Array.from(window.plotPixels.data));
+const differs = (page, before, tol) => differsFrom(page, 'plotPixels', before, tol);
+const pixels = (page) => pixelsOf(page, 'plotPixels');
 
 /** Steering 3° for 6 s or more (at 4×), so that both traces run across part of the plots; then paused. */
 async function aTurn(page, query = '?steer=3&timescale=4') {
@@ -90,12 +79,7 @@ test('the plots are drawn in a worker: the traces, and a cursor under the pointe
 });
 
 test('where canvases cannot go to a worker the page draws the same plots itself', async ({ browser, baseURL }) => {
-  const context = await browser.newContext({ baseURL, viewport: { width: 1280, height: 900 } });
-  const inWorker = await context.newPage();
-  const onPage = await context.newPage();
-  await onPage.addInitScript(() => {
-    delete HTMLCanvasElement.prototype.transferControlToOffscreen; // as in browsers without it
-  });
+  const { context, inWorker, onPage } = await workerAndPage(browser, baseURL);
   const watch = await watchPage(onPage, baseURL);
   // The same state in both: paused at the start, a single point (axes, grid and labels only).
   for (const p of [inWorker, onPage]) {

@@ -3,7 +3,7 @@
 // worker, or the worker fails, the page draws the view on its own canvas instead.
 import { test, expect } from '@playwright/test';
 import { watchPage } from './helpers/page-watch.mjs';
-import { grabPlot, grabTopView } from './helpers/canvas-pixels.mjs';
+import { grabPlot, grabTopView, differsFrom, pixelsOf, workerAndPage } from './helpers/canvas-pixels.mjs';
 import { openPage, pauseAndSettle } from './helpers/sim-page.mjs';
 
 const canvasOf = (page) => page.getByTestId('top-view');
@@ -18,19 +18,8 @@ async function atStart(page, query = '?compare=1&kls=-0.3,0,0.3,0.19&steer=2') {
   await expect(canvasOf(page)).toHaveAttribute('data-camera-moving', 'false', { timeout: 10_000 });
 }
 
-/** Share of pixels that differ by more than `tol` in any channel between two grabs. */
-async function differs(page, before, tol = 24) {
-  return page.evaluate(([a, t]) => {
-    const b = window.topViewPixels.data;
-    let n = 0;
-    for (let i = 0; i < a.length; i += 4) {
-      if (Math.abs(a[i] - b[i]) > t || Math.abs(a[i + 1] - b[i + 1]) > t || Math.abs(a[i + 2] - b[i + 2]) > t) n++;
-    }
-    return n / (a.length / 4);
-  }, [before, tol]);
-}
-
-const pixels = (page) => page.evaluate(() => Array.from(window.topViewPixels.data));
+const differs = (page, before, tol) => differsFrom(page, 'topViewPixels', before, tol);
+const pixels = (page) => pixelsOf(page, 'topViewPixels');
 
 /** Wheel, drag and double-click on the canvas, checked through data-camera and the pixels. */
 async function cameraGestures(page) {
@@ -74,12 +63,7 @@ test('the top view is drawn in a worker, and the camera answers the wheel, a dra
 });
 
 test('where the canvas cannot go to a worker the page draws the same view itself', async ({ browser, baseURL }) => {
-  const context = await browser.newContext({ baseURL, viewport: { width: 1280, height: 900 } });
-  const inWorker = await context.newPage();
-  const onPage = await context.newPage();
-  await onPage.addInitScript(() => {
-    delete HTMLCanvasElement.prototype.transferControlToOffscreen; // as in browsers without it
-  });
+  const { context, inWorker, onPage } = await workerAndPage(browser, baseURL);
   const watch = await watchPage(onPage, baseURL);
   await atStart(inWorker);
   await atStart(onPage);

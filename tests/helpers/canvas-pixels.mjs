@@ -4,6 +4,20 @@
 // of the test's own; the ImageData is left in window.topViewPixels (or window.plotPixels) for the
 // test's own evaluate.
 
+/**
+ * Two pages of one context at 1280 × 900: `inWorker` as the browser runs the page, `onPage` as
+ * in a browser whose canvases cannot go to a worker (no transferControlToOffscreen).
+ */
+export async function workerAndPage(browser, baseURL) {
+  const context = await browser.newContext({ baseURL, viewport: { width: 1280, height: 900 } });
+  const inWorker = await context.newPage();
+  const onPage = await context.newPage();
+  await onPage.addInitScript(() => {
+    delete HTMLCanvasElement.prototype.transferControlToOffscreen;
+  });
+  return { context, inWorker, onPage };
+}
+
 async function grab(page, which, k) {
   return page.evaluate(async ([which, k]) => {
     const source = which === 'view' ? window.fourws.topView() : window.fourws.plots(k);
@@ -25,3 +39,18 @@ export const grabTopView = (page) => grab(page, 'view', 0);
 
 /** Grabs plot `k` (0 yaw rate, 1 lateral acceleration) into window.plotPixels; returns {width, height, worker}. */
 export const grabPlot = (page, k) => grab(page, 'plot', k);
+
+/** The last grab of `which` ('topViewPixels' or 'plotPixels') as a plain array, to compare with later. */
+export const pixelsOf = (page, which) => page.evaluate((w) => Array.from(window[w].data), which);
+
+/** Share of the last grab's pixels (`which` as above) that differ from `before` by more than `tol` in a channel. */
+export function differsFrom(page, which, before, tol = 24) {
+  return page.evaluate(([w, a, t]) => {
+    const b = window[w].data;
+    let n = 0;
+    for (let i = 0; i < a.length; i += 4) {
+      if (Math.abs(a[i] - b[i]) > t || Math.abs(a[i + 1] - b[i + 1]) > t || Math.abs(a[i + 2] - b[i + 2]) > t) n++;
+    }
+    return n / (a.length / 4);
+  }, [which, before, tol]);
+}

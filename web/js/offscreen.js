@@ -64,9 +64,51 @@ export class Snapshots {
   }
 }
 
-/** A fresh, untransferred copy of `canvas` in its place (after its worker failed). */
-export function replaceCanvas(canvas) {
+/** A fresh, untransferred copy of `canvas` in its place (after its worker failed), observed by `observer` instead. */
+export function replaceCanvas(canvas, observer) {
+  observer.unobserve(canvas);
   const fresh = canvas.cloneNode(false);
   canvas.replaceWith(fresh);
+  observeSize(observer, fresh);
   return fresh;
+}
+
+/** Stops a worker that failed, saying so (`what` names it). */
+export function endWorker(w, what, why) {
+  console.warn('fourws: the ' + what + ' worker failed, drawing on the page:', why);
+  w.terminate();
+}
+
+/**
+ * A module worker for `url` that draws on `canvases` (transferred to it in `init`, a message
+ * posted here with them), or null where that cannot be done (`what` names it in the warning).
+ * `onMessage(m)` gets its messages, `onFail(why)` is called if it fails to load or errs.
+ */
+export function startCanvasWorker(url, name, canvases, init, { what, onMessage, onFail }) {
+  let w;
+  let offscreen;
+  try {
+    w = new Worker(url, { type: 'module', name });
+    offscreen = canvases.map((c) => c.transferControlToOffscreen());
+  } catch (e) {
+    console.warn('fourws: no ' + what + ' worker, drawing on the page:', e);
+    if (w) w.terminate();
+    return null;
+  }
+  w.onerror = (e) => onFail(e.message || 'it did not start');
+  w.onmessageerror = () => onFail('a message could not be read');
+  w.onmessage = (ev) => onMessage(ev.data);
+  w.postMessage({ ...init(offscreen), type: 'init' }, offscreen);
+  return w;
+}
+
+/** Sets a drawing's size (CSS px, device pixel ratio, backing store in device px) and its canvas's. */
+export function applySize(target, cssW, cssH, dpr, w, h) {
+  target.cssW = Math.max(1, cssW);
+  target.cssH = Math.max(1, cssH);
+  target.dpr = dpr > 0 ? dpr : 1;
+  if (target.canvas.width !== w || target.canvas.height !== h) {
+    target.canvas.width = w;
+    target.canvas.height = h;
+  }
 }

@@ -7,7 +7,9 @@
 // plot elements' counters: data-points (in the window), data-points-total, data-shown.
 
 import { PlotCanvas, PLOT_SPECS } from './plots.js';
-import { canDrawInWorker, measureCanvas, observeSize, replaceCanvas, Snapshots } from './offscreen.js';
+import {
+  canDrawInWorker, endWorker, measureCanvas, observeSize, replaceCanvas, Snapshots, startCanvasWorker,
+} from './offscreen.js';
 
 const POOL = 4;
 
@@ -95,51 +97,32 @@ export class PlotsHost {
   }
 
   _startWorker() {
-    let w, offscreen;
-    try {
-      w = new Worker(new URL('./plots-worker.js', import.meta.url), { type: 'module', name: 'fourws-plots' });
-      offscreen = this.canvases.map((c) => c.transferControlToOffscreen());
-    } catch (e) {
-      console.warn('fourws: no plots worker, drawing on the page:', e);
-      if (w) w.terminate();
-      return;
-    }
-    w.onerror = (e) => this._fallBack(e.message || 'it did not start');
-    w.onmessageerror = () => this._fallBack('a message could not be read');
-    w.onmessage = (ev) => {
-      const m = ev.data;
-      if (m.type === 'ready') {
-        this._ready();
-      } else if (m.type === 'drawn') {
-        if (this._pool.length < POOL) this._pool.push(m.buf);
-      } else if (m.type === 'snapshot') {
-        this._snapshots.answer(m);
-      } else if (m.type === 'error') {
-        this._fallBack(m.message);
-      }
-    };
-    this._worker = w;
     const b = this.buffer;
-    w.postMessage({
-      type: 'init', canvases: offscreen, windowS: b.windowS, sampleDtS: b.sampleDtS, vehicles: b.vehicles,
-      style: this.style, sizes: this.sizes,
-    }, offscreen);
-    this._configureWorker();
+    this._worker = startCanvasWorker(new URL('./plots-worker.js', import.meta.url), 'fourws-plots', this.canvases,
+      (canvases) => ({ canvases, windowS: b.windowS, sampleDtS: b.sampleDtS, vehicles: b.vehicles, style: this.style, sizes: this.sizes }),
+      { what: 'plots', onMessage: (m) => this._onMessage(m), onFail: (why) => this._fallBack(why) });
+    if (this._worker) this._configureWorker();
+  }
+
+  _onMessage(m) {
+    if (m.type === 'ready') {
+      this._ready();
+    } else if (m.type === 'drawn') {
+      if (this._pool.length < POOL) this._pool.push(m.buf);
+    } else if (m.type === 'snapshot') {
+      this._snapshots.answer(m);
+    } else if (m.type === 'error') {
+      this._fallBack(m.message);
+    }
   }
 
   /** The worker failed: fresh canvases in place of the transferred ones, drawn on the page from now on. */
   _fallBack(why) {
     const w = this._worker;
     if (!w) return;
-    console.warn('fourws: the plots worker failed, drawing on the page:', why);
-    w.terminate();
+    endWorker(w, 'plots', why);
     this._worker = null;
-    this.canvases = this.canvases.map((c) => {
-      this._resize.unobserve(c);
-      const fresh = replaceCanvas(c);
-      observeSize(this._resize, fresh);
-      return fresh;
-    });
+    this.canvases = this.canvases.map((c) => replaceCanvas(c, this._resize));
     this._startLocal();
     this._attachCursor();
     this.flush();

@@ -9,6 +9,7 @@
 // Messages out: {type: 'ready'} once 'init' is done · {type: 'drawn', buf} · {type: 'snapshot', id, bitmap | error} ·
 //               {type: 'error', message} when something failed here (the page then draws itself).
 import { PlotBuffer, PlotCanvas, PLOT_SPECS } from './plots.js';
+import { serve, postSnapshot } from './worker-messages.js';
 
 let buffer = null;
 let plots = null;
@@ -49,10 +50,7 @@ function handle(m) {
     case 'snapshot': {
       const p = plots[m.k];
       p.draw(buffer);
-      createImageBitmap(p.canvas).then(
-        (bitmap) => postMessage({ type: 'snapshot', id: m.id, bitmap }, [bitmap]),
-        (e) => postMessage({ type: 'snapshot', id: m.id, error: text(e) }),
-      );
+      postSnapshot(p.canvas, m.id);
       return;
     }
     default:
@@ -60,14 +58,4 @@ function handle(m) {
   }
 }
 
-function text(e) {
-  return String(e && e.message ? e.message : e);
-}
-
-self.onmessage = (ev) => {
-  try {
-    handle(ev.data);
-  } catch (e) {
-    postMessage({ type: 'error', message: text(e) });
-  }
-};
+serve(handle);

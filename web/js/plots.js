@@ -11,6 +11,7 @@
 // columns), keeping every extreme that would stand out of the drawn line by half a pixel.
 
 import { G, DEG_PER_RAD } from './format.js';
+import { applySize } from './offscreen.js';
 
 /** The two plots: what each shows and how its axes read. */
 export const PLOT_SPECS = [
@@ -310,13 +311,7 @@ export class PlotCanvas {
   }
 
   resize(cssW, cssH, dpr, w, h) {
-    this.cssW = Math.max(1, cssW);
-    this.cssH = Math.max(1, cssH);
-    this.dpr = dpr > 0 ? dpr : 1;
-    if (this.canvas.width !== w || this.canvas.height !== h) {
-      this.canvas.width = w;
-      this.canvas.height = h;
-    }
+    applySize(this, cssW, cssH, dpr, w, h);
   }
 
   /** The y range: symmetric about 0, at least ±floor, in nice steps (so the axis rarely jumps). */

@@ -10,7 +10,9 @@
 import { TopView, viewStyle } from './top-view.js';
 import { attachGestures } from './camera.js';
 import { CAR_FIELDS, MAX_CARS, frameLength, packFrame, newTrailMarks } from './top-view-frame.js';
-import { canDrawInWorker, measureCanvas, observeSize, replaceCanvas, Snapshots } from './offscreen.js';
+import {
+  canDrawInWorker, endWorker, measureCanvas, observeSize, replaceCanvas, Snapshots, startCanvasWorker,
+} from './offscreen.js';
 
 const POOL = 4; // frame buffers kept for reuse (two are normally enough: one here, one there)
 
@@ -140,25 +142,14 @@ export class TopViewHost {
   }
 
   _startWorker() {
-    let w, canvas;
-    try {
-      w = new Worker(new URL('./top-view-worker.js', import.meta.url), { type: 'module', name: 'fourws-top-view' });
-      canvas = this.canvas.transferControlToOffscreen();
-    } catch (e) {
-      console.warn('fourws: no top view worker, drawing on the page:', e);
-      if (w) w.terminate();
-      return;
-    }
-    w.onerror = (e) => this._fallBack(e.message || 'it did not start');
-    w.onmessageerror = () => this._fallBack('a message could not be read');
-    w.onmessage = (ev) => this._onMessage(ev.data);
-    this._worker = w;
+    this._worker = startCanvasWorker(new URL('./top-view-worker.js', import.meta.url), 'fourws-top-view', [this.canvas],
+      ([canvas]) => ({
+        canvas, trailCapacity: this.trails[0].capacity, geometry: this.geometry,
+        vehicleColours: this.vehicleColours, style: this.style, size: this.size, legendBottom: this.legendBottom,
+      }),
+      { what: 'top view', onMessage: (m) => this._onMessage(m), onFail: (why) => this._fallBack(why) });
+    if (!this._worker) return;
     this.camera = new RemoteCamera(this);
-    const s = this.size;
-    w.postMessage({
-      type: 'init', canvas, trailCapacity: this.trails[0].capacity, geometry: this.geometry,
-      vehicleColours: this.vehicleColours, style: this.style, size: s, legendBottom: this.legendBottom,
-    }, [canvas]);
     attachGestures(this.canvas, this.camera);
   }
 
@@ -181,12 +172,9 @@ export class TopViewHost {
   _fallBack(why) {
     const w = this._worker;
     if (!w) return;
-    console.warn('fourws: the top view worker failed, drawing on the page:', why);
-    w.terminate();
+    endWorker(w, 'top view', why);
     this._worker = null;
-    this._resize.unobserve(this.canvas);
-    this.canvas = replaceCanvas(this.canvas);
-    this._observe();
+    this.canvas = replaceCanvas(this.canvas, this._resize);
     this._shownState.camera = this._shownState.moving = this._shownState.paths = '';
     this._startLocal();
     this._local.draw();

@@ -18,6 +18,7 @@ import { TopView } from './top-view.js';
 import { Trail } from './trail.js';
 import { drawPaths } from './prediction.js';
 import { MAX_CARS, unpackFrame } from './top-view-frame.js';
+import { serve, postSnapshot } from './worker-messages.js';
 
 let view = null;
 let trails = null;
@@ -87,10 +88,7 @@ function handle(m) {
     case 'snapshot': {
       view.dirty = true;
       view.draw();
-      createImageBitmap(view.canvas).then(
-        (bitmap) => postMessage({ type: 'snapshot', id: m.id, bitmap }, [bitmap]),
-        (e) => postMessage({ type: 'snapshot', id: m.id, error: text(e) }),
-      );
+      postSnapshot(view.canvas, m.id);
       return;
     }
     default:
@@ -98,14 +96,4 @@ function handle(m) {
   }
 }
 
-function text(e) {
-  return String(e && e.message ? e.message : e);
-}
-
-self.onmessage = (ev) => {
-  try {
-    handle(ev.data);
-  } catch (e) {
-    postMessage({ type: 'error', message: text(e) });
-  }
-};
+serve(handle);

@@ -17,6 +17,7 @@ import { Camera } from './camera.js';
 import { TrailPath } from './trail-path.js';
 import { clipSegment, dashSegment } from './dashes.js';
 import { CAR_FIELDS, MAX_CARS } from './top-view-frame.js';
+import { applySize } from './offscreen.js';
 
 const TAU = Math.PI * 2;
 const NO_DASH = [];
@@ -132,13 +133,7 @@ export class TopView {
 
   /** The canvas's size: CSS px, device pixels per CSS px, and its backing store in device px. */
   resize(cssW, cssH, dpr, w, h) {
-    this.cssW = Math.max(1, cssW);
-    this.cssH = Math.max(1, cssH);
-    this.dpr = dpr > 0 ? dpr : 1;
-    if (this.canvas.width !== w || this.canvas.height !== h) {
-      this.canvas.width = w;
-      this.canvas.height = h;
-    }
+    applySize(this, cssW, cssH, dpr, w, h);
     this.dirty = true;
   }
 
