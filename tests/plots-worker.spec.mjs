@@ -113,3 +113,41 @@ test('if the plots\' worker fails, the page draws them on fresh canvases and kee
   expect(warnings.join('\n')).toContain('the plots worker failed, drawing on the page');
   await tracesAndCursor(page);
 });
+
+test('paused, both plots on screen show the last samples (the one whose turn it was not follows on its own)', async ({ page }) => {
+  await aTurn(page);
+  await page.waitForTimeout(300);
+  for (const [k, id] of [[0, 'plot-yaw-rate'], [1, 'plot-lat-accel']]) {
+    // What the compositor shows (its text may be antialiased a shade differently: by more than 24
+    // in a channel only where the drawing itself differs).
+    const shown = await page.getByTestId(id).locator('canvas').screenshot();
+    await grabPlot(page, k); // drawn afresh from every sample
+    const differing = await page.evaluate(async (png) => {
+      const bmp = await createImageBitmap(new Blob([new Uint8Array(png)], { type: 'image/png' }));
+      const c = document.createElement('canvas');
+      c.width = bmp.width;
+      c.height = bmp.height;
+      const ctx = c.getContext('2d');
+      ctx.drawImage(bmp, 0, 0);
+      // The element's box may start and end on fractions of a pixel: the screenshot is then a pixel
+      // larger, shifted by one; compare at the best of those alignments.
+      const p = window.plotPixels, a = ctx.getImageData(0, 0, c.width, c.height).data, b = p.data;
+      if (c.width < p.width || c.height < p.height || c.width > p.width + 1 || c.height > p.height + 1) return -1;
+      let best = Infinity;
+      for (let oy = 0; oy <= c.height - p.height; oy++) {
+        for (let ox = 0; ox <= c.width - p.width; ox++) {
+          let n = 0;
+          for (let y = 0; y < p.height; y++) {
+            for (let x = 0; x < p.width; x++) {
+              const i = ((y + oy) * c.width + x + ox) * 4, j = (y * p.width + x) * 4;
+              if (Math.abs(a[i] - b[j]) > 24 || Math.abs(a[i + 1] - b[j + 1]) > 24 || Math.abs(a[i + 2] - b[j + 2]) > 24) n++;
+            }
+          }
+          best = Math.min(best, n);
+        }
+      }
+      return best;
+    }, [...shown]);
+    expect(differing, `${id}: pixels on screen that differ from the latest drawing`).toBe(0);
+  }
+});

@@ -1,5 +1,7 @@
 // Module worker: the two live plots drawn off the main thread, on the OffscreenCanvases the page
-// handed over (plots-host.js), from a copy of the page's PlotBuffer.
+// handed over (plots-host.js), from a copy of the page's PlotBuffer. While samples stream in, the
+// two plots take turns (each at 30 fps when the page runs at 60): half the drawing for the same
+// look; the other one follows a frame later, or within LATE_MS when no more samples come.
 //
 // Messages in:  {type: 'init', canvases: [yaw, ay], windowS, sampleDtS, vehicles, style, sizes}
 //               {type: 'samples', buf}   PlotBuffer.writeNew's layout; buf is sent back
@@ -11,8 +13,23 @@
 import { PlotBuffer, PlotCanvas, PLOT_SPECS } from './plots.js';
 import { serve, postSnapshot } from './worker-messages.js';
 
+const LATE_MS = 20;
+
 let buffer = null;
 let plots = null;
+const pending = [false, false]; // new samples not drawn yet
+let turn = 0;
+let late = 0; // the timer that draws what is still pending
+
+function drawPending() {
+  late = 0;
+  for (let k = 0; k < 2; k++) if (pending[k]) draw(k);
+}
+
+function draw(k) {
+  pending[k] = false;
+  plots[k].draw(buffer);
+}
 
 function handle(m) {
   if (m.type === 'init') {
@@ -25,34 +42,38 @@ function handle(m) {
   if (!plots) throw new Error('the plots worker got "' + m.type + '" before "init"');
   switch (m.type) {
     case 'samples':
-      if (buffer.readNew(m.buf)) for (const p of plots) p.draw(buffer);
+      if (buffer.readNew(m.buf)) pending[0] = pending[1] = true;
       postMessage({ type: 'drawn', buf: m.buf }, [m.buf.buffer]);
+      if (!pending[turn]) turn ^= 1;
+      if (pending[turn]) {
+        draw(turn);
+        turn ^= 1;
+      }
+      // The other one: with the next samples, or on its own if they are late (paused, slow frames).
+      clearTimeout(late);
+      late = pending[0] || pending[1] ? setTimeout(drawPending, LATE_MS) : 0;
       return;
     case 'resize': {
-      const s = m.size, p = plots[m.k];
-      p.resize(s.cssW, s.cssH, s.dpr, s.w, s.h);
-      p.draw(buffer);
+      const s = m.size;
+      plots[m.k].resize(s.cssW, s.cssH, s.dpr, s.w, s.h);
+      draw(m.k);
       return;
     }
     case 'configure':
-      for (const p of plots) {
+      plots.forEach((p, k) => {
         p.shown = m.shown;
         p.colours = m.colours[p.spec.series];
-        p.draw(buffer);
-      }
+        draw(k);
+      });
       return;
-    case 'cursor': {
-      const p = plots[m.k];
-      p.cursor = m.x === null ? null : { x: m.x, y: m.y };
-      p.draw(buffer);
+    case 'cursor':
+      plots[m.k].cursor = m.x === null ? null : { x: m.x, y: m.y };
+      draw(m.k);
       return;
-    }
-    case 'snapshot': {
-      const p = plots[m.k];
-      p.draw(buffer);
-      postSnapshot(p.canvas, m.id);
+    case 'snapshot':
+      draw(m.k);
+      postSnapshot(plots[m.k].canvas, m.id);
       return;
-    }
     default:
       throw new Error('the plots worker does not know "' + m.type + '"');
   }
