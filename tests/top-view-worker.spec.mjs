@@ -136,3 +136,24 @@ test('the view and the plots keep to their canvases\' sizes at the screen\'s pix
   watch.expectClean();
   await context.close();
 });
+
+test('a worker failing mid-run: the page goes on drawing the cars where they are, from the paths it kept', async ({ page }) => {
+  await openPage(page, '?steer=3&timescale=4');
+  await page.waitForTimeout(1500);
+  await pauseAndSettle(page);
+  await expect(canvasOf(page)).toHaveAttribute('data-camera-moving', 'false', { timeout: 10_000 });
+  expect((await grabTopView(page)).worker).toBe(true);
+  const before = await pixels(page);
+  const worker = page.workers().find((w) => w.url().endsWith('/js/top-view-worker.js'));
+  expect(worker, 'the top view worker').toBeTruthy();
+  await worker.evaluate(() => {
+    self.onmessage = () => {
+      throw new Error('a failure injected by the test');
+    };
+  });
+  await page.getByTestId('camera-follow').click(); // a message to the worker: it fails
+  await expect.poll(async () => (await grabTopView(page)).worker, { message: 'drawn on the page' }).toBe(false);
+  await expect(canvasOf(page)).toHaveAttribute('data-camera-moving', 'false', { timeout: 10_000 });
+  await grabTopView(page);
+  expect(await differs(page, before), 'the same view, drawn on the page').toBeLessThan(0.002);
+});

@@ -131,6 +131,9 @@ export class TopViewHost {
     view.legendBottom = this.legendBottom;
     view.configure(this.compare, this.n, this.shownCars);
     view.overlay = this.overlay;
+    // The cars as last sent to the worker (after its failure: the page may be paused).
+    const nf = CAR_FIELDS.length;
+    view.cars.forEach((c, v) => CAR_FIELDS.forEach((f, i) => (c[f] = this._cars[v * nf + i])));
     if (this.camera) {
       view.camera.onModeChange = this.camera.onModeChange;
       view.camera.setMode(this.camera.mode);
