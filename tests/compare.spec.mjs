@@ -7,7 +7,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { watchPage } from './helpers/page-watch.mjs';
-import { grabTopView } from './helpers/canvas-pixels.mjs';
+import { grabPng, grabTopView } from './helpers/canvas-pixels.mjs';
 import { openPage as open, pauseAndSettle, setRunning, simTime, value } from './helpers/sim-page.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
@@ -306,21 +306,18 @@ test.describe('compare 2WS and 4WS', () => {
         // The view itself, ground and all: most of the image below the header is the ground
         // colour, opaque (not black, not transparent).
         const { height: viewH } = await grabTopView(page);
-        const share = await page.evaluate(async ([arr, viewH]) => {
-          const bmp = await createImageBitmap(new Blob([new Uint8Array(arr)], { type: 'image/png' }));
-          const c = document.createElement('canvas');
-          c.width = bmp.width;
-          c.height = bmp.height;
-          const ctx = c.getContext('2d');
-          ctx.drawImage(bmp, 0, 0);
+        await grabPng(page, bytes);
+        const share = await page.evaluate((viewH) => {
+          const { width, height, data } = window.pngPixels;
           const ground = getComputedStyle(document.documentElement).getPropertyValue('--ground').trim();
           const [r0, g0, b0] = [1, 3, 5].map((i) => parseInt(ground.slice(i, i + 2), 16));
-          const top = c.height - viewH; // the header's height
-          const d = ctx.getImageData(0, top, c.width, c.height - top).data;
+          const top = height - viewH; // the header's height
           let n = 0;
-          for (let i = 0; i < d.length; i += 4) if (d[i] === r0 && d[i + 1] === g0 && d[i + 2] === b0 && d[i + 3] === 255) n++;
-          return n / (d.length / 4);
-        }, [[...bytes], viewH]);
+          for (let i = top * width * 4; i < data.length; i += 4) {
+            if (data[i] === r0 && data[i + 1] === g0 && data[i + 2] === b0 && data[i + 3] === 255) n++;
+          }
+          return n / (width * (height - top));
+        }, viewH);
         expect(share, 'share of the exported view that is the ground colour').toBeGreaterThan(0.5);
       }
     }

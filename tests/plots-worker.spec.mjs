@@ -3,7 +3,7 @@
 // itself, and where canvases cannot go to a worker, or the worker fails, the page draws them.
 import { test, expect } from '@playwright/test';
 import { watchPage } from './helpers/page-watch.mjs';
-import { grabPlot, differsFrom, pixelsOf, workerAndPage } from './helpers/canvas-pixels.mjs';
+import { grabPlot, grabPng, differsFrom, pixelsOf, workerAndPage } from './helpers/canvas-pixels.mjs';
 import { openPage, pauseAndSettle, setRunning } from './helpers/sim-page.mjs';
 
 const YAW = [0x7c, 0xf2, 0x9c]; // --yaw, the single car's yaw-rate trace
@@ -122,16 +122,11 @@ test('paused, both plots on screen show the last samples (the one whose turn it 
     // in a channel only where the drawing itself differs).
     const shown = await page.getByTestId(id).locator('canvas').screenshot();
     await grabPlot(page, k); // drawn afresh from every sample
-    const differing = await page.evaluate(async (png) => {
-      const bmp = await createImageBitmap(new Blob([new Uint8Array(png)], { type: 'image/png' }));
-      const c = document.createElement('canvas');
-      c.width = bmp.width;
-      c.height = bmp.height;
-      const ctx = c.getContext('2d');
-      ctx.drawImage(bmp, 0, 0);
+    await grabPng(page, shown);
+    const differing = await page.evaluate(() => {
       // The element's box may start and end on fractions of a pixel: the screenshot is then a pixel
       // larger, shifted by one; compare at the best of those alignments.
-      const p = window.plotPixels, a = ctx.getImageData(0, 0, c.width, c.height).data, b = p.data;
+      const c = window.pngPixels, p = window.plotPixels, a = c.data, b = p.data;
       if (c.width < p.width || c.height < p.height || c.width > p.width + 1 || c.height > p.height + 1) return -1;
       let best = Infinity;
       for (let oy = 0; oy <= c.height - p.height; oy++) {
@@ -147,7 +142,7 @@ test('paused, both plots on screen show the last samples (the one whose turn it 
         }
       }
       return best;
-    }, [...shown]);
+    });
     expect(differing, `${id}: pixels on screen that differ from the latest drawing`).toBe(0);
   }
 });

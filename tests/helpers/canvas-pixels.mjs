@@ -1,8 +1,8 @@
 // The pixels of the top view or of a plot as drawn now. Their canvases may belong to workers
 // (top-view-host.js, plots-host.js), so the pixels come through the page's snapshots
 // (window.fourws.topView().image, window.fourws.plots(k).image: ImageBitmaps), drawn into a canvas
-// of the test's own; the ImageData is left in window.topViewPixels (or window.plotPixels) for the
-// test's own evaluate.
+// of the test's own; the ImageData is left in window.topViewPixels (or window.plotPixels, or for
+// a PNG file window.pngPixels) for the test's own evaluate.
 
 /**
  * Two pages of one context at 1280 × 900: `inWorker` as the browser runs the page, `onPage` as
@@ -18,9 +18,10 @@ export async function workerAndPage(browser, baseURL) {
   return { context, inWorker, onPage };
 }
 
-async function grab(page, which, k) {
-  return page.evaluate(async ([which, k]) => {
-    const source = which === 'view' ? window.fourws.topView() : window.fourws.plots(k);
+async function grab(page, which, k, png) {
+  return page.evaluate(async ([which, k, png]) => {
+    const source = which === 'view' ? window.fourws.topView() : which === 'plot' ? window.fourws.plots(k) :
+      { image: createImageBitmap(new Blob([new Uint8Array(png)], { type: 'image/png' })), worker: null };
     const bmp = await source.image;
     const c = document.createElement('canvas');
     c.width = bmp.width;
@@ -28,10 +29,9 @@ async function grab(page, which, k) {
     const ctx = c.getContext('2d');
     ctx.drawImage(bmp, 0, 0);
     const img = ctx.getImageData(0, 0, c.width, c.height);
-    if (which === 'view') window.topViewPixels = img;
-    else window.plotPixels = img;
+    window[{ view: 'topViewPixels', plot: 'plotPixels', png: 'pngPixels' }[which]] = img;
     return { width: c.width, height: c.height, worker: source.worker };
-  }, [which, k]);
+  }, [which, k, png]);
 }
 
 /** Grabs the top view into window.topViewPixels ({width, height, data}); returns {width, height, worker}. */
@@ -39,6 +39,9 @@ export const grabTopView = (page) => grab(page, 'view', 0);
 
 /** Grabs plot `k` (0 yaw rate, 1 lateral acceleration) into window.plotPixels; returns {width, height, worker}. */
 export const grabPlot = (page, k) => grab(page, 'plot', k);
+
+/** Decodes PNG `bytes` (a Buffer: a download, a screenshot) into window.pngPixels; returns {width, height}. */
+export const grabPng = (page, bytes) => grab(page, 'png', 0, [...bytes]);
 
 /** The last grab of `which` ('topViewPixels' or 'plotPixels') as a plain array, to compare with later. */
 export const pixelsOf = (page, which) => page.evaluate((w) => Array.from(window[w].data), which);

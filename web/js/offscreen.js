@@ -82,9 +82,11 @@ export function endWorker(w, what, why) {
 /**
  * A module worker for `url` that draws on `canvases` (transferred to it in `init`, a message
  * posted here with them), or null where that cannot be done (`what` names it in the warning).
- * `onMessage(m)` gets its messages, `onFail(why)` is called if it fails to load or errs.
+ * The messages every drawing worker sends are answered here: 'ready' calls `onReady()`,
+ * 'snapshot' settles its request in `snapshots`, 'error' (and a failure to load or to read a
+ * message) calls `onFail(why)`; `onMessage(m)` gets the others.
  */
-export function startCanvasWorker(url, name, canvases, init, { what, onMessage, onFail }) {
+export function startCanvasWorker(url, name, canvases, init, { what, snapshots, onReady, onMessage, onFail }) {
   let w;
   let offscreen;
   try {
@@ -97,9 +99,37 @@ export function startCanvasWorker(url, name, canvases, init, { what, onMessage, 
   }
   w.onerror = (e) => onFail(e.message || 'it did not start');
   w.onmessageerror = () => onFail('a message could not be read');
-  w.onmessage = (ev) => onMessage(ev.data);
+  w.onmessage = (ev) => {
+    const m = ev.data;
+    if (m.type === 'ready') onReady();
+    else if (m.type === 'snapshot') snapshots.answer(m);
+    else if (m.type === 'error') onFail(m.message);
+    else onMessage(m);
+  };
   w.postMessage({ ...init(offscreen), type: 'init' }, offscreen);
   return w;
+}
+
+/**
+ * Float64Arrays that go to a worker and come back (transferred), kept for reuse: `take(n)` one of
+ * at least n numbers (a new one, at least `min` long, when none kept is big enough), `give(buf)`
+ * when it is back.
+ */
+export class BufferPool {
+  constructor(min, keep = 4) {
+    this.min = min;
+    this.keep = keep; // two are normally enough: one here, one there
+    this._bufs = [];
+  }
+
+  take(n) {
+    const buf = this._bufs.pop();
+    return buf && buf.length >= n ? buf : new Float64Array(Math.max(n, this.min));
+  }
+
+  give(buf) {
+    if (buf && this._bufs.length < this.keep) this._bufs.push(buf);
+  }
 }
 
 /** Sets a drawing's size (CSS px, device pixel ratio, backing store in device px) and its canvas's. */

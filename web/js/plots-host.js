@@ -6,12 +6,10 @@
 // Either way this class sizes the canvases, forwards the pointer (the cursor line) and keeps the
 // plot elements' counters: data-points (in the window), data-points-total, data-shown.
 
-import { PlotCanvas, PLOT_SPECS } from './plots.js';
+import { PlotCanvas, PLOT_SPECS, Turns } from './plots.js';
 import {
-  canDrawInWorker, endWorker, measureCanvas, observeSize, replaceCanvas, Snapshots, startCanvasWorker,
+  BufferPool, canDrawInWorker, endWorker, measureCanvas, observeSize, replaceCanvas, Snapshots, startCanvasWorker,
 } from './offscreen.js';
-
-const POOL = 4;
 
 function cssVar(style, name, fallback) {
   return style.getPropertyValue(name).trim() || fallback;
@@ -57,12 +55,11 @@ export class PlotsHost {
     this._setColours(false);
     this._local = null; // the PlotCanvases when drawing on the page
     this._worker = null;
-    this._pool = [];
+    this._pool = new BufferPool(1024);
     this._mark = { epoch: -1, total: 0 };
     this._snapshots = new Snapshots();
     this._lastCount = -1;
-    this._pending = [true, true]; // local drawing: data changed since the plot was drawn
-    this._next = 0; // local drawing: the plot whose turn it is
+    this._turns = new Turns(); // local drawing: which plot has new data, whose turn it is
     this.ready = new Promise((resolve) => (this._ready = resolve)); // as TopViewHost's
     this._resize = new ResizeObserver((entries) => {
       for (const e of entries) this._onResize(this.canvases.indexOf(e.target), e);
@@ -92,7 +89,7 @@ export class PlotsHost {
       p.colours = this.colours[p.spec.series];
       return p;
     });
-    this._pending[0] = this._pending[1] = true;
+    this._turns.markAll();
     this._ready();
   }
 
@@ -100,20 +97,11 @@ export class PlotsHost {
     const b = this.buffer;
     this._worker = startCanvasWorker(new URL('./plots-worker.js', import.meta.url), 'fourws-plots', this.canvases,
       (canvases) => ({ canvases, windowS: b.windowS, sampleDtS: b.sampleDtS, vehicles: b.vehicles, style: this.style, sizes: this.sizes }),
-      { what: 'plots', onMessage: (m) => this._onMessage(m), onFail: (why) => this._fallBack(why) });
+      {
+        what: 'plots', snapshots: this._snapshots, onReady: () => this._ready(),
+        onMessage: (m) => this._pool.give(m.buf), onFail: (why) => this._fallBack(why), // 'drawn': the buffer back
+      });
     if (this._worker) this._configureWorker();
-  }
-
-  _onMessage(m) {
-    if (m.type === 'ready') {
-      this._ready();
-    } else if (m.type === 'drawn') {
-      if (this._pool.length < POOL) this._pool.push(m.buf);
-    } else if (m.type === 'snapshot') {
-      this._snapshots.answer(m);
-    } else if (m.type === 'error') {
-      this._fallBack(m.message);
-    }
   }
 
   /** The worker failed: fresh canvases in place of the transferred ones, drawn on the page from now on. */
@@ -142,7 +130,7 @@ export class PlotsHost {
   _cursor(k, x, y) {
     if (this._local) {
       this._local[k].cursor = x === null ? null : { x, y };
-      this._pending[k] = true;
+      this._turns.mark(k);
     } else if (this._worker) {
       this._worker.postMessage({ type: 'cursor', k, x, y });
     }
@@ -153,8 +141,7 @@ export class PlotsHost {
     const s = (this.sizes[k] = measureCanvas(this.canvases[k], entry));
     if (this._local) {
       this._local[k].resize(s.cssW, s.cssH, s.dpr, s.w, s.h);
-      this._local[k].draw(this.buffer); // at once: never a stretched or blank frame
-      this._pending[k] = false;
+      this._draw(k); // at once: never a stretched or blank frame
     } else if (this._worker) {
       this._worker.postMessage({ type: 'resize', k, size: s });
     }
@@ -180,7 +167,7 @@ export class PlotsHost {
     for (let v = 0; v < n; v++) this.shown[v] = !!shown[v];
     this._setColours(compare);
     if (this._worker) this._configureWorker();
-    else this._pending[0] = this._pending[1] = true;
+    else this._turns.markAll();
     const visible = this.shown.map((x) => (x ? '1' : '0')).join(',');
     for (const el of this.els) el.dataset.shown = visible;
   }
@@ -193,7 +180,7 @@ export class PlotsHost {
     const b = this.buffer;
     if (b.changed) {
       b.changed = false;
-      this._pending[0] = this._pending[1] = true;
+      this._turns.markAll();
       if (b.count !== this._lastCount) {
         this._lastCount = b.count;
         const s = String(b.count);
@@ -208,11 +195,8 @@ export class PlotsHost {
       this._post();
       return;
     }
-    let k = this._next;
-    if (!this._pending[k]) k ^= 1;
-    if (!this._pending[k]) return;
-    this._draw(k);
-    this._next = k ^ 1;
+    const k = this._turns.next();
+    if (k >= 0) this._draw(k);
   }
 
   /** Sends the worker the samples it does not have yet, if any. */
@@ -220,8 +204,7 @@ export class PlotsHost {
     const b = this.buffer;
     if (b.epoch === this._mark.epoch && b.total === this._mark.total) return;
     const len = b.newLength(this._mark);
-    let buf = this._pool.pop();
-    if (!buf || buf.length < len) buf = new Float64Array(Math.max(len, 1024));
+    const buf = this._pool.take(len);
     b.writeNew(buf, this._mark);
     this._worker.postMessage({ type: 'samples', buf }, [buf.buffer]);
   }
@@ -229,11 +212,11 @@ export class PlotsHost {
   /** Draws both plots now if their data changed. */
   flush() {
     this.render();
-    if (this._local) for (let k = 0; k < 2; k++) if (this._pending[k]) this._draw(k);
+    if (this._local) for (let k = 0; k < 2; k++) if (this._turns.pending[k]) this._draw(k);
   }
 
   _draw(k) {
-    this._pending[k] = false;
+    this._turns.pending[k] = false;
     this._local[k].draw(this.buffer);
   }
 

@@ -10,24 +10,23 @@
 //               {type: 'snapshot', id, k}
 // Messages out: {type: 'ready'} once 'init' is done · {type: 'drawn', buf} · {type: 'snapshot', id, bitmap | error} ·
 //               {type: 'error', message} when something failed here (the page then draws itself).
-import { PlotBuffer, PlotCanvas, PLOT_SPECS } from './plots.js';
+import { PlotBuffer, PlotCanvas, PLOT_SPECS, Turns } from './plots.js';
 import { serve, postSnapshot } from './worker-messages.js';
 
 const LATE_MS = 20;
 
 let buffer = null;
 let plots = null;
-const pending = [false, false]; // new samples not drawn yet
-let turn = 0;
+const turns = new Turns();
 let late = 0; // the timer that draws what is still pending
 
 function drawPending() {
   late = 0;
-  for (let k = 0; k < 2; k++) if (pending[k]) draw(k);
+  for (let k = 0; k < 2; k++) if (turns.pending[k]) draw(k);
 }
 
 function draw(k) {
-  pending[k] = false;
+  turns.pending[k] = false;
   plots[k].draw(buffer);
 }
 
@@ -41,18 +40,16 @@ function handle(m) {
   }
   if (!plots) throw new Error('the plots worker got "' + m.type + '" before "init"');
   switch (m.type) {
-    case 'samples':
-      if (buffer.readNew(m.buf)) pending[0] = pending[1] = true;
+    case 'samples': {
+      if (buffer.readNew(m.buf)) turns.markAll();
       postMessage({ type: 'drawn', buf: m.buf }, [m.buf.buffer]);
-      if (!pending[turn]) turn ^= 1;
-      if (pending[turn]) {
-        draw(turn);
-        turn ^= 1;
-      }
+      const k = turns.next();
+      if (k >= 0) draw(k);
       // The other one: with the next samples, or on its own if they are late (paused, slow frames).
       clearTimeout(late);
-      late = pending[0] || pending[1] ? setTimeout(drawPending, LATE_MS) : 0;
+      late = turns.any ? setTimeout(drawPending, LATE_MS) : 0;
       return;
+    }
     case 'resize': {
       const s = m.size;
       plots[m.k].resize(s.cssW, s.cssH, s.dpr, s.w, s.h);

@@ -250,6 +250,39 @@ export function decimatedPath(u, si, idx0, idx1) {
 }
 
 
+/**
+ * The two plots' turns: while new data keep coming, one plot is drawn a frame, each in turn (half
+ * the drawing for the same look); the other follows the next time. `pending[k]`: plot k has data
+ * it does not show yet.
+ */
+export class Turns {
+  constructor() {
+    this.pending = [true, true];
+    this._turn = 0;
+  }
+
+  markAll() {
+    this.pending[0] = this.pending[1] = true;
+  }
+
+  mark(k) {
+    this.pending[k] = true;
+  }
+
+  /** The plot to draw now (its pending flag is the caller's to clear), or −1 when neither waits. */
+  next() {
+    let k = this._turn;
+    if (!this.pending[k]) k ^= 1;
+    if (!this.pending[k]) return -1;
+    this._turn = k ^ 1;
+    return k;
+  }
+
+  get any() {
+    return this.pending[0] || this.pending[1];
+  }
+}
+
 // ---------- drawing (no DOM: on the page's canvas or, in plots-worker.js, an OffscreenCanvas) ----------
 
 const X_SPACE_PX = 40; // at least this far apart: the time axis's ticks

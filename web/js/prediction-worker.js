@@ -11,6 +11,7 @@
 // A seed predicts the same paths here as on the page, bit for bit (the adapter's test
 // prediction_from_a_seed_is_bit_identical_and_bad_seeds_throw).
 import init, { Simulator } from '../pkg/fourws_wasm.js';
+import { text } from './worker-messages.js';
 
 let wasm = null;
 let sim = null;
@@ -22,10 +23,6 @@ const ready = init().then(
   },
   (e) => postMessage({ type: 'init-error', message: text(e) }),
 );
-
-function text(e) {
-  return String(e && e.message ? e.message : e);
-}
 
 self.onmessage = async (ev) => {
   await ready;

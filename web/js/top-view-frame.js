@@ -14,13 +14,19 @@ export const MAX_CARS = 4;
 export const CARS_AT = 1;
 export const PATHS_AT = CARS_AT + MAX_CARS * CAR_FIELDS.length;
 
+/** Copies MAX_CARS × CAR_FIELDS numbers from src[at] into the car objects `cars`. */
+export function readCars(src, at, cars) {
+  let k = at;
+  for (let v = 0; v < MAX_CARS; v++) {
+    const c = cars[v];
+    for (const f of CAR_FIELDS) c[f] = src[k++];
+  }
+  return k;
+}
+
 /** Reads the frame `buf` into the view's cars, `paths` ({points, cars, xy}) and the trails. */
 export function unpackFrame(buf, view, paths, trails) {
-  let k = CARS_AT;
-  for (let v = 0; v < MAX_CARS; v++) {
-    const c = view.cars[v];
-    for (const f of CAR_FIELDS) c[f] = buf[k++];
-  }
+  let k = readCars(buf, CARS_AT, view.cars);
   const shown = buf[k++], points = buf[k++], cars = buf[k++];
   const n = shown ? cars * points * 2 : 0;
   if (paths.xy.length < n) paths.xy = new Float64Array(n);

@@ -9,12 +9,10 @@
 
 import { TopView, viewStyle } from './top-view.js';
 import { attachGestures } from './camera.js';
-import { CAR_FIELDS, MAX_CARS, frameLength, packFrame, newTrailMarks } from './top-view-frame.js';
+import { CAR_FIELDS, MAX_CARS, frameLength, packFrame, newTrailMarks, readCars } from './top-view-frame.js';
 import {
-  canDrawInWorker, endWorker, measureCanvas, observeSize, replaceCanvas, Snapshots, startCanvasWorker,
+  BufferPool, canDrawInWorker, endWorker, measureCanvas, observeSize, replaceCanvas, Snapshots, startCanvasWorker,
 } from './offscreen.js';
-
-const POOL = 4; // frame buffers kept for reuse (two are normally enough: one here, one there)
 
 /** The camera's stand-in on the page while the real one lives in the worker. */
 class RemoteCamera {
@@ -78,7 +76,7 @@ export class TopViewHost {
     this._moving = false; // the worker's camera was still easing at its last frame
     this._cars = new Float64Array(MAX_CARS * CAR_FIELDS.length);
     this._marks = newTrailMarks();
-    this._pool = [];
+    this._pool = new BufferPool(2048);
     this._snapshots = new Snapshots();
     this._shownState = { camera: '', moving: '', paths: '' };
     // Settles once the worker has started (or the page draws the view itself): tests wait for it
@@ -131,9 +129,7 @@ export class TopViewHost {
     view.legendBottom = this.legendBottom;
     view.configure(this.compare, this.n, this.shownCars);
     view.overlay = this.overlay;
-    // The cars as last sent to the worker (after its failure: the page may be paused).
-    const nf = CAR_FIELDS.length;
-    view.cars.forEach((c, v) => CAR_FIELDS.forEach((f, i) => (c[f] = this._cars[v * nf + i])));
+    readCars(this._cars, 0, view.cars); // as last sent to the worker (after its failure: the page may be paused)
     if (this.camera) {
       view.camera.onModeChange = this.camera.onModeChange;
       view.camera.setMode(this.camera.mode);
@@ -150,25 +146,21 @@ export class TopViewHost {
         canvas, trailCapacity: this.trails[0].capacity, geometry: this.geometry,
         vehicleColours: this.vehicleColours, style: this.style, size: this.size, legendBottom: this.legendBottom,
       }),
-      { what: 'top view', onMessage: (m) => this._onMessage(m), onFail: (why) => this._fallBack(why) });
+      {
+        what: 'top view', snapshots: this._snapshots, onReady: () => this._ready(),
+        onMessage: (m) => this._onMessage(m), onFail: (why) => this._fallBack(why),
+      });
     if (!this._worker) return;
     this.camera = new RemoteCamera(this);
     attachGestures(this.canvas, this.camera);
   }
 
+  /** The worker's 'drawn' (with the frame buffer back) and 'status'. */
   _onMessage(m) {
-    if (m.type === 'ready') {
-      this._ready();
-    } else if (m.type === 'drawn' || m.type === 'status') {
-      if (m.buf && this._pool.length < POOL) this._pool.push(m.buf);
-      this._moving = m.moving;
-      this.camera.shown(m.camera);
-      this._show(m.camera, m.moving, m.paths);
-    } else if (m.type === 'snapshot') {
-      this._snapshots.answer(m);
-    } else if (m.type === 'error') {
-      this._fallBack(m.message);
-    }
+    this._pool.give(m.buf);
+    this._moving = m.moving;
+    this.camera.shown(m.camera);
+    this._show(m.camera, m.moving, m.paths);
   }
 
   /** The worker failed: a fresh canvas in place of the transferred one, drawn on the page from now on. */
@@ -264,8 +256,7 @@ export class TopViewHost {
     const paths = this.overlay ? this.overlay.shownPaths() : null;
     const points = paths ? this.overlay.points : 0;
     const len = frameLength(paths, points, this.trails, this._marks);
-    let buf = this._pool.pop();
-    if (!buf || buf.length < len) buf = new Float64Array(Math.max(len, 2048));
+    const buf = this._pool.take(len);
     packFrame(buf, this._dirty, this._cars, paths, points, this.trails, this._marks);
     this._dirty = false;
     this._worker.postMessage({ type: 'frame', buf }, [buf.buffer]);
