@@ -7,7 +7,7 @@ use crate::core_errors::input_error;
 use crate::failure::{usage, Failure};
 use crate::numfmt::{range, sig};
 use crate::simulate::DEFAULT_SPEED_M_S;
-use crate::vehicle::{self, Vehicle};
+use crate::vehicle::{self, Vehicle, VehicleSummary};
 use crate::{help, output, tables};
 use fourws_core::inputs::{KL_MAX, SPEED_MAX_M_S};
 use fourws_core::scenario::AMPLITUDE_MAX_DEG;
@@ -293,7 +293,6 @@ impl Report<'_> {
 
     fn json(&self) -> SteadyJson<'_> {
         let st = &self.st;
-        let p = &self.vehicle.params;
         SteadyJson {
             inputs: SteadyInputs {
                 speed_m_s: st.u_m_s,
@@ -302,11 +301,7 @@ impl Report<'_> {
                 kl: self.kl,
                 kl_source: &self.kl_source,
                 mode: "hold",
-                preset: self.vehicle.preset.name(),
-                params_file: self.vehicle.params_file.as_deref(),
-                tyre_model: p.tyre_model.name(),
-                aero_model: p.aero_model.name(),
-                engine_model: p.engine_model.name(),
+                vehicle: self.vehicle.summary(),
             },
             yaw_rate_rad_s: st.r_rad_s,
             yaw_rate_deg_s: st.r_rad_s.to_degrees(),
@@ -372,11 +367,8 @@ struct SteadyInputs<'a> {
     kl: f64,
     kl_source: &'a str,
     mode: &'static str,
-    preset: &'static str,
-    params_file: Option<&'a str>,
-    tyre_model: &'static str,
-    aero_model: &'static str,
-    engine_model: &'static str,
+    #[serde(flatten)]
+    vehicle: VehicleSummary<'a>,
 }
 
 #[derive(Serialize)]

@@ -24,6 +24,31 @@ pub struct Vehicle {
     pub params_file: Option<String>,
 }
 
+/// Where a run's vehicle came from, as the JSON summaries (`simulate --summary`, `steady --json`)
+/// name it.
+#[derive(serde::Serialize)]
+pub struct VehicleSummary<'a> {
+    preset: &'static str,
+    params_file: Option<&'a str>,
+    tyre_model: &'static str,
+    aero_model: &'static str,
+    engine_model: &'static str,
+}
+
+impl Vehicle {
+    /// The vehicle as the JSON summaries name it.
+    pub fn summary(&self) -> VehicleSummary<'_> {
+        let p = &self.params;
+        VehicleSummary {
+            preset: self.preset.name(),
+            params_file: self.params_file.as_deref(),
+            tyre_model: p.tyre_model.name(),
+            aero_model: p.aero_model.name(),
+            engine_model: p.engine_model.name(),
+        }
+    }
+}
+
 /// Names of every preset, comma-separated.
 fn preset_names() -> String {
     Preset::ALL.map(Preset::name).join(", ")

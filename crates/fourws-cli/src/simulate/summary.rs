@@ -2,6 +2,7 @@
 
 use super::setup::Setup;
 use crate::scenario_settings::{self, SETTINGS};
+use crate::vehicle::VehicleSummary;
 use fourws_core::{Longitudinal, Method, RearSteer, RunSummary, State};
 use serde::Serialize;
 
@@ -17,7 +18,6 @@ impl Setup {
                 .filter(|_| used(flag))
                 .map(|x| (x.get)(sc))
         };
-        let p = &self.vehicle.params;
         let (rtol, atol) = match self.config.method {
             Method::Dopri5 { rtol, atol } => (Some(rtol), Some(atol)),
             Method::Rk4 => (None, None),
@@ -72,13 +72,7 @@ impl Setup {
                 },
             },
             initial_speed_m_s: self.speed,
-            vehicle: VehicleSummary {
-                preset: self.vehicle.preset.name(),
-                params_file: self.vehicle.params_file.as_deref(),
-                tyre_model: p.tyre_model.name(),
-                aero_model: p.aero_model.name(),
-                engine_model: p.engine_model.name(),
-            },
+            vehicle: self.vehicle.summary(),
             integration: IntegrationSummary {
                 method: self.config.method.name(),
                 dt_s: self.config.dt_s,
@@ -152,15 +146,6 @@ struct LongitudinalSummary {
     brake_torque_nm: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     target_speed_m_s: Option<f64>,
-}
-
-#[derive(Serialize)]
-struct VehicleSummary<'a> {
-    preset: &'static str,
-    params_file: Option<&'a str>,
-    tyre_model: &'static str,
-    aero_model: &'static str,
-    engine_model: &'static str,
 }
 
 #[derive(Serialize)]
