@@ -612,105 +612,128 @@ pub fn experiment_run_dense<F: FnMut(&Sample)>(
 /// [{paperFigure, paper, model}] (one per input, in inputs order)}]}`; display value = channel
 /// value × scale.
 pub fn write_catalog_json<W: core::fmt::Write>(w: &mut W) -> core::fmt::Result {
-    fn s<W: core::fmt::Write>(w: &mut W, text: &str) -> core::fmt::Result {
-        w.write_char('"')?;
-        for c in text.chars() {
-            match c {
-                '"' => w.write_str("\\\"")?,
-                '\\' => w.write_str("\\\\")?,
-                '\n' => w.write_str("\\n")?,
-                c if (c as u32) < 0x20 => write!(w, "\\u{:04x}", c as u32)?,
-                c => w.write_char(c)?,
-            }
-        }
-        w.write_char('"')
-    }
     fn axis<W: core::fmt::Write>(w: &mut W, a: &Axis) -> core::fmt::Result {
-        w.write_str("{\"channel\":")?;
-        s(w, a.channel)?;
-        w.write_str(",\"label\":")?;
-        s(w, a.label)?;
-        w.write_str(",\"unit\":")?;
-        s(w, a.unit)?;
-        write!(w, ",\"scale\":{}}}", a.scale)
+        JsonObj::new(w)?.str("channel", a.channel)?.str("label", a.label)?.str("unit", a.unit)?.num("scale", a.scale)?.end()
     }
-    write!(
-        w,
-        "{{\"speedMps\":{},\"amplitudeDeg\":{},\"durationS\":{},\"dtS\":{},\"plotEvery\":{},\"pageMethod\":",
-        SPEED_M_S, AMPLITUDE_DEG, DURATION_S, DT_S, PLOT_EVERY
-    )?;
-    s(w, DENSE_METHOD)?;
-    w.write_str(",\"notesCheckedFor\":")?;
-    s(w, NOTES_CHECKED_FOR)?;
-    w.write_str(",\"kls\":[")?;
-    for (i, k) in KL_CASES.iter().enumerate() {
+    fn or_null<W: core::fmt::Write>(w: &mut W, x: Option<impl core::fmt::Display>) -> core::fmt::Result {
+        match x {
+            Some(x) => write!(w, "{x}"),
+            None => w.write_str("null"),
+        }
+    }
+    JsonObj::new(w)?
+        .num("speedMps", SPEED_M_S)?
+        .num("amplitudeDeg", AMPLITUDE_DEG)?
+        .num("durationS", DURATION_S)?
+        .num("dtS", DT_S)?
+        .num("plotEvery", PLOT_EVERY)?
+        .str("pageMethod", DENSE_METHOD)?
+        .str("notesCheckedFor", NOTES_CHECKED_FOR)?
+        .with("kls", |w| {
+            json_list(w, KL_CASES.iter(), |w, k| {
+                JsonObj::new(w)?.num("kl", k.kl)?.str("label", k.label)?.str("colour", k.colour)?.end()
+            })
+        })?
+        .str("referenceColour", REFERENCE_COLOUR)?
+        .with("inputs", |w| {
+            json_list(w, INPUTS.iter(), |w, i| {
+                JsonObj::new(w)?.str("id", i.id)?.str("title", i.title)?.str("paper", i.paper)?.str("note", i.note)?.end()
+            })
+        })?
+        .with("figures", |w| {
+            json_list(w, FIGURES.iter(), |w, f| {
+                JsonObj::new(w)?
+                    .str("id", f.id)?
+                    .str("title", f.title)?
+                    .with("x", |w| axis(w, &f.x))?
+                    .with("y", |w| axis(w, &f.y))?
+                    .with("reference", |w| match &f.reference {
+                        Some(r) => JsonObj::new(w)?.str("channel", r.channel)?.str("label", r.label)?.end(),
+                        None => w.write_str("null"),
+                    })?
+                    .with("notes", |w| {
+                        json_list(w, f.notes.iter(), |w, n| {
+                            JsonObj::new(w)?
+                                .with("paperFigure", |w| or_null(w, n.paper_figure))?
+                                .str("paper", n.paper)?
+                                .str("model", n.model)?
+                                .end()
+                        })
+                    })?
+                    .end()
+            })
+        })?
+        .end()?;
+    w.write_char('\n')
+}
+
+/// A JSON string: quoted, with `"`, `\` and control characters escaped.
+fn json_str<W: core::fmt::Write>(w: &mut W, text: &str) -> core::fmt::Result {
+    w.write_char('"')?;
+    for c in text.chars() {
+        match c {
+            '"' => w.write_str("\\\"")?,
+            '\\' => w.write_str("\\\\")?,
+            '\n' => w.write_str("\\n")?,
+            c if (c as u32) < 0x20 => write!(w, "\\u{:04x}", c as u32)?,
+            c => w.write_char(c)?,
+        }
+    }
+    w.write_char('"')
+}
+
+/// A JSON array of `items`, each written by `item`.
+fn json_list<W: core::fmt::Write, T>(
+    w: &mut W,
+    items: impl IntoIterator<Item = T>,
+    mut item: impl FnMut(&mut W, T) -> core::fmt::Result,
+) -> core::fmt::Result {
+    w.write_char('[')?;
+    for (i, x) in items.into_iter().enumerate() {
         if i > 0 {
             w.write_char(',')?;
         }
-        write!(w, "{{\"kl\":{},\"label\":", k.kl)?;
-        s(w, k.label)?;
-        w.write_str(",\"colour\":")?;
-        s(w, k.colour)?;
-        w.write_char('}')?;
+        item(w, x)?;
     }
-    w.write_str("],\"referenceColour\":")?;
-    s(w, REFERENCE_COLOUR)?;
-    w.write_str(",\"inputs\":[")?;
-    for (i, input) in INPUTS.iter().enumerate() {
-        if i > 0 {
-            w.write_char(',')?;
-        }
-        w.write_str("{\"id\":")?;
-        s(w, input.id)?;
-        w.write_str(",\"title\":")?;
-        s(w, input.title)?;
-        w.write_str(",\"paper\":")?;
-        s(w, input.paper)?;
-        w.write_str(",\"note\":")?;
-        s(w, input.note)?;
-        w.write_char('}')?;
+    w.write_char(']')
+}
+
+/// A JSON object being written (no allocation, so it serves the no_std core): `{` when made, a
+/// comma between fields, `}` at `end`.
+struct JsonObj<'w, W: core::fmt::Write> {
+    w: &'w mut W,
+    first: bool,
+}
+
+impl<'w, W: core::fmt::Write> JsonObj<'w, W> {
+    fn new(w: &'w mut W) -> Result<Self, core::fmt::Error> {
+        w.write_char('{')?;
+        Ok(Self { w, first: true })
     }
-    w.write_str("],\"figures\":[")?;
-    for (i, f) in FIGURES.iter().enumerate() {
-        if i > 0 {
-            w.write_char(',')?;
+
+    /// Any value, written by `value`.
+    fn with(mut self, key: &str, value: impl FnOnce(&mut W) -> core::fmt::Result) -> Result<Self, core::fmt::Error> {
+        if !self.first {
+            self.w.write_char(',')?;
         }
-        w.write_str("{\"id\":")?;
-        s(w, f.id)?;
-        w.write_str(",\"title\":")?;
-        s(w, f.title)?;
-        w.write_str(",\"x\":")?;
-        axis(w, &f.x)?;
-        w.write_str(",\"y\":")?;
-        axis(w, &f.y)?;
-        w.write_str(",\"reference\":")?;
-        match &f.reference {
-            Some(r) => {
-                w.write_str("{\"channel\":")?;
-                s(w, r.channel)?;
-                w.write_str(",\"label\":")?;
-                s(w, r.label)?;
-                w.write_char('}')?;
-            }
-            None => w.write_str("null")?,
-        }
-        w.write_str(",\"notes\":[")?;
-        for (j, n) in f.notes.iter().enumerate() {
-            if j > 0 {
-                w.write_char(',')?;
-            }
-            match n.paper_figure {
-                Some(x) => write!(w, "{{\"paperFigure\":{x},\"paper\":")?,
-                None => w.write_str("{\"paperFigure\":null,\"paper\":")?,
-            }
-            s(w, n.paper)?;
-            w.write_str(",\"model\":")?;
-            s(w, n.model)?;
-            w.write_char('}')?;
-        }
-        w.write_str("]}")?;
+        self.first = false;
+        json_str(self.w, key)?;
+        self.w.write_char(':')?;
+        value(self.w)?;
+        Ok(self)
     }
-    w.write_str("]}\n")
+
+    fn str(self, key: &str, value: &str) -> Result<Self, core::fmt::Error> {
+        self.with(key, |w| json_str(w, value))
+    }
+
+    fn num(self, key: &str, value: impl core::fmt::Display) -> Result<Self, core::fmt::Error> {
+        self.with(key, |w| write!(w, "{value}"))
+    }
+
+    fn end(self) -> core::fmt::Result {
+        self.w.write_char('}')
+    }
 }
 
 #[cfg(all(test, feature = "std"))]
