@@ -332,7 +332,12 @@ test.describe('compare 2WS and 4WS', () => {
     // Every parameter and option has a field.
     const schema = await page.evaluate(() => [...window.fourws.api.paramSchema(), ...window.fourws.api.optionSchema()].map((s) => s.name));
     expect(schema.length).toBeGreaterThan(40);
-    for (const name of schema) await expect(page.getByTestId(`param-${name}`)).toHaveCount(1);
+    for (const name of schema) {
+      // Each field, number or option, is described by its own message line (read out when it changes).
+      await expect(page.getByTestId(`param-${name}`)).toHaveCount(1);
+      await expect(page.getByTestId(`param-${name}`)).toHaveAttribute('aria-describedby', `param-msg-${name}`);
+      await expect(page.getByTestId(`param-msg-${name}`)).toHaveAttribute('aria-live', 'polite');
+    }
     await expect(panel).toContainText('kg·m²');
     await expect(panel).toContainText('N/rad');
 

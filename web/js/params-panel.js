@@ -141,40 +141,48 @@ export class ParamsPanel {
     }
   }
 
-  _numberField(spec) {
-    const name = spec.name;
+  /**
+   * A field's row: the label (symbol and headline) for `input`, `shown` (the input, with its unit
+   * if any), a line of detail and the field's message line, which the input names as its
+   * description (and which is read out when it changes). Registers the field; returns it.
+   */
+  _field(name, kind, spec, input, shown, sym, head, meta) {
     const row = el('div', 'param');
     row.dataset.name = name;
     const id = 'param-' + name;
     const label = el('label', 'param-label');
     label.htmlFor = id;
+    label.append(el('span', 'param-sym', sym), el('span', 'param-head', head));
+    input.id = id;
+    input.dataset.testid = id;
+    const msg = el('div', 'param-msg', '');
+    msg.id = 'param-msg-' + name;
+    msg.dataset.testid = msg.id;
+    msg.setAttribute('aria-live', 'polite');
+    input.setAttribute('aria-describedby', msg.id);
+    row.append(label, shown, el('div', 'param-meta', meta), msg);
+    const f = { name, kind, spec, row, input, msg, group: null };
+    this.fields.set(name, f);
+    return f;
+  }
+
+  _numberField(spec) {
+    const name = spec.name;
     const doc = String(spec.doc || '').trim();
     const cut = doc.indexOf('. ');
     const head = cut > 0 ? doc.slice(0, cut) : doc.replace(/\.$/, '');
     const tail = cut > 0 ? doc.slice(cut + 2) : '';
-    label.append(el('span', 'param-sym', spec.symbol || name), el('span', 'param-head', head));
     const input = el('input');
     input.type = 'number';
-    input.id = id;
-    input.dataset.testid = id;
     input.step = 'any';
     input.min = String(spec.min);
     input.max = String(spec.max);
     input.title = doc;
-    const unit = el('span', 'unit', spec.unit === '-' ? '' : spec.unit);
     const value = el('span', 'with-unit');
-    value.append(input, unit);
-    const meta = el('div', 'param-meta',
-      name + ' · range ' + rangeText(spec.min, spec.max) + (spec.unit === '-' ? '' : ' ' + spec.unit) +
-      ' · paper ' + numText(this.paper[name]) + (tail ? ' · ' + tail : ''));
-    const msg = el('div', 'param-msg', '');
-    msg.id = 'param-msg-' + name;
-    msg.dataset.testid = 'param-msg-' + name;
-    msg.setAttribute('aria-live', 'polite');
-    input.setAttribute('aria-describedby', msg.id);
-    row.append(label, value, meta, msg);
-    const f = { name, kind: 'number', spec, row, input, msg, group: null };
-    this.fields.set(name, f);
+    value.append(input, el('span', 'unit', spec.unit === '-' ? '' : spec.unit));
+    const meta = name + ' · range ' + rangeText(spec.min, spec.max) + (spec.unit === '-' ? '' : ' ' + spec.unit) +
+      ' · paper ' + numText(this.paper[name]) + (tail ? ' · ' + tail : '');
+    const f = this._field(name, 'number', spec, input, value, spec.symbol || name, head, meta);
     input.addEventListener('input', () => {
       const p = this._check();
       if (p && !this._same(p, this.applied)) this._say('Valid: press Enter or leave the field to apply it.', '');
@@ -183,35 +191,22 @@ export class ParamsPanel {
     input.addEventListener('keydown', (e) => {
       if (e.key === 'Enter') this._commit(name);
     });
-    return row;
+    return f.row;
   }
 
   _optionField(opt) {
     const name = opt.name;
-    const row = el('div', 'param');
-    row.dataset.name = name;
-    const id = 'param-' + name;
-    const label = el('label', 'param-label');
-    label.htmlFor = id;
-    label.append(el('span', 'param-sym', name), el('span', 'param-head', 'option'));
     const select = el('select');
-    select.id = id;
-    select.dataset.testid = id;
     for (const v of opt.values) {
       const o = el('option', '', v);
       o.value = v;
       select.append(o);
     }
     select.title = OPTION_DOCS[name] || '';
-    const meta = el('div', 'param-meta', (OPTION_DOCS[name] || '') + ' Paper: ' + this.paper[name] + '.');
-    const msg = el('div', 'param-msg', '');
-    msg.id = 'param-msg-' + name;
-    msg.dataset.testid = 'param-msg-' + name;
-    row.append(label, select, meta, msg);
-    const f = { name, kind: 'option', row, input: select, msg, group: null };
-    this.fields.set(name, f);
+    const meta = (OPTION_DOCS[name] || '') + ' Paper: ' + this.paper[name] + '.';
+    const f = this._field(name, 'option', null, select, select, name, 'option', meta);
     select.addEventListener('change', () => this._commit(name));
-    return row;
+    return f.row;
   }
 
   /** The fields as a parameter object; `bad` lists per-field problems (number, range). */
