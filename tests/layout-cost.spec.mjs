@@ -3,6 +3,8 @@
 // (style.css .live-text) that Chromium lays out by itself; without it every change of the time,
 // 20 times a second, laid out the whole page (~560 objects) and repainted it, 1.5-3 ms of the
 // main thread. Read from Chrome's own trace (CDP): every layout of a running page must be small.
+// And the regions whose text changes are layers of their own (style.css): a change re-records that
+// layer for the compositor, not the page's, which repainted with every change of the time.
 import { test, expect } from '@playwright/test';
 import { openPage } from './helpers/sim-page.mjs';
 
@@ -66,5 +68,49 @@ for (const [what, query] of [['one car', ''], ['compare mode, four cars', '?comp
     expect(dragging.length, 'layouts while dragging').toBeGreaterThan(10);
     const bigDrag = dragging.filter((l) => l.objects >= SMALL);
     expect(bigDrag, `layouts of ${SMALL}+ objects while the slider is dragged (the page has ${whole})`).toEqual([]);
+  });
+}
+
+/** How many times each of the page's composited layers painted while `act` ran: [{node, area, paints}]. */
+async function layerPaints(page, act) {
+  const cdp = await page.context().newCDPSession(page);
+  let layers = [];
+  cdp.on('LayerTree.layerTreeDidChange', (e) => {
+    if (e.layers) layers = e.layers;
+  });
+  await cdp.send('DOM.enable');
+  await cdp.send('LayerTree.enable');
+  await page.waitForTimeout(500);
+  const counts = () => new Map(layers.filter((l) => l.drawsContent).map((l) => [l.layerId, l]));
+  const before = counts();
+  await act();
+  const after = counts();
+  const ids = {};
+  const { root } = await cdp.send('DOM.getDocument');
+  for (const sel of ['#readouts', '#compare-readouts', '.topbar']) {
+    const { nodeId } = await cdp.send('DOM.querySelector', { nodeId: root.nodeId, selector: sel });
+    if (nodeId) ids[(await cdp.send('DOM.describeNode', { nodeId })).node.backendNodeId] = sel;
+  }
+  await cdp.detach();
+  return [...after.values()].map((l) => ({
+    node: ids[l.backendNodeId] || '', area: l.width * l.height,
+    paints: l.paintCount - (before.has(l.layerId) ? before.get(l.layerId).paintCount : 0),
+  }));
+}
+
+for (const [what, query, readouts] of [['one car', '?steer=2', '#readouts'],
+  ['compare mode, four cars', '?steer=2&compare=1&kls=-0.3,0,0.3,0.19', '#compare-readouts']]) {
+  test(`${what}: the running page's changing text repaints its own layers, not the page's`, async ({ page }) => {
+    await openPage(page, query);
+    await page.waitForTimeout(500);
+    const layers = await layerPaints(page, () => page.waitForTimeout(1500));
+    const page0 = layers.reduce((a, l) => (l.area > a.area ? l : a));
+    expect(page0.area, 'the largest layer is the page\'s (1280 × 720 at least)').toBeGreaterThanOrEqual(1280 * 720);
+    // The car turns: the readouts and the time change 20 times a second, each in its own layer.
+    expect(page0.paints, 'the page\'s own layer repainted while the text changed').toBeLessThanOrEqual(2);
+    const find = (sel) => layers.find((l) => l.node === sel);
+    expect(find(readouts), `${readouts} is a layer`).toBeTruthy();
+    expect(find(readouts).paints, `${readouts} repainted while running`).toBeGreaterThan(5);
+    expect(find('.topbar').paints, 'the top bar (the time) repainted while running').toBeGreaterThan(5);
   });
 }
