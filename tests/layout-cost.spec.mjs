@@ -114,3 +114,24 @@ for (const [what, query, readouts] of [['one car', '?steer=2', '#readouts'],
     expect(find('.topbar').paints, 'the top bar (the time) repainted while running').toBeGreaterThan(5);
   });
 }
+
+test('dragging the steering slider rewrites its number, not the unchanged direction beside it', async ({ page }) => {
+  await openPage(page, '?steer=2');
+  // Count the replacements of each text of the slider's value (each is laid out and painted again).
+  await page.evaluate(() => {
+    const value = document.querySelector('.slider-steer .slider-value .live-text');
+    window.__rewrites = [0, 0];
+    [value.children[0], value.children[2]].forEach((node, i) =>
+      new MutationObserver((records) => { window.__rewrites[i] += records.length; }).observe(node, { childList: true }));
+  });
+  const box = await page.getByTestId('steer').boundingBox();
+  const y = box.y + box.height / 2;
+  await page.mouse.move(box.x + box.width * 0.6, y);
+  await page.mouse.down();
+  for (let k = 0; k < 20; k++) await page.mouse.move(box.x + box.width * (0.6 + 0.3 * k / 20), y); // right of centre all along
+  await page.mouse.up();
+  const [number, direction] = await page.evaluate(() => window.__rewrites);
+  expect(number, 'the number, rewritten as it changes').toBeGreaterThan(5);
+  expect(direction, 'the direction ("right" throughout)').toBe(0);
+  await expect(page.locator('.slider-steer .slider-sub')).toHaveText(/right/);
+});

@@ -94,8 +94,10 @@ class Slider {
     if (v === this._shown) return;
     this._shown = v;
     const text = this.cfg.format(v);
-    this.mainEl.textContent = text.main;
-    this.subEl.textContent = text.sub ? '  ' + text.sub : '';
+    // Only what changed: setting the same text still replaces its node, laid out and painted again.
+    const sub = text.sub ? '  ' + text.sub : '';
+    if (this.mainEl.textContent !== text.main) this.mainEl.textContent = text.main;
+    if (this.subEl.textContent !== sub) this.subEl.textContent = sub;
     this.input.setAttribute('aria-valuetext', text.spoken);
     if (this.cfg.onShow) this.cfg.onShow(v, this);
   }
