@@ -135,3 +135,21 @@ test('dragging the steering slider rewrites its number, not the unchanged direct
   expect(direction, 'the direction ("right" throughout)').toBe(0);
   await expect(page.locator('.slider-steer .slider-sub')).toHaveText(/right/);
 });
+
+test('driving straight, the plots\' current values are not rewritten: only the time changes', async ({ page }) => {
+  await openPage(page, '');
+  await page.evaluate(() => {
+    window.__rewrites = {};
+    for (const id of ['plot-yaw-now', 'plot-ay-now', 'sim-time-text']) {
+      window.__rewrites[id] = 0;
+      new MutationObserver((records) => { window.__rewrites[id] += records.length; })
+        .observe(document.getElementById(id), { childList: true, characterData: true, subtree: true });
+    }
+  });
+  await page.waitForTimeout(1000);
+  const n = await page.evaluate(() => window.__rewrites);
+  expect(n['sim-time-text'], 'the time, 20 times a second').toBeGreaterThan(10);
+  expect(n['plot-yaw-now'], 'the yaw rate (0.00 deg/s throughout)').toBe(0);
+  expect(n['plot-ay-now'], 'the lateral acceleration (0.00 throughout)').toBe(0);
+  await expect(page.locator('#plot-yaw-now')).toHaveText('0.00 deg/s');
+});

@@ -422,14 +422,19 @@ function start(bridge) {
     canvas.dataset.trailPoints = String(trails[0].length);
     const t = bridge.latest(ch.t);
     simTime.dataset.value = String(t);
-    simTimeText.textContent = fixed(t, 2);
+    setText(simTimeText, fixed(t, 2));
     const r = bridge.latest(ch.r) * DEG_PER_RAD;
     const ay = bridge.latest(ch.ay);
     const beyond = (v, lim) => (v > 0 ? '> +' : '< −') + fixed(lim, 0);
-    yawNow.textContent = beyondRange('r', r / DEG_PER_RAD) ? beyond(r, PLAUSIBLE.r * DEG_PER_RAD) + ' deg/s (beyond the model\'s range)' :
-      (Number.isFinite(r) ? fixed(r, 2) : '—') + ' deg/s';
-    ayNow.textContent = beyondRange('ay', ay) ? beyond(ay, PLAUSIBLE.ay) + ' m/s² (beyond the model\'s range)' :
-      Number.isFinite(ay) ? fixed(ay, 2) + ' m/s² · ' + fixed(ay / 9.80665, 3) + ' g' : '— m/s²';
+    setText(yawNow, beyondRange('r', r / DEG_PER_RAD) ? beyond(r, PLAUSIBLE.r * DEG_PER_RAD) + ' deg/s (beyond the model\'s range)' :
+      (Number.isFinite(r) ? fixed(r, 2) : '—') + ' deg/s');
+    setText(ayNow, beyondRange('ay', ay) ? beyond(ay, PLAUSIBLE.ay) + ' m/s² (beyond the model\'s range)' :
+      Number.isFinite(ay) ? fixed(ay, 2) + ' m/s² · ' + fixed(ay / 9.80665, 3) + ' g' : '— m/s²');
+  }
+
+  /** Sets `el`'s text if it differs (the same text set again is still a new node, laid out and painted). */
+  function setText(el, text) {
+    if (el.textContent !== text) el.textContent = text;
   }
 
   // ---------- the address ----------
