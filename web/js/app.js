@@ -196,7 +196,7 @@ function start(bridge) {
   function showPhase(kl) {
     legendRear.classList.toggle('is-neg', kl < -1e-9);
     legendRear.classList.toggle('is-pos', kl > 1e-9);
-    legendRearText.textContent = kl < -1e-9 ? '(opposite phase)' : kl > 1e-9 ? '(same phase)' : '(2WS: fixed)';
+    setText(legendRearText, kl < -1e-9 ? '(opposite phase)' : kl > 1e-9 ? '(same phase)' : '(2WS: fixed)');
     view.dirty = true;
   }
 
