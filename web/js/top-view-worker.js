@@ -35,8 +35,15 @@ const paths = {
   },
 };
 
-function status(type, extra) {
-  postMessage({ type, camera: view.camera.mode, moving: view.cameraMoving, paths: view.overlayDrawn, ...extra });
+/** The camera's state and the paths drawn; with `buf`, the frame buffer handed back (transferred, not copied). */
+function status(type, buf) {
+  const m = { type, camera: view.camera.mode, moving: view.cameraMoving, paths: view.overlayDrawn };
+  if (buf) {
+    m.buf = buf;
+    postMessage(m, [buf.buffer]);
+  } else {
+    postMessage(m);
+  }
 }
 
 function handle(m) {
@@ -56,7 +63,7 @@ function handle(m) {
     case 'frame': {
       if (unpackFrame(m.buf, view, paths, trails)) view.dirty = true;
       view.draw();
-      status('drawn', { buf: m.buf });
+      status('drawn', m.buf);
       return;
     }
     case 'resize': {
