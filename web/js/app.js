@@ -17,6 +17,7 @@ import { Trail } from './trail.js';
 import { TopViewHost } from './top-view-host.js';
 import { PlotBuffer } from './plots.js';
 import { PlotsHost } from './plots-host.js';
+import { cssVar } from './offscreen.js';
 import { Readouts } from './readouts.js';
 import { Controls } from './controls.js';
 import { StatusBanner, BEYOND } from './status-banner.js';
@@ -81,8 +82,8 @@ function start(bridge) {
   history.setVehicles(1);
   const rootStyle = getComputedStyle(document.documentElement);
   const plotColours = {
-    yaw: rootStyle.getPropertyValue('--yaw').trim() || view.colours.vel,
-    ay: rootStyle.getPropertyValue('--ay').trim() || '#ff9f5a',
+    yaw: cssVar(rootStyle, '--yaw', view.colours.vel),
+    ay: cssVar(rootStyle, '--ay', '#ff9f5a'),
     vehicles: colours,
   };
   // The plots: drawn in a worker where the browser can (plots-host.js), else on the page.

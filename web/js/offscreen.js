@@ -1,5 +1,5 @@
 // What the top view's and the plots' hosts (top-view-host.js, plots-host.js) share: whether a canvas
-// can be drawn in a worker here, a canvas's size, and the snapshots a worker answers.
+// can be drawn in a worker here, a canvas's size, the page's CSS colours, and the snapshots a worker answers.
 
 /** Whether this browser can hand a canvas to a worker (HTMLCanvasElement.transferControlToOffscreen). */
 export function canDrawInWorker() {
@@ -21,6 +21,11 @@ export function measureCanvas(canvas, entry) {
     h = box.blockSize;
   }
   return { cssW, cssH, dpr, w, h };
+}
+
+/** A CSS custom property of computed `style` (main thread), or `fallback` where it is not set. */
+export function cssVar(style, name, fallback) {
+  return style.getPropertyValue(name).trim() || fallback;
 }
 
 /** Observes `canvas`'s size in device pixels where the browser can, else in CSS px. */

@@ -8,12 +8,8 @@
 
 import { PlotCanvas, PLOT_SPECS, Turns } from './plots.js';
 import {
-  BufferPool, canDrawInWorker, endWorker, measureCanvas, observeSize, replaceCanvas, Snapshots, startCanvasWorker,
+  BufferPool, canDrawInWorker, cssVar, endWorker, measureCanvas, observeSize, replaceCanvas, Snapshots, startCanvasWorker,
 } from './offscreen.js';
-
-function cssVar(style, name, fallback) {
-  return style.getPropertyValue(name).trim() || fallback;
-}
 
 /** The plots' colours and fonts, from the page's CSS (main thread only). */
 function plotStyle() {

@@ -17,7 +17,7 @@ import { Camera } from './camera.js';
 import { TrailPath } from './trail-path.js';
 import { clipSegment, dashSegment } from './dashes.js';
 import { CAR_FIELDS, MAX_CARS } from './top-view-frame.js';
-import { applySize } from './offscreen.js';
+import { applySize, cssVar } from './offscreen.js';
 
 const TAU = Math.PI * 2;
 const NO_DASH = [];
@@ -34,31 +34,26 @@ function newCar() {
   return { x: 0, y: 0, psi: 0, u: 0, v: 0, r: 0, deltaF: 0, deltaR: 0, kl: 0, speed: 0 };
 }
 
-function cssColour(style, name, fallback) {
-  const v = style.getPropertyValue(name).trim();
-  return v || fallback;
-}
-
 /** The view's colours and fonts from the page's CSS custom properties (main thread only). */
 export function viewStyle() {
   const style = getComputedStyle(document.documentElement);
-  const font = cssColour(style, '--font', 'system-ui, sans-serif');
+  const font = cssVar(style, '--font', 'system-ui, sans-serif');
   return {
     colours: {
-      ground: cssColour(style, '--ground', '#1a212c'),
-      gridMinor: cssColour(style, '--grid-minor', '#232c39'),
-      gridMajor: cssColour(style, '--grid-major', '#303c4d'),
-      text: cssColour(style, '--text', '#e7edf5'),
-      textDim: cssColour(style, '--text-dim', '#9aa8ba'),
-      trail: cssColour(style, '--trail', '#ffb020'),
-      front: cssColour(style, '--accent', '#ffd166'),
-      neg: cssColour(style, '--neg', '#ff4f8b'),
-      pos: cssColour(style, '--pos', '#2ec4f1'),
-      neutral: cssColour(style, '--neutral', '#a7b3c2'),
-      vel: cssColour(style, '--vel', '#7cf29c'),
-      centre: cssColour(style, '--centre', '#c39bff'),
-      panel: cssColour(style, '--panel', '#161e2a'),
-      line: cssColour(style, '--line', '#2a3647'),
+      ground: cssVar(style, '--ground', '#1a212c'),
+      gridMinor: cssVar(style, '--grid-minor', '#232c39'),
+      gridMajor: cssVar(style, '--grid-major', '#303c4d'),
+      text: cssVar(style, '--text', '#e7edf5'),
+      textDim: cssVar(style, '--text-dim', '#9aa8ba'),
+      trail: cssVar(style, '--trail', '#ffb020'),
+      front: cssVar(style, '--accent', '#ffd166'),
+      neg: cssVar(style, '--neg', '#ff4f8b'),
+      pos: cssVar(style, '--pos', '#2ec4f1'),
+      neutral: cssVar(style, '--neutral', '#a7b3c2'),
+      vel: cssVar(style, '--vel', '#7cf29c'),
+      centre: cssVar(style, '--centre', '#c39bff'),
+      panel: cssVar(style, '--panel', '#161e2a'),
+      line: cssVar(style, '--line', '#2a3647'),
     },
     font: '12px ' + font,
     fontSmall: '11px ' + font,

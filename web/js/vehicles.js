@@ -7,6 +7,7 @@
 // positive-phase colours, the fourth an amber that stands apart from them on the dark ground.
 
 import { fixed, signed } from './format.js';
+import { cssVar } from './offscreen.js';
 
 export const MAX_VEHICLES = 4;
 export const DEFAULT_KLS = [-0.3, 0, 0.3];
@@ -15,7 +16,7 @@ export const FALLBACK_COLOURS = ['#ff4f8b', '#a7b3c2', '#2ec4f1', '#edae49'];
 /** The slot colours from the CSS custom properties (with fallbacks). */
 export function vehicleColours() {
   const style = getComputedStyle(document.documentElement);
-  return FALLBACK_COLOURS.map((c, i) => style.getPropertyValue('--veh-' + i).trim() || c);
+  return FALLBACK_COLOURS.map((c, i) => cssVar(style, '--veh-' + i, c));
 }
 
 /** "Kl −0.30", "Kl 0 · 2WS", "Kl +0.30": the legend text of a ratio. */
