@@ -137,6 +137,23 @@ export class BufferPool {
   }
 }
 
+/**
+ * What a copy kept in a worker lacks of a list that grows at its end and is sometimes cleared (a
+ * trail, the plots' samples): the list has been cleared `epoch` times, has had `total` items
+ * appended since, and keeps the newest `count`; `mark` ({epoch, total}) is what the copy was last
+ * sent. Whether the copy must clear and take all `count` again (the list was cleared since, or
+ * more arrived than it keeps), and how many of the newest items to send.
+ */
+export function mustResend(mark, epoch, total, count) {
+  const fresh = total - mark.total;
+  return mark.epoch !== epoch || fresh > count || fresh < 0;
+}
+
+/** See mustResend: the number of newest items to send. */
+export function unsentCount(mark, epoch, total, count) {
+  return mustResend(mark, epoch, total, count) ? count : total - mark.total;
+}
+
 /** Sets a drawing's size (CSS px, device pixel ratio, backing store in device px) and its canvas's. */
 export function applySize(target, cssW, cssH, dpr, w, h) {
   target.cssW = Math.max(1, cssW);

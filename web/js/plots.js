@@ -11,7 +11,7 @@
 // columns), keeping every extreme that would stand out of the drawn line by half a pixel.
 
 import { G, DEG_PER_RAD } from './format.js';
-import { applySize } from './offscreen.js';
+import { applySize, mustResend, unsentCount } from './offscreen.js';
 
 /** The two plots: what each shows and how its axes read. */
 export const PLOT_SPECS = [
@@ -136,14 +136,7 @@ export class PlotBuffer {
 
   /** Numbers writeNew() needs: 2, then per sample its time and each vehicle's two values. */
   newLength(mark) {
-    const fresh = this._unsent(mark);
-    return 2 + (fresh < 0 ? -fresh - 1 : fresh) * (1 + 2 * this.vehicles);
-  }
-
-  _unsent(mark) {
-    const fresh = this.total - mark.total;
-    if (mark.epoch !== this.epoch || fresh > this.count || fresh < 0) return -this.count - 1; // again from the start
-    return fresh;
+    return 2 + unsentCount(mark, this.epoch, this.total, this.count) * (1 + 2 * this.vehicles);
   }
 
   /**
@@ -151,9 +144,8 @@ export class PlotBuffer {
    * [restart (1/0), n, n × (t, yaw of each vehicle, ay of each vehicle)], the newest n samples.
    */
   writeNew(out, mark) {
-    const fresh = this._unsent(mark);
-    const n = fresh < 0 ? -fresh - 1 : fresh;
-    out[0] = fresh < 0 ? 1 : 0;
+    const n = unsentCount(mark, this.epoch, this.total, this.count);
+    out[0] = mustResend(mark, this.epoch, this.total, this.count) ? 1 : 0;
     out[1] = n;
     let k = 2;
     for (let i = this.capacity - n; i < this.capacity; i++) {

@@ -8,6 +8,8 @@
 //   then, per car slot  the path driven: reset (1: clear first), count, count × [x, y], the points
 //                       kept since the last frame (all of them after a reset; trail.js)
 
+import { mustResend, unsentCount } from './offscreen.js';
+
 /** A car's fields, as TopView's cars hold them and as the sample channels are named (sim-bridge.js). */
 export const CAR_FIELDS = ['x', 'y', 'psi', 'u', 'v', 'r', 'deltaF', 'deltaR', 'kl', 'speed'];
 export const MAX_CARS = 4;
@@ -43,26 +45,19 @@ export function unpackFrame(buf, view, paths, trails) {
   return buf[0] !== 0;
 }
 
-/** Per trail, what the worker already has: {epoch, pushed} (see packFrame). */
+/** Per trail, what the worker already has: {epoch, total} (see packFrame, offscreen.js mustResend). */
 export function newTrailMarks() {
   const marks = [];
-  for (let v = 0; v < MAX_CARS; v++) marks.push({ epoch: -1, pushed: 0 });
+  for (let v = 0; v < MAX_CARS; v++) marks.push({ epoch: -1, total: 0 });
   return marks;
-}
-
-/** Points of trail `t` not yet sent, and whether the worker must clear its copy first. */
-function unsent(t, mark) {
-  const fresh = t.pushed - mark.pushed;
-  if (t.epoch !== mark.epoch || fresh > t.length || fresh < 0) return -t.length - 1; // reset: all of them
-  return fresh;
 }
 
 /** Numbers packFrame will write. */
 export function frameLength(paths, points, trails, marks) {
   let n = PATHS_AT + 3 + (paths ? Math.min(paths.cars, MAX_CARS) * points * 2 : 0);
   for (let v = 0; v < MAX_CARS; v++) {
-    const u = unsent(trails[v], marks[v]);
-    n += 2 + 2 * (u < 0 ? -u - 1 : u);
+    const t = trails[v];
+    n += 2 + 2 * unsentCount(marks[v], t.epoch, t.pushed, t.length);
   }
   return n;
 }
@@ -93,9 +88,8 @@ export function packFrame(buf, dirty, cars, paths, points, trails, marks) {
   }
   for (let v = 0; v < MAX_CARS; v++) {
     const t = trails[v], mark = marks[v];
-    const u = unsent(t, mark);
-    const count = u < 0 ? -u - 1 : u;
-    buf[k++] = u < 0 ? 1 : 0;
+    const count = unsentCount(mark, t.epoch, t.pushed, t.length);
+    buf[k++] = mustResend(mark, t.epoch, t.pushed, t.length) ? 1 : 0;
     buf[k++] = count;
     for (let i = t.length - count; i < t.length; i++) {
       const j = t.index(i);
@@ -103,7 +97,7 @@ export function packFrame(buf, dirty, cars, paths, points, trails, marks) {
       buf[k++] = t.y[j];
     }
     mark.epoch = t.epoch;
-    mark.pushed = t.pushed;
+    mark.total = t.pushed;
   }
   return k;
 }
