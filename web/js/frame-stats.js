@@ -1,8 +1,7 @@
 // Main-thread time of the frame loop's own work, measured with performance.now() around it: the
 // physics (the one wasm call and reading its samples), the prediction, the top view (handing its
-// frame to the worker that draws it, or drawing it where there is none), the plots
-// (including uPlot's drawing, which it defers to a microtask: the frame ends after that) and the
-// rest (readouts).
+// frame to the worker that draws it, or drawing it where there is none), the plots (the same) and
+// the rest (readouts).
 // Kept in ring buffers (no allocation per frame) and read by `npm run bench` (bench/wasm-bench.mjs)
 // through window.fourws.frameStats(), which returns {frames, medianMs, p99Ms, maxMs, meanMs,
 // parts: {physics, prediction, view, plots, other} (each {medianMs, p99Ms}), samplesMs}.

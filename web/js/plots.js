@@ -312,7 +312,7 @@ const minus = (text) => text.replace('-', '−');
  *
  * spec: {yLabel, floor (the range is at least ±floor), series ('yaw' | 'ay': the PlotBuffer's),
  *        second: {label, perUnit (plotted units per right-axis unit)}, unit (the cursor's value text)}
- * style: {axis, grid, tick, text, font, labelFont, cursor} colours and CSS fonts
+ * style: {background, axis, grid, tick, cursor} colours and {font, labelFont} CSS fonts (plots-host.js plotStyle)
  */
 export class PlotCanvas {
   constructor(canvas, spec, style) {
@@ -484,13 +484,13 @@ export class PlotCanvas {
       ctx.stroke(decimatedPath(u, 1, first, buffer.capacity - 1).stroke);
     }
     ctx.restore();
-    this._drawCursor(buffer, series, left, plotW, X, Y, first);
+    this._drawCursor(buffer, series, left, plotW, bottom, X, Y, first);
   }
 
   /** The pointer's time: a line, a dot on each trace, and the values (nearest sample). */
-  _drawCursor(buffer, series, left, plotW, X, Y, first) {
+  _drawCursor(buffer, series, left, plotW, bottom, X, Y, first) {
     const c = this.cursor;
-    if (!c || first >= buffer.capacity || c.x < left || c.x > left + plotW || c.y < TOP_PX || c.y > TOP_PX + (this.cssH - TOP_PX - X_AXIS_PX - AXIS_LABEL_PX)) return;
+    if (!c || first >= buffer.capacity || c.x < left || c.x > left + plotW || c.y < TOP_PX || c.y > bottom) return;
     const ctx = this.ctx, st = this.style, t = buffer.t;
     const want = buffer.xMin + (c.x - left) / plotW * (buffer.xMax - buffer.xMin);
     // The nearest sample: t ascends.
@@ -508,7 +508,7 @@ export class PlotCanvas {
     ctx.setLineDash([3, 3]);
     ctx.beginPath();
     ctx.moveTo(x, TOP_PX);
-    ctx.lineTo(x, TOP_PX + (this.cssH - TOP_PX - X_AXIS_PX - AXIS_LABEL_PX));
+    ctx.lineTo(x, bottom);
     ctx.stroke();
     ctx.setLineDash([]);
     ctx.font = st.font;
