@@ -665,30 +665,23 @@ function start(bridge) {
       banner.error('The image could not be made.', errorText(e));
     }
   }
-  $('export-png-view').addEventListener('click', async () => {
+  /** A click that exports `snapshot()`'s image (from a worker or the page's canvas) drawn at `source.dpr`. */
+  const exportImage = (snapshot, source, title, name) => async () => {
     let image;
     try {
-      image = await view.snapshot(); // the view as drawn now, from the worker or the page's canvas
+      image = await snapshot();
     } catch (e) {
       banner.error('The image could not be made.', errorText(e));
       return;
     }
-    exportPng(image, 'fourws · top view (to scale, seen from above; X = start heading, Y to its right)', 'fourws-top-view', view.dpr);
-  });
-  const exportPlot = (k, title, name) => async () => {
-    let image;
-    try {
-      image = await plots.snapshot(k); // with every sample so far, from the worker or the page's canvas
-    } catch (e) {
-      banner.error('The image could not be made.', errorText(e));
-      return;
-    }
-    exportPng(image, title, name, plots.dpr);
+    exportPng(image, title, name, source.dpr);
   };
-  $('export-png-yaw').addEventListener('click',
-    exportPlot(0, 'fourws · yaw rate r (deg/s, right axis rad/s) against simulated time (s)', 'fourws-yaw-rate'));
-  $('export-png-ay').addEventListener('click',
-    exportPlot(1, 'fourws · lateral acceleration ay (m/s², right axis g) against simulated time (s)', 'fourws-lat-accel'));
+  $('export-png-view').addEventListener('click', exportImage(() => view.snapshot(), view, // the view as drawn now
+    'fourws · top view (to scale, seen from above; X = start heading, Y to its right)', 'fourws-top-view'));
+  $('export-png-yaw').addEventListener('click', exportImage(() => plots.snapshot(0), plots, // with every sample so far
+    'fourws · yaw rate r (deg/s, right axis rad/s) against simulated time (s)', 'fourws-yaw-rate'));
+  $('export-png-ay').addEventListener('click', exportImage(() => plots.snapshot(1), plots,
+    'fourws · lateral acceleration ay (m/s², right axis g) against simulated time (s)', 'fourws-lat-accel'));
 
   $('copy-link').addEventListener('click', async () => {
     address.flush();
