@@ -20,6 +20,7 @@
 // page computes the paths itself, as before, in the frame.
 
 import { dashPolyline } from './dashes.js';
+import { MAX_CARS } from './top-view-frame.js';
 
 export const HORIZON_S = 5;
 // 51 points over 5 s: 200 evaluations a car, within 1 mm of the 1 ms path from 5 m/s up (the
@@ -29,7 +30,6 @@ const LINGER_MS = 700; // a keyboard change keeps the prediction up this long
 const DASH_PX = 7; // dashes and gaps, CSS px (cut by dashes.js, not setLineDash)
 const GAP_PX = 6;
 const NO_DASH = [];
-const MAX_CARS = 4;
 
 /**
  * Strokes the predicted paths of the cars `view` shows, dashed, with a ring where each ends: `src`
