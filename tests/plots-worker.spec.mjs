@@ -3,7 +3,7 @@
 // itself, and where canvases cannot go to a worker, or the worker fails, the page draws them.
 import { test, expect } from '@playwright/test';
 import { watchPage } from './helpers/page-watch.mjs';
-import { grabPlot, grabPng, differsFrom, pixelsOf, workerAndPage } from './helpers/canvas-pixels.mjs';
+import { blockWorker, grabPlot, grabPng, differsFrom, pixelsOf, workerAndPage } from './helpers/canvas-pixels.mjs';
 import { openPage, pauseAndSettle, setRunning } from './helpers/sim-page.mjs';
 
 const YAW = [0x7c, 0xf2, 0x9c]; // --yaw, the single car's yaw-rate trace
@@ -103,11 +103,7 @@ test('where canvases cannot go to a worker the page draws the same plots itself'
 });
 
 test('if the plots\' worker fails, the page draws them on fresh canvases and keeps going', async ({ page }) => {
-  await page.route('**/js/plots-worker.js', (route) => route.abort());
-  const warnings = [];
-  page.on('console', (m) => {
-    if (m.type() === 'warning') warnings.push(m.text());
-  });
+  const warnings = await blockWorker(page, 'plots-worker.js');
   await aTurn(page);
   await expect.poll(async () => (await grabPlot(page, 0)).worker).toBe(false);
   expect(warnings.join('\n')).toContain('the plots worker failed, drawing on the page');

@@ -3,7 +3,7 @@
 // worker, or the worker fails, the page draws the view on its own canvas instead.
 import { test, expect } from '@playwright/test';
 import { watchPage } from './helpers/page-watch.mjs';
-import { grabPlot, grabTopView, differsFrom, pixelsOf, workerAndPage } from './helpers/canvas-pixels.mjs';
+import { blockWorker, grabPlot, grabTopView, differsFrom, pixelsOf, workerAndPage } from './helpers/canvas-pixels.mjs';
 import { openPage, pauseAndSettle } from './helpers/sim-page.mjs';
 
 const canvasOf = (page) => page.getByTestId('top-view');
@@ -80,11 +80,7 @@ test('where the canvas cannot go to a worker the page draws the same view itself
 });
 
 test('if the top view\'s worker fails, the page draws on a fresh canvas and keeps going', async ({ page }) => {
-  await page.route('**/js/top-view-worker.js', (route) => route.abort());
-  const warnings = [];
-  page.on('console', (m) => {
-    if (m.type() === 'warning') warnings.push(m.text());
-  });
+  const warnings = await blockWorker(page, 'top-view-worker.js');
   await atStart(page);
   await expect.poll(async () => (await grabTopView(page)).worker).toBe(false);
   expect(warnings.join('\n')).toContain('the top view worker failed, drawing on the page');

@@ -18,6 +18,19 @@ export async function workerAndPage(browser, baseURL) {
   return { context, inWorker, onPage };
 }
 
+/**
+ * Makes the worker script `file` (in js/) fail to load, so that the page must draw on its own;
+ * returns the page's console warnings, collected as they come (the fall-back says why in one).
+ */
+export async function blockWorker(page, file) {
+  await page.route('**/js/' + file, (route) => route.abort());
+  const warnings = [];
+  page.on('console', (m) => {
+    if (m.type() === 'warning') warnings.push(m.text());
+  });
+  return warnings;
+}
+
 async function grab(page, which, k, png) {
   return page.evaluate(async ([which, k, png]) => {
     const source = which === 'view' ? window.fourws.topView() : which === 'plot' ? window.fourws.plots(k) :
