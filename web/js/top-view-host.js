@@ -83,7 +83,7 @@ export class TopViewHost {
     // before leaving the page, which would abort the worker's module requests still in flight.
     this.ready = new Promise((resolve) => (this._ready = resolve));
     this._resize = new ResizeObserver((entries) => this._onResize(entries[entries.length - 1]));
-    this._observe();
+    observeSize(this._resize, this.canvas);
     this._measureLegend();
     if (useWorker) this._startWorker();
     if (!this._worker) this._startLocal();
@@ -116,10 +116,6 @@ export class TopViewHost {
   /** Device pixels per CSS pixel of the canvas. */
   get dpr() {
     return this.size.dpr;
-  }
-
-  _observe() {
-    observeSize(this._resize, this.canvas);
   }
 
   _startLocal() {
