@@ -115,41 +115,47 @@ for (const [what, query, readouts] of [['one car', '?steer=2', '#readouts'],
   });
 }
 
+/**
+ * Counts, from now on, each replacement of the text of the element each selector picks (a
+ * replaced text is laid out and painted again, even if it reads the same): read with rewrites().
+ */
+async function watchRewrites(page, selectors) {
+  await page.evaluate((sels) => {
+    window.__rewrites = {};
+    for (const sel of sels) {
+      window.__rewrites[sel] = 0;
+      new MutationObserver((records) => { window.__rewrites[sel] += records.length; })
+        .observe(document.querySelector(sel), { childList: true, characterData: true, subtree: true });
+    }
+  }, selectors);
+}
+
+const rewrites = (page) => page.evaluate(() => window.__rewrites);
+
 test('dragging the steering slider rewrites its number, not the unchanged direction beside it', async ({ page }) => {
   await openPage(page, '?steer=2');
-  // Count the replacements of each text of the slider's value (each is laid out and painted again).
-  await page.evaluate(() => {
-    const value = document.querySelector('.slider-steer .slider-value .live-text');
-    window.__rewrites = [0, 0];
-    [value.children[0], value.children[2]].forEach((node, i) =>
-      new MutationObserver((records) => { window.__rewrites[i] += records.length; }).observe(node, { childList: true }));
-  });
+  const number = '.slider-steer .slider-value .live-text > :first-child';
+  const direction = '.slider-steer .slider-value .slider-sub';
+  await watchRewrites(page, [number, direction]);
   const box = await page.getByTestId('steer').boundingBox();
   const y = box.y + box.height / 2;
   await page.mouse.move(box.x + box.width * 0.6, y);
   await page.mouse.down();
   for (let k = 0; k < 20; k++) await page.mouse.move(box.x + box.width * (0.6 + 0.3 * k / 20), y); // right of centre all along
   await page.mouse.up();
-  const [number, direction] = await page.evaluate(() => window.__rewrites);
-  expect(number, 'the number, rewritten as it changes').toBeGreaterThan(5);
-  expect(direction, 'the direction ("right" throughout)').toBe(0);
-  await expect(page.locator('.slider-steer .slider-sub')).toHaveText(/right/);
+  const n = await rewrites(page);
+  expect(n[number], 'the number, rewritten as it changes').toBeGreaterThan(5);
+  expect(n[direction], 'the direction ("right" throughout)').toBe(0);
+  await expect(page.locator(direction)).toHaveText(/right/);
 });
 
 test('driving straight, the plots\' current values are not rewritten: only the time changes', async ({ page }) => {
   await openPage(page, '');
-  await page.evaluate(() => {
-    window.__rewrites = {};
-    for (const id of ['plot-yaw-now', 'plot-ay-now', 'sim-time-text']) {
-      window.__rewrites[id] = 0;
-      new MutationObserver((records) => { window.__rewrites[id] += records.length; })
-        .observe(document.getElementById(id), { childList: true, characterData: true, subtree: true });
-    }
-  });
+  await watchRewrites(page, ['#plot-yaw-now', '#plot-ay-now', '#sim-time-text']);
   await page.waitForTimeout(1000);
-  const n = await page.evaluate(() => window.__rewrites);
-  expect(n['sim-time-text'], 'the time, 20 times a second').toBeGreaterThan(10);
-  expect(n['plot-yaw-now'], 'the yaw rate (0.00 deg/s throughout)').toBe(0);
-  expect(n['plot-ay-now'], 'the lateral acceleration (0.00 throughout)').toBe(0);
+  const n = await rewrites(page);
+  expect(n['#sim-time-text'], 'the time, 20 times a second').toBeGreaterThan(10);
+  expect(n['#plot-yaw-now'], 'the yaw rate (0.00 deg/s throughout)').toBe(0);
+  expect(n['#plot-ay-now'], 'the lateral acceleration (0.00 throughout)').toBe(0);
   await expect(page.locator('#plot-yaw-now')).toHaveText('0.00 deg/s');
 });

@@ -4,7 +4,7 @@
 // top view's data-prediction-paths (paths drawn in its last frame); one test compares pixels.
 import { test, expect } from '@playwright/test';
 import { watchPage } from './helpers/page-watch.mjs';
-import { grabTopView } from './helpers/canvas-pixels.mjs';
+import { grabTopView, pixelsOf } from './helpers/canvas-pixels.mjs';
 import { openPage, pauseAndSettle } from './helpers/sim-page.mjs';
 
 const snapshot = (page) => page.evaluate(() => window.fourws.prediction());
@@ -45,7 +45,7 @@ async function setAlways(page, on) {
 
 async function canvasPixels(page) {
   await grabTopView(page);
-  return page.evaluate(() => Array.from(window.topViewPixels.data));
+  return pixelsOf(page, 'topViewPixels');
 }
 
 /** Compare mode, four cars steering 2°, paused, prediction "Always": the snapshot once four paths are drawn. */
