@@ -159,3 +159,77 @@ test('driving straight, the plots\' current values are not rewritten: only the t
   expect(n['#plot-ay-now'], 'the lateral acceleration (0.00 throughout)').toBe(0);
   await expect(page.locator('#plot-yaw-now')).toHaveText('0.00 deg/s');
 });
+
+// A text node replaced (textContent =) needs a style recalculation as well as a layout; the same
+// node with new data (live-text.js) only the layout.
+for (const [what, query, readouts] of [['one car', '?steer=2', '#readouts'],
+  ['compare mode, four cars', '?steer=2&compare=1&kls=-0.3,0,0.3,0.19', '#compare-readouts']]) {
+  test(`${what}: the running readouts, time and plot values change their text in place, replacing no node`, async ({ page }) => {
+    await openPage(page, query);
+    await page.waitForTimeout(300); // every readout has had its first text
+    const kinds = await page.evaluate(async (sels) => {
+      const n = { childList: 0, characterData: 0 };
+      const obs = new MutationObserver((records) => {
+        for (const r of records) n[r.type]++;
+      });
+      for (const sel of sels) obs.observe(document.querySelector(sel), { childList: true, characterData: true, subtree: true });
+      await new Promise((r) => setTimeout(r, 1000));
+      obs.disconnect();
+      return n;
+    }, [readouts, '#sim-time-text', '#plot-yaw-now', '#plot-ay-now']);
+    expect(kinds.characterData, 'texts changed in 1 s of a turn').toBeGreaterThan(20);
+    expect(kinds.childList, 'text nodes replaced').toBe(0);
+  });
+}
+
+test('dragging a slider writes the address once it stops, not while it moves; a long drag now and then', async ({ page }) => {
+  await openPage(page, '');
+  await page.evaluate(() => {
+    window.__writes = [];
+    const replace = history.replaceState.bind(history);
+    history.replaceState = (s, t, url) => {
+      window.__writes.push({ at: performance.now(), url: String(url) });
+      return replace(s, t, url);
+    };
+  });
+  const box = await page.getByTestId('steer').boundingBox();
+  const y = box.y + box.height / 2, x0 = box.x + box.width * 0.5;
+  const drag = async (ms) => {
+    await page.mouse.move(x0, y);
+    await page.mouse.down();
+    const t0 = Date.now();
+    for (let k = 0; Date.now() - t0 < ms; k++) {
+      await page.mouse.move(x0 + box.width * (0.05 + 0.1 * Math.abs(Math.sin(k / 7))), y);
+      await page.waitForTimeout(30);
+    }
+    await page.mouse.up();
+  };
+  await drag(1200);
+  const during = await page.evaluate(() => window.__writes.length);
+  expect(during, 'addresses written while the slider moved for 1.2 s').toBe(0);
+  await expect.poll(() => page.evaluate(() => window.__writes.length), { timeout: 3000 }).toBe(1);
+  const steer = await page.getByTestId('steer').inputValue();
+  expect(new URL(page.url()).searchParams.get('steer'), 'the address holds where the slider stopped').toBe(steer);
+
+  await page.evaluate(() => (window.__writes = []));
+  await drag(5000);
+  const long = await page.evaluate(() => window.__writes.length);
+  expect(long, 'addresses written in a 5 s drag (every 2 s or so)').toBeGreaterThanOrEqual(1);
+  expect(long, 'addresses written in a 5 s drag (every 2 s or so)').toBeLessThanOrEqual(3);
+});
+
+test('a change not yet in the address is written when the window loses focus or the page is left', async ({ page }) => {
+  await openPage(page, '');
+  for (const event of ['blur', 'pagehide']) {
+    await page.getByTestId('steer').focus();
+    await page.keyboard.press('ArrowRight');
+    const value = await page.getByTestId('steer').inputValue();
+    const [before, after] = await page.evaluate((ev) => {
+      const b = new URLSearchParams(location.search).get('steer');
+      dispatchEvent(new Event(ev));
+      return [b, new URLSearchParams(location.search).get('steer')];
+    }, event);
+    expect(before, `${event}: not written yet (the settings are still for 300 ms first)`).not.toBe(value);
+    expect(after, `${event}: written at once`).toBe(value);
+  }
+});

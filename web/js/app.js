@@ -29,6 +29,7 @@ import { ParamsPanel } from './params-panel.js';
 import { WideRange } from './wide-range.js';
 import { makeFastForward } from './fast-forward.js';
 import { FrameStats } from './frame-stats.js';
+import { setLiveText } from './live-text.js';
 import { Prediction } from './prediction.js';
 import { parseQuery, buildQuery, AddressWriter, errorText } from './url-state.js';
 import { download, composePng, scenarioConfig, fileNum } from './export.js';
@@ -197,7 +198,7 @@ function start(bridge) {
   function showPhase(kl) {
     legendRear.classList.toggle('is-neg', kl < -1e-9);
     legendRear.classList.toggle('is-pos', kl > 1e-9);
-    setText(legendRearText, kl < -1e-9 ? '(opposite phase)' : kl > 1e-9 ? '(same phase)' : '(2WS: fixed)');
+    setLiveText(legendRearText, kl < -1e-9 ? '(opposite phase)' : kl > 1e-9 ? '(same phase)' : '(2WS: fixed)');
     view.dirty = true;
   }
 
@@ -423,19 +424,14 @@ function start(bridge) {
     canvas.dataset.trailPoints = String(trails[0].length);
     const t = bridge.latest(ch.t);
     simTime.dataset.value = String(t);
-    setText(simTimeText, fixed(t, 2));
+    setLiveText(simTimeText, fixed(t, 2));
     const r = bridge.latest(ch.r) * DEG_PER_RAD;
     const ay = bridge.latest(ch.ay);
     const beyond = (v, lim) => (v > 0 ? '> +' : '< −') + fixed(lim, 0);
-    setText(yawNow, beyondRange('r', r / DEG_PER_RAD) ? beyond(r, PLAUSIBLE.r * DEG_PER_RAD) + ' deg/s (beyond the model\'s range)' :
+    setLiveText(yawNow, beyondRange('r', r / DEG_PER_RAD) ? beyond(r, PLAUSIBLE.r * DEG_PER_RAD) + ' deg/s (beyond the model\'s range)' :
       (Number.isFinite(r) ? fixed(r, 2) : '—') + ' deg/s');
-    setText(ayNow, beyondRange('ay', ay) ? beyond(ay, PLAUSIBLE.ay) + ' m/s² (beyond the model\'s range)' :
+    setLiveText(ayNow, beyondRange('ay', ay) ? beyond(ay, PLAUSIBLE.ay) + ' m/s² (beyond the model\'s range)' :
       Number.isFinite(ay) ? fixed(ay, 2) + ' m/s² · ' + fixed(ay / 9.80665, 3) + ' g' : '— m/s²');
-  }
-
-  /** Sets `el`'s text if it differs (the same text set again is still a new node, laid out and painted). */
-  function setText(el, text) {
-    if (el.textContent !== text) el.textContent = text;
   }
 
   // ---------- the address ----------
@@ -488,6 +484,12 @@ function start(bridge) {
     };
   }
   const address = new AddressWriter(() => buildQuery(settings(), urlCtx));
+  // Before the address can be read or lost: a reload or closed tab, a click into the address bar.
+  const flushPending = () => {
+    if (address.pending) address.flush();
+  };
+  addEventListener('pagehide', flushPending);
+  addEventListener('blur', flushPending);
   let started = false;
   function changed() {
     if (started) address.schedule();

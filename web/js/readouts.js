@@ -7,6 +7,7 @@
 
 import { fixed, signed, signedAdaptive, side, DASH, DEG_PER_RAD, G } from './format.js';
 import { klLabel } from './vehicles.js';
+import { setLiveText } from './live-text.js';
 
 function el(tag, cls, text) {
   const e = document.createElement(tag);
@@ -167,7 +168,7 @@ export class Readouts {
   _text(it, elKey, lastKey, text) {
     if (it.last[lastKey] !== text) {
       it.last[lastKey] = text;
-      it[elKey].textContent = text;
+      setLiveText(it[elKey], text);
     }
   }
 }
@@ -279,7 +280,7 @@ export class CompareReadouts {
       if (c.def.testid === 'radius' && Number.isFinite(v) && Math.abs(v) >= 10000) text += ' km';
       if (text !== c.text) {
         c.text = text;
-        c.num.textContent = text;
+        setLiveText(c.num, text);
       }
     }
   }

@@ -3,6 +3,7 @@
 // arrow keys move by one step, Page Up/Down by a tenth of the range, Home/End to the ends.
 
 import { fixed, signed, side, MINUS } from './format.js';
+import { setLiveText } from './live-text.js';
 
 function el(tag, cls, text) {
   const e = document.createElement(tag);
@@ -96,8 +97,8 @@ class Slider {
     const text = this.cfg.format(v);
     // Only what changed: setting the same text still replaces its node, laid out and painted again.
     const sub = text.sub ? '  ' + text.sub : '';
-    if (this.mainEl.textContent !== text.main) this.mainEl.textContent = text.main;
-    if (this.subEl.textContent !== sub) this.subEl.textContent = sub;
+    setLiveText(this.mainEl, text.main);
+    setLiveText(this.subEl, sub);
     this.input.setAttribute('aria-valuetext', text.spoken);
     if (this.cfg.onShow) this.cfg.onShow(v, this);
   }

@@ -237,30 +237,42 @@ export function buildQuery(s, ctx) {
   return q.length ? '?' + q.join('&') : '';
 }
 
-/** Rewrites the address (history.replaceState) at most every `everyMs`, with the latest query. */
+/**
+ * Rewrites the address (history.replaceState) with the latest query once the settings have been
+ * still for `quietMs`, and at least every `maxWaitMs` while they keep changing (a long drag).
+ * Each replaceState costs the page milliseconds (Chromium loads and renders the SVG favicon again
+ * for it), so a dragged slider should not write four times a second. `flush()` writes at once:
+ * the page calls it before the address is read (copy link) or the page is left (pagehide, blur).
+ */
 export class AddressWriter {
-  constructor(build, everyMs = 250) {
+  constructor(build, { quietMs = 300, maxWaitMs = 2000 } = {}) {
     this.build = build;
-    this.everyMs = everyMs;
+    this.quietMs = quietMs;
+    this.maxWaitMs = maxWaitMs;
     this.timer = 0;
-    this.lastWrite = 0;
+    this.firstPending = 0;
+  }
+
+  /** Whether a change has not been written yet. */
+  get pending() {
+    return this.timer !== 0;
   }
 
   schedule() {
-    if (this.timer) return;
-    const wait = Math.max(0, this.lastWrite + this.everyMs - performance.now());
-    // Then in the main thread's idle time between frames (replaceState takes milliseconds: while
-    // a slider is dragged it would otherwise land in front of a frame a few times a second).
+    const now = performance.now();
+    if (!this.timer) this.firstPending = now;
+    else if (now - this.firstPending >= this.maxWaitMs) return; // overdue: written when this timer fires
+    else clearTimeout(this.timer);
+    // Then in the main thread's idle time between frames, not in front of one.
     this.timer = setTimeout(() => {
       if (typeof requestIdleCallback === 'function') requestIdleCallback(() => this.flush(), { timeout: 1000 });
       else this.flush();
-    }, wait);
+    }, this.quietMs);
   }
 
   flush() {
     if (this.timer) clearTimeout(this.timer);
     this.timer = 0;
-    this.lastWrite = performance.now();
     let query;
     try {
       query = this.build();
