@@ -2,8 +2,8 @@
 //   ?steer=2&kl=-0.3&speed=25&preset=saw&amp=3&timescale=2&compare=1&kls=-0.3,0,0.3,0.19&vis=1,0,1,1
 //    &p.mass_sprung_kg=1300&p.tyre_model=saturate
 // (parameters and the three model options by their schema names). The page rewrites the address
-// with history.replaceState, at most a few times a second, whenever a setting changes; opening such
-// an address restores the settings.
+// with history.replaceState once a changed setting has been still for a moment (AddressWriter);
+// opening such an address restores the settings.
 //
 // Parsing never trusts the address: each value is checked against the schemas (inputSchema,
 // paramSchema / optionSchema ranges, then validateParams on the whole parameter set for the
