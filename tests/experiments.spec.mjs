@@ -310,6 +310,26 @@ test('controls: speed, amplitude, car preset and an added Kl, by keyboard too; s
   watch.expectClean();
 });
 
+test('moving the speed slider writes the address once the settings settle, not at every step', async ({ page, baseURL }) => {
+  const watch = await watchPage(page, baseURL);
+  await page.goto('./experiments.html?input=ramp&speed=20');
+  await waitReady(page, watch, 'ramp');
+  await page.evaluate(() => {
+    window.__writes = 0;
+    const replace = history.replaceState.bind(history);
+    history.replaceState = (...a) => {
+      window.__writes++;
+      return replace(...a);
+    };
+  });
+  await page.getByTestId('exp-speed').focus();
+  for (let k = 0; k < 8; k++) await page.keyboard.press('ArrowRight'); // eight steps, each an input event
+  await waitReady(page, watch, 'ramp');
+  expect(new URL(page.url()).searchParams.get('speed')).toBe('28');
+  expect(await page.evaluate(() => window.__writes), 'addresses written for eight quick steps').toBe(1);
+  watch.expectClean();
+});
+
 test('each figure downloads as a PNG', async ({ page, baseURL }) => {
   const watch = await watchPage(page, baseURL);
   await page.goto('./experiments.html?input=saw');

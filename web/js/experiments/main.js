@@ -306,11 +306,13 @@ function start(engine, uPlot) {
     }
     renderKlList();
     showText();
-    syncUrl();
     setStatus('computing', 'computing…', 'waiting for the settings to settle');
     engine.cancel(); // what it computes is stale now: free the worker for the new settings
     clearTimeout(timer);
-    timer = setTimeout(compute, delay);
+    timer = setTimeout(() => {
+      syncUrl(); // once the settings settle: each replaceState makes Chromium render the favicon again
+      compute();
+    }, delay);
   }
 
   function compute() {
