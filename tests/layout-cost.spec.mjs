@@ -233,3 +233,38 @@ test('a change not yet in the address is written when the window loses focus or 
     expect(after, `${event}: written at once`).toBe(value);
   }
 });
+
+// The top view's and the plots' workers get a copy of each frame's numbers and send nothing back
+// for it: a buffer sent back arrived as a new ArrayBuffer on the page each frame (V8 counts those
+// as external memory, collected only by a full garbage collection) and as a task on its thread.
+test('the drawing workers send the page nothing per frame, and still draw every frame', async ({ page }) => {
+  await page.addInitScript(() => {
+    const counts = (window.__workerMessages = {});
+    const Base = window.Worker;
+    window.Worker = class extends Base {
+      constructor(url, options) {
+        super(url, options);
+        const name = (options && options.name) || String(url);
+        counts[name] = 0;
+        this.addEventListener('message', () => counts[name]++);
+      }
+    };
+  });
+  await openPage(page, '?steer=3&compare=1&kls=-0.3,0,0.3,0.19');
+  expect(await page.evaluate(() => window.fourws.topView().worker), 'the top view is drawn in a worker').toBe(true);
+  expect(await page.evaluate(() => window.fourws.plots(0).worker), 'the plots are drawn in a worker').toBe(true);
+  await page.waitForTimeout(500);
+  const before = await page.evaluate(() => ({ ...window.__workerMessages }));
+  await page.waitForTimeout(1500);
+  const after = await page.evaluate(() => ({ ...window.__workerMessages }));
+  for (const name of ['fourws-top-view', 'fourws-plots']) {
+    expect(after[name] - before[name], `messages from ${name} in 1.5 s of running (~90 frames)`).toBeLessThanOrEqual(3);
+  }
+  // Still drawing: the view follows the cars, the plots take the new samples.
+  const shots = () => Promise.all(['top-view', 'plot-yaw-rate'].map(async (id) => (await page.getByTestId(id).screenshot()).toString('base64')));
+  const [view0, plot0] = await shots();
+  await page.waitForTimeout(500);
+  const [view1, plot1] = await shots();
+  expect(view1, 'the top view changes as the cars drive').not.toBe(view0);
+  expect(plot1, 'the yaw-rate plot grows').not.toBe(plot0);
+});

@@ -116,24 +116,20 @@ export function startCanvasWorker(url, name, canvases, init, { what, snapshots, 
 }
 
 /**
- * Float64Arrays that go to a worker and come back (transferred), kept for reuse: `take(n)` one of
- * at least n numbers (a new one, at least `min` long, when none kept is big enough), `give(buf)`
- * when it is back.
+ * The Float64Array a host fills each frame and posts to its worker as a copy (structured clone:
+ * the whole buffer, a few KB), never transferred. A buffer transferred there and back arrived on
+ * the page as a new ArrayBuffer each frame, which V8 counts as external memory until a full
+ * garbage collection: at ~25 KB a frame across the workers, that forced one (10-15 ms on the
+ * page's thread) every five seconds. `take(n)`: this one if n numbers fit, else (rarely: a trail
+ * sent whole again) a new array of exactly n, used once.
  */
-export class BufferPool {
-  constructor(min, keep = 4) {
-    this.min = min;
-    this.keep = keep; // two are normally enough: one here, one there
-    this._bufs = [];
+export class PostBuffer {
+  constructor(size) {
+    this.buf = new Float64Array(size);
   }
 
   take(n) {
-    const buf = this._bufs.pop();
-    return buf && buf.length >= n ? buf : new Float64Array(Math.max(n, this.min));
-  }
-
-  give(buf) {
-    if (buf && this._bufs.length < this.keep) this._bufs.push(buf);
+    return n <= this.buf.length ? this.buf : new Float64Array(n);
   }
 }
 

@@ -1,6 +1,6 @@
 // The page's side of the two live plots (plots.js PlotCanvas). Where the browser can, both canvases
 // go to a worker (plots-worker.js) that keeps a copy of the PlotBuffer: each frame with new samples
-// the page posts them in one transferred buffer (PlotBuffer.writeNew), and the drawing and its
+// the page posts them in one buffer, copied (PlotBuffer.writeNew; offscreen.js PostBuffer), and the drawing and its
 // rasterisation leave the page's main thread. Elsewhere, or if the worker fails (the canvases are
 // then replaced by fresh ones), the plots are drawn on the page, taking turns frame by frame.
 // Either way this class sizes the canvases, forwards the pointer (the cursor line) and keeps the
@@ -8,7 +8,7 @@
 
 import { PlotCanvas, PLOT_SPECS, Turns } from './plots.js';
 import {
-  BufferPool, canDrawInWorker, cssVar, endWorker, measureCanvas, observeSize, replaceCanvas, Snapshots, startCanvasWorker,
+  PostBuffer, canDrawInWorker, cssVar, endWorker, measureCanvas, observeSize, replaceCanvas, Snapshots, startCanvasWorker,
 } from './offscreen.js';
 
 /** The plots' colours and fonts, from the page's CSS (main thread only). */
@@ -51,7 +51,7 @@ export class PlotsHost {
     this._setColours(false);
     this._local = null; // the PlotCanvases when drawing on the page
     this._worker = null;
-    this._pool = new BufferPool(1024);
+    this._out = new PostBuffer(1024);
     this._mark = { epoch: -1, total: 0 };
     this._snapshots = new Snapshots();
     this._lastCount = -1;
@@ -95,7 +95,7 @@ export class PlotsHost {
       (canvases) => ({ canvases, windowS: b.windowS, sampleDtS: b.sampleDtS, vehicles: b.vehicles, style: this.style, sizes: this.sizes }),
       {
         what: 'plots', snapshots: this._snapshots, onReady: () => this._ready(),
-        onMessage: (m) => this._pool.give(m.buf), onFail: (why) => this._fallBack(why), // 'drawn': the buffer back
+        onMessage: () => {}, onFail: (why) => this._fallBack(why),
       });
     if (this._worker) this._configureWorker();
   }
@@ -200,9 +200,9 @@ export class PlotsHost {
     const b = this.buffer;
     if (b.epoch === this._mark.epoch && b.total === this._mark.total) return;
     const len = b.newLength(this._mark);
-    const buf = this._pool.take(len);
+    const buf = this._out.take(len);
     b.writeNew(buf, this._mark);
-    this._worker.postMessage({ type: 'samples', buf }, [buf.buffer]);
+    this._worker.postMessage({ type: 'samples', buf }); // a copy: see PostBuffer
   }
 
   /** Draws both plots now if their data changed. */

@@ -4,11 +4,11 @@
 // look; the other one follows a frame later, or within LATE_MS when no more samples come.
 //
 // Messages in:  {type: 'init', canvases: [yaw, ay], windowS, sampleDtS, vehicles, style, sizes}
-//               {type: 'samples', buf}   PlotBuffer.writeNew's layout; buf is sent back
+//               {type: 'samples', buf}   PlotBuffer.writeNew's layout (a copy)
 //               {type: 'resize', k, size} size {cssW, cssH, dpr, w, h}
 //               {type: 'configure', shown, colours} · {type: 'cursor', k, x, y} (x null: none)
 //               {type: 'snapshot', id, k}
-// Messages out: {type: 'ready'} once 'init' is done · {type: 'drawn', buf} · {type: 'snapshot', id, bitmap | error} ·
+// Messages out: {type: 'ready'} once 'init' is done · {type: 'snapshot', id, bitmap | error} ·
 //               {type: 'error', message} when something failed here (the page then draws itself).
 import { PlotBuffer, PlotCanvas, PLOT_SPECS, Turns } from './plots.js';
 import { serve, postSnapshot } from './worker-messages.js';
@@ -42,7 +42,6 @@ function handle(m) {
   switch (m.type) {
     case 'samples': {
       if (buffer.readNew(m.buf)) turns.markAll();
-      postMessage({ type: 'drawn', buf: m.buf }, [m.buf.buffer]);
       const k = turns.next();
       if (k >= 0) draw(k);
       // The other one: with the next samples, or on its own if they are late (paused, slow frames).

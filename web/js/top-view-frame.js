@@ -1,5 +1,5 @@
 // What the page sends the top view's worker each frame (top-view-host.js → top-view-worker.js), one
-// Float64Array, transferred and sent back for reuse:
+// Float64Array, posted as a copy (offscreen.js PostBuffer):
 //
 //   [0]                 1 if the cars moved or anything else changed (redraw), else 0
 //   [1, 1 + 4 × 10)     each car slot's pose and motion, CAR_FIELDS in order

@@ -11,7 +11,7 @@ import { TopView, viewStyle } from './top-view.js';
 import { attachGestures } from './camera.js';
 import { CAR_FIELDS, MAX_CARS, frameLength, packFrame, newTrailMarks, readCars } from './top-view-frame.js';
 import {
-  BufferPool, canDrawInWorker, endWorker, measureCanvas, observeSize, replaceCanvas, Snapshots, startCanvasWorker,
+  PostBuffer, canDrawInWorker, endWorker, measureCanvas, observeSize, replaceCanvas, Snapshots, startCanvasWorker,
 } from './offscreen.js';
 
 /** The camera's stand-in on the page while the real one lives in the worker. */
@@ -76,7 +76,7 @@ export class TopViewHost {
     this._moving = false; // the worker's camera was still easing at its last frame
     this._cars = new Float64Array(MAX_CARS * CAR_FIELDS.length);
     this._marks = newTrailMarks();
-    this._pool = new BufferPool(2048);
+    this._out = new PostBuffer(2048);
     this._snapshots = new Snapshots();
     this._shownState = { camera: '', moving: '', paths: '' };
     // Settles once the worker has started (or the page draws the view itself): tests wait for it
@@ -151,9 +151,8 @@ export class TopViewHost {
     attachGestures(this.canvas, this.camera);
   }
 
-  /** The worker's 'drawn' (with the frame buffer back) and 'status'. */
+  /** The worker's 'status': the camera's state and the paths drawn, when they changed. */
   _onMessage(m) {
-    this._pool.give(m.buf);
     this._moving = m.moving;
     this.camera.shown(m.camera);
     this._show(m.camera, m.moving, m.paths);
@@ -252,10 +251,10 @@ export class TopViewHost {
     const paths = this.overlay ? this.overlay.shownPaths() : null;
     const points = paths ? this.overlay.points : 0;
     const len = frameLength(paths, points, this.trails, this._marks);
-    const buf = this._pool.take(len);
+    const buf = this._out.take(len);
     packFrame(buf, this._dirty, this._cars, paths, points, this.trails, this._marks);
     this._dirty = false;
-    this._worker.postMessage({ type: 'frame', buf }, [buf.buffer]);
+    this._worker.postMessage({ type: 'frame', buf }); // a copy: see PostBuffer
   }
 
   _showLocal() {

@@ -3,14 +3,14 @@
 // Its strokes are rasterised here, not in the page's frame, and shown by the compositor.
 //
 // Messages in:  {type: 'init', canvas, trailCapacity, geometry, vehicleColours, style, size, legendBottom}
-//               {type: 'frame', buf}     (layout: top-view-frame.js; buf is sent back)
+//               {type: 'frame', buf}     (layout: top-view-frame.js; a copy)
 //               {type: 'resize', size}   size {cssW, cssH, dpr, w, h}
 //               {type: 'legend', px} · {type: 'configure', compare, n, shown} · {type: 'geometry', geometry}
 //               {type: 'camera', op: 'mode' | 'zoom' | 'pan', ...}
 //               {type: 'snapshot', id}
-// Messages out: {type: 'drawn', buf, camera, moving, paths} after each frame (camera: its mode;
-//               moving: still easing, so more frames are wanted; paths: predicted paths drawn);
-//               {type: 'status', camera, moving, paths} after a resize or a camera input;
+// Messages out: {type: 'status', camera, moving, paths} after a frame that changed them (camera: its
+//               mode; moving: still easing, so more frames are wanted; paths: predicted paths
+//               drawn), and after each resize or camera input;
 //               {type: 'snapshot', id, bitmap} (an ImageBitmap of the view, transferred);
 //               {type: 'ready'} once 'init' is done;
 //               {type: 'error', message} when something failed here (the page then draws itself).
@@ -35,15 +35,18 @@ const paths = {
   },
 };
 
-/** The camera's state and the paths drawn; with `buf`, the frame buffer handed back (transferred, not copied). */
-function status(type, buf) {
-  const m = { type, camera: view.camera.mode, moving: view.cameraMoving, paths: view.overlayDrawn };
-  if (buf) {
-    m.buf = buf;
-    postMessage(m, [buf.buffer]);
-  } else {
-    postMessage(m);
-  }
+// What the page was last told: a frame that changes none of it sends nothing (a message a frame
+// would be a task on the page's thread each frame).
+const told = { camera: '', moving: null, paths: -1 };
+
+/** Tells the page the camera's state and the paths drawn (`always`: even if unchanged). */
+function status(always) {
+  const camera = view.camera.mode, moving = view.cameraMoving, paths = view.overlayDrawn;
+  if (!always && camera === told.camera && moving === told.moving && paths === told.paths) return;
+  told.camera = camera;
+  told.moving = moving;
+  told.paths = paths;
+  postMessage({ type: 'status', camera, moving, paths });
 }
 
 function handle(m) {
@@ -63,14 +66,14 @@ function handle(m) {
     case 'frame': {
       if (unpackFrame(m.buf, view, paths, trails)) view.dirty = true;
       view.draw();
-      status('drawn', m.buf);
+      status(false);
       return;
     }
     case 'resize': {
       const s = m.size;
       view.resize(s.cssW, s.cssH, s.dpr, s.w, s.h);
       view.draw(); // at once: a resize never shows a stretched or blank frame for long
-      status('status');
+      status(true);
       return;
     }
     case 'legend':
@@ -89,7 +92,7 @@ function handle(m) {
       else if (m.op === 'zoom') cam.zoomBy(m.factor, m.x, m.y);
       else if (m.op === 'pan') cam.panBy(m.dx, m.dy);
       view.draw();
-      status('status');
+      status(true);
       return;
     }
     case 'snapshot': {
