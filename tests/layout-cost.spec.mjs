@@ -235,8 +235,8 @@ test('a change not yet in the address is written when the window loses focus or 
 });
 
 // The top view's and the plots' workers get a copy of each frame's numbers and send nothing back
-// for it: a buffer sent back arrived as a new ArrayBuffer on the page each frame (V8 counts those
-// as external memory, collected only by a full garbage collection) and as a task on its thread.
+// for it: a buffer sent back arrived on the page each frame as a task on its thread and a new
+// ArrayBuffer for its garbage collector.
 test('the drawing workers send the page nothing per frame, and still draw every frame', async ({ page }) => {
   await page.addInitScript(() => {
     const counts = (window.__workerMessages = {});

@@ -118,10 +118,9 @@ export function startCanvasWorker(url, name, canvases, init, { what, snapshots, 
 /**
  * The Float64Array a host fills each frame and posts to its worker as a copy (structured clone:
  * the whole buffer, a few KB), never transferred. A buffer transferred there and back arrived on
- * the page as a new ArrayBuffer each frame, which V8 counts as external memory until a full
- * garbage collection: at ~25 KB a frame across the workers, that forced one (10-15 ms on the
- * page's thread) every five seconds. `take(n)`: this one if n numbers fit, else (rarely: a trail
- * sent whole again) a new array of exactly n, used once.
+ * the page as a message, a task on its thread, and a new ArrayBuffer each frame for its garbage
+ * collector (twice the minor collections). `take(n)`: this one if n numbers fit, else (rarely: a
+ * trail sent whole again) a new array of exactly n, used once.
  */
 export class PostBuffer {
   constructor(size) {
