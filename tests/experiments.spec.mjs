@@ -6,6 +6,7 @@ import { readFileSync } from 'node:fs';
 import { test, expect } from '@playwright/test';
 import { watchPage } from './helpers/page-watch.mjs';
 import { startServer } from './helpers/server.mjs';
+import { addressWrites, watchAddressWrites } from './helpers/address-writes.mjs';
 
 const READY_TIMEOUT = 30_000;
 const INPUTS = ['ramp', 'saw', 'halfsaw'];
@@ -314,19 +315,26 @@ test('moving the speed slider writes the address once the settings settle, not a
   const watch = await watchPage(page, baseURL);
   await page.goto('./experiments.html?input=ramp&speed=20');
   await waitReady(page, watch, 'ramp');
-  await page.evaluate(() => {
-    window.__writes = 0;
-    const replace = history.replaceState.bind(history);
-    history.replaceState = (...a) => {
-      window.__writes++;
-      return replace(...a);
-    };
-  });
+  await watchAddressWrites(page);
   await page.getByTestId('exp-speed').focus();
   for (let k = 0; k < 8; k++) await page.keyboard.press('ArrowRight'); // eight steps, each an input event
   await waitReady(page, watch, 'ramp');
   expect(new URL(page.url()).searchParams.get('speed')).toBe('28');
-  expect(await page.evaluate(() => window.__writes), 'addresses written for eight quick steps').toBe(1);
+  expect(await addressWrites(page), 'addresses written for eight quick steps').toBe(1);
+
+  // A change whose address still waits for the settings to settle is written when the window
+  // loses focus (a click into the address bar) or the page is left.
+  for (const event of ['blur', 'pagehide']) {
+    await page.getByTestId('exp-speed').focus();
+    await page.keyboard.press('ArrowRight');
+    const speed = await page.getByTestId('exp-speed').inputValue();
+    const after = await page.evaluate((ev) => {
+      dispatchEvent(new Event(ev));
+      return new URLSearchParams(location.search).get('speed');
+    }, event);
+    expect(after, `${event}: the address holds the new speed at once`).toBe(speed);
+    await waitReady(page, watch, 'ramp');
+  }
   watch.expectClean();
 });
 

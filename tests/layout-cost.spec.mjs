@@ -7,6 +7,7 @@
 // layer for the compositor, not the page's, which repainted with every change of the time.
 import { test, expect } from '@playwright/test';
 import { openPage } from './helpers/sim-page.mjs';
+import { addressWrites, watchAddressWrites } from './helpers/address-writes.mjs';
 
 /** The Layout events of `ms` of the page's life while `act` runs: [{objects, partial}]. */
 async function layouts(page, act) {
@@ -184,14 +185,7 @@ for (const [what, query, readouts] of [['one car', '?steer=2', '#readouts'],
 
 test('dragging a slider writes the address once it stops, not while it moves; a long drag now and then', async ({ page }) => {
   await openPage(page, '');
-  await page.evaluate(() => {
-    window.__writes = [];
-    const replace = history.replaceState.bind(history);
-    history.replaceState = (s, t, url) => {
-      window.__writes.push({ at: performance.now(), url: String(url) });
-      return replace(s, t, url);
-    };
-  });
+  await watchAddressWrites(page);
   const box = await page.getByTestId('steer').boundingBox();
   const y = box.y + box.height / 2, x0 = box.x + box.width * 0.5;
   const drag = async (ms) => {
@@ -205,15 +199,14 @@ test('dragging a slider writes the address once it stops, not while it moves; a 
     await page.mouse.up();
   };
   await drag(1200);
-  const during = await page.evaluate(() => window.__writes.length);
-  expect(during, 'addresses written while the slider moved for 1.2 s').toBe(0);
-  await expect.poll(() => page.evaluate(() => window.__writes.length), { timeout: 3000 }).toBe(1);
+  expect(await addressWrites(page), 'addresses written while the slider moved for 1.2 s').toBe(0);
+  await expect.poll(() => addressWrites(page), { timeout: 3000 }).toBe(1);
   const steer = await page.getByTestId('steer').inputValue();
   expect(new URL(page.url()).searchParams.get('steer'), 'the address holds where the slider stopped').toBe(steer);
 
-  await page.evaluate(() => (window.__writes = []));
+  await watchAddressWrites(page);
   await drag(5000);
-  const long = await page.evaluate(() => window.__writes.length);
+  const long = await addressWrites(page);
   expect(long, 'addresses written in a 5 s drag (every 2 s or so)').toBeGreaterThanOrEqual(1);
   expect(long, 'addresses written in a 5 s drag (every 2 s or so)').toBeLessThanOrEqual(3);
 });

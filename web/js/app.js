@@ -31,7 +31,7 @@ import { makeFastForward } from './fast-forward.js';
 import { FrameStats } from './frame-stats.js';
 import { setLiveText } from './live-text.js';
 import { Prediction } from './prediction.js';
-import { parseQuery, buildQuery, AddressWriter, errorText } from './url-state.js';
+import { parseQuery, buildQuery, AddressWriter, beforeAddressRead, errorText } from './url-state.js';
 import { download, composePng, scenarioConfig, fileNum } from './export.js';
 import {
   MAX_VEHICLES, DEFAULT_KLS, vehicleColours, klLabel, numText, fourthKl, fourthKlNote,
@@ -484,12 +484,7 @@ function start(bridge) {
     };
   }
   const address = new AddressWriter(() => buildQuery(settings(), urlCtx));
-  // Before the address can be read or lost: a reload or closed tab, a click into the address bar.
-  const flushPending = () => {
-    if (address.pending) address.flush();
-  };
-  addEventListener('pagehide', flushPending);
-  addEventListener('blur', flushPending);
+  beforeAddressRead(() => address.flushPending());
   let started = false;
   function changed() {
     if (started) address.schedule();

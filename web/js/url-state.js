@@ -238,11 +238,20 @@ export function buildQuery(s, ctx) {
 }
 
 /**
+ * Calls `fn` before the address can be read or lost while a write may still be waiting: when the
+ * window loses focus (a click into the address bar) and when the page is left (pagehide).
+ */
+export function beforeAddressRead(fn) {
+  addEventListener('pagehide', fn);
+  addEventListener('blur', fn);
+}
+
+/**
  * Rewrites the address (history.replaceState) with the latest query once the settings have been
  * still for `quietMs`, and at least every `maxWaitMs` while they keep changing (a long drag).
  * Each replaceState costs the page milliseconds (Chromium loads and renders the SVG favicon again
- * for it), so a dragged slider should not write four times a second. `flush()` writes at once:
- * the page calls it before the address is read (copy link) or the page is left (pagehide, blur).
+ * for it), so a dragged slider should not write four times a second. `flush()` writes at once
+ * (copy link); `flushPending()` only if a change is waiting (beforeAddressRead).
  */
 export class AddressWriter {
   constructor(build, { quietMs = 300, maxWaitMs = 2000 } = {}) {
@@ -253,9 +262,9 @@ export class AddressWriter {
     this.firstPending = 0;
   }
 
-  /** Whether a change has not been written yet. */
-  get pending() {
-    return this.timer !== 0;
+  /** Writes now if a change has not been written yet. */
+  flushPending() {
+    if (this.timer !== 0) this.flush();
   }
 
   schedule() {

@@ -9,6 +9,7 @@
 import { Engine } from './engine.js';
 import { boot } from '../boot.js';
 import { FigureView } from './figures.js';
+import { beforeAddressRead } from '../url-state.js';
 
 const DEBOUNCE_MS = { select: 50, slider: 220, number: 450 };
 const CUSTOM_COLOURS = ['#6a4c93', '#2b9348', '#e36414', '#3a86ff', '#8d6e63'];
@@ -113,6 +114,10 @@ function start(engine, uPlot) {
   const views = catalog.figures.map((f) => new FigureView(uPlot, f, ui.figures));
   let last = null; // {job, out, figures: Map id -> {series, reference}}
   let timer = 0;
+  let urlPending = false; // a change whose address waits for the settings to settle
+  beforeAddressRead(() => {
+    if (urlPending) syncUrl();
+  });
 
   function klItems() {
     const base = catalog.kls.map((k) => ({ kl: k.kl, label: k.label, colour: k.colour, custom: false }));
@@ -264,6 +269,7 @@ function start(engine, uPlot) {
   }
 
   function syncUrl() {
+    urlPending = false;
     const q = new URLSearchParams();
     q.set('input', state.input);
     q.set('speed', String(state.speed));
@@ -306,6 +312,7 @@ function start(engine, uPlot) {
     }
     renderKlList();
     showText();
+    urlPending = true;
     setStatus('computing', 'computing…', 'waiting for the settings to settle');
     engine.cancel(); // what it computes is stale now: free the worker for the new settings
     clearTimeout(timer);
