@@ -174,3 +174,46 @@ test('without workers the page predicts in the frame itself: the same path, draw
   expect(await pagePredicts(page, 3, snap.dtS)).toEqual(snap.cars[3]);
   watch.expectClean();
 });
+
+// The seed goes to the prediction's worker as a copy and does not come back: sent transferred, it
+// came back with each answer as one more new ArrayBuffer a frame on the page. Only the points'
+// buffer travels both ways.
+test('the prediction sends its seed as a copy: one buffer transferred per request, none of it sent back', async ({ page, baseURL }) => {
+  const watch = await watchPage(page, baseURL);
+  await page.addInitScript(() => {
+    const log = (window.__predictionTraffic = { requests: 0, transferred: [], answers: 0, answersWithSeed: 0 });
+    const Base = window.Worker;
+    window.Worker = class extends Base {
+      constructor(url, options) {
+        super(url, options);
+        if (!(options && options.name === 'fourws-prediction')) return;
+        this.addEventListener('message', (e) => {
+          if (e.data && e.data.type === 'points') {
+            log.answers++;
+            if ('seed' in e.data) log.answersWithSeed++;
+          }
+        });
+      }
+
+      postMessage(m, transfer) {
+        if (m && m.type === 'predict') {
+          log.requests++;
+          log.transferred.push(Array.isArray(transfer) ? transfer.length : 0);
+        }
+        return super.postMessage(m, transfer);
+      }
+    };
+  });
+  const snap = await fourPaths(page);
+  expect(snap.worker, 'predicted in the worker').toBe(true);
+  await page.waitForTimeout(500); // "Always": a request every frame
+  const t = await page.evaluate(() => window.__predictionTraffic);
+  expect(t.requests, 'requests in ~1.5 s of "Always"').toBeGreaterThan(20);
+  expect(t.answers).toBeGreaterThan(20);
+  expect(new Set(t.transferred), 'buffers transferred with each request: the points\' only').toEqual(new Set([1]));
+  expect(t.answersWithSeed, 'answers that carry the seed back').toBe(0);
+  // And the paths still start at the cars.
+  const now = await snapshot(page);
+  expect(now.cars.length).toBe(4);
+  watch.expectClean();
+});

@@ -2,12 +2,12 @@
 //
 // Messages in:  {type: 'params', params}   the page's parameters (at start and when they change)
 //               {type: 'predict', seq, seed, out, horizonS, dtS}
-//                 seed: Float64Array from Simulator.writePredictionSeed() on the page;
-//                 out: a Float64Array to fill (both transferred, and sent back)
+//                 seed: Float64Array from Simulator.writePredictionSeed() on the page (a copy);
+//                 out: a Float64Array to fill (transferred, and sent back)
 // Messages out: {type: 'ready'} once the wasm is up, {type: 'init-error', message} if not;
-//               {type: 'points', seq, points, vehicles, seed, out}: out holds
+//               {type: 'points', seq, points, vehicles, out}: out holds
 //                 [vehicle][point][x, y] with `points` points a vehicle, packed;
-//               {type: 'error', seq, message} if the seed or the parameters were refused.
+//               {type: 'error', seq, message, out} if the seed or the parameters were refused.
 // A seed predicts the same paths here as on the page, bit for bit (the adapter's test
 // prediction_from_a_seed_is_bit_identical_and_bad_seeds_throw).
 import init, { Simulator } from '../pkg/fourws_wasm.js';
@@ -41,7 +41,7 @@ self.onmessage = async (ev) => {
   if (m.type !== 'predict') return;
   const { seq, seed, out } = m;
   if (!sim) {
-    postMessage({ type: 'error', seq, message: 'no parameters yet', seed, out }, [seed.buffer, out.buffer]);
+    postMessage({ type: 'error', seq, message: 'no parameters yet', out }, [out.buffer]);
     return;
   }
   let points;
@@ -49,7 +49,7 @@ self.onmessage = async (ev) => {
     new Float64Array(wasm.memory.buffer).set(seed, sim.predictionSeedPtr() >>> 3); // no allocation
     points = sim.predictFromSeed(m.horizonS, m.dtS);
   } catch (e) {
-    postMessage({ type: 'error', seq, message: text(e), seed, out }, [seed.buffer, out.buffer]);
+    postMessage({ type: 'error', seq, message: text(e), out }, [out.buffer]);
     return;
   }
   const n = sim.vehicles;
@@ -57,5 +57,5 @@ self.onmessage = async (ev) => {
   const at = sim.predictionPtr() >>> 3;
   const stride = sim.predictionStride * 2;
   for (let v = 0; v < n; v++) out.set(mem.subarray(at + v * stride, at + v * stride + 2 * points), v * 2 * points);
-  postMessage({ type: 'points', seq, points, vehicles: n, seed, out }, [seed.buffer, out.buffer]);
+  postMessage({ type: 'points', seq, points, vehicles: n, out }, [out.buffer]);
 };

@@ -12,9 +12,9 @@
 //
 // Off the main thread: the paths are computed in a module worker (prediction-worker.js) with its
 // own Simulator of the same parameters. Each frame the page writes the live state into the
-// adapter's seed buffer (Simulator.writePredictionSeed: no allocation) and posts a copy; the
-// worker's points come back in one of two buffers that go back and forth (transferred, not
-// copied), and are drawn from the next frame on (a frame later: at 20 m/s the path's start is a
+// adapter's seed buffer (Simulator.writePredictionSeed: no allocation) and posts a copy of it (the
+// worker keeps nothing of it to send back); the worker's points come back in one of two buffers
+// that go back and forth (transferred, not copied), and are drawn from the next frame on (a frame later: at 20 m/s the path's start is a
 // third of a metre behind the car, under its body). One request is in flight at a time; a frame
 // that finds it busy asks again when the answer arrives. Without a worker (or if it fails) the
 // page computes the paths itself, as before, in the frame.
@@ -100,7 +100,7 @@ export class Prediction {
     this._again = false; // a frame came while it was: ask again on the answer
     this._seq = 0;
     this._since = 0; // answers to requests before this one are stale (the path was switched off)
-    this._seed = null; // Float64Array, sized on the first request
+    this._seed = null; // Float64Array, sized on the first request; posted as a copy, kept here
     this._cars = 0; // vehicles in the worker's last answer
     const pts = MAX_CARS * 2 * (Math.floor(this.horizon / this.dt + 1e-9) + 1);
     this._shown = new Float64Array(pts); // the points drawn now, [vehicle][point][x, y] packed
@@ -162,19 +162,19 @@ export class Prediction {
     }
     const sim = bridge.sim;
     const len = sim.writePredictionSeed();
-    if (!this._seed) this._seed = new Float64Array(len);
-    const at = sim.predictionSeedPtr() >>> 3;
-    this._seed.set(bridge.mem.subarray(at, at + len));
-    const seed = this._seed, out = this._spare;
-    this._seed = this._spare = null; // both go to the worker and come back with the answer
+    if (!this._seed || this._seed.length !== len) this._seed = new Float64Array(len);
+    const seed = this._seed, mem = bridge.mem, at = sim.predictionSeedPtr() >>> 3;
+    for (let i = 0; i < len; i++) seed[i] = mem[at + i]; // no subarray view a frame
+    const out = this._spare;
+    this._spare = null; // goes to the worker and comes back with the answer
     this._busy = true;
     this._again = false;
+    // The seed as a copy (a few hundred bytes): nothing to send back. `out` transferred.
     this._worker.postMessage({ type: 'predict', seq: ++this._seq, seed, out, horizonS: this.horizon, dtS: this.dt },
-      [seed.buffer, out.buffer]);
+      [out.buffer]);
   }
 
   _answer(m) {
-    this._seed = m.seed;
     this._busy = false;
     if (m.type === 'points' && m.seq >= this._since) {
       this._spare = this._shown;
