@@ -106,7 +106,8 @@ const targets = [
     target: 'per-frame main-thread work under 2 ms at the 99th percentile, four vehicles (60 fps, every prediction mode, after the startup)',
     value: frames
       ? 'whole main-frame task, thread CPU time: ' + (traced.length ? traced.map(([m, f]) => `${m} p99 ${fmt(f.trace.frameTask.p99Ms, 2)} ms`).join(', ') : 'not traced') +
-        '; the frame callback alone, wall clock: ' + Object.entries(frameModes).map(([m, f]) => `${m} p99 ${fmt(f.p99Ms, 2)} ms`).join(', ')
+        '; the frame callback alone, wall clock: ' + Object.entries(frameModes).map(([m, f]) => `${m} p99 ${fmt(f.p99Ms, 2)} ms`).join(', ') +
+        (frames.floor && frames.floor.frameTask ? `. For scale, the floor (a frame that only posts one message to a drawing worker), traced alike: p99 ${fmt(frames.floor.frameTask.p99Ms, 2)} ms` : '')
       : 'not measured',
     met: frames ? traced.length === Object.keys(frameModes).length && worstTask.p99 < 2 && worstFrame.p99 < 2 : false,
   },
@@ -195,6 +196,12 @@ if (frames) {
     for (const [m, f] of traced) {
       const t = f.trace;
       L.push(`| ${m} | ${t.frameTask.n} | ${fmt(t.frameTask.medianMs, 3)} | ${fmt(t.frameTask.p99Ms, 3)} | ${fmt(t.callback.medianMs, 3)} | ${fmt(t.callback.p99Ms, 3)} | ${fmt(t.commit.medianMs, 3)} | ${fmt(t.commit.p99Ms, 3)} | ${fmt(t.busyMsPerS, 0)} | ${fmt(t.workersBusyMsPerS, 0)} |`);
+    }
+    const fl = frames.floor;
+    if (fl && fl.frameTask) {
+      L.push(`| *floor* | ${fl.frameTask.n} | ${fmt(fl.frameTask.medianMs, 3)} | ${fmt(fl.frameTask.p99Ms, 3)} | ${fmt(fl.callback.medianMs, 3)} | ${fmt(fl.callback.p99Ms, 3)} | ${fmt(fl.commit.medianMs, 3)} | ${fmt(fl.commit.p99Ms, 3)} | ${fmt(fl.busyMsPerS, 0)} | ${fmt(fl.workersBusyMsPerS, 0)} |`);
+      L.push('');
+      L.push('*floor*: not the page, but the least a frame costs here, for scale: a page whose frame callback only posts a copy of a 16 KB Float64Array to a worker that draws four cars and their trails on an OffscreenCanvas (bench/wasm-bench.mjs, FLOOR_HTML): no DOM change, no wasm, traced alike. A page that moved all of its work off the main thread would still measure about this.');
     }
     L.push('');
   }

@@ -14,7 +14,9 @@
 //    running, for S seconds each with the prediction off, on while the steering is dragged
 //    (the default; the steering moves every frame) and always on; the page's own per-frame
 //    main-thread times (window.fourws.frameStats(): physics, prediction, top view and plots,
-//    performance.now() around the frame callback's work).
+//    performance.now() around the frame callback's work), then each mode again under Chrome's
+//    tracing (thread CPU time), and, for scale, the floor: a frame that only posts one message to a
+//    drawing worker (FLOOR_HTML), traced the same way.
 // 3. paired (with --paired, the path of examples/bench_native built --release): each shared row
 //    timed as pairs (about 1.5 s of them a row: short rows get more, up to 10 N, N = 31 by
 //    default; at least 11) of one native call (bench_native --serve, a process kept
@@ -351,13 +353,65 @@ async function frameTimings(browser, url) {
   return { vehicles, seconds: frameSeconds, crossOriginIsolated: isolatedPage, modes: result, errors };
 }
 
+// The least a frame costs here, for scale: a page of the site's origin whose frame callback only
+// fills 64 numbers and posts a copy of a 16 KB Float64Array (the size of the top view's frame) to a
+// module worker that draws four cars and their trails on an OffscreenCanvas of the top view's size.
+// No DOM changes, no wasm. Measured under the same tracing as the page's modes, for as long.
+const FLOOR_WORKER = `let ctx = null, w = 0, h = 0;
+onmessage = (e) => {
+  const m = e.data;
+  if (m.canvas) { ctx = m.canvas.getContext('2d'); w = m.canvas.width; h = m.canvas.height; return; }
+  const b = m.buf;
+  ctx.fillStyle = '#111a24'; ctx.fillRect(0, 0, w, h);
+  ctx.strokeStyle = '#22303f'; ctx.lineWidth = 1; ctx.beginPath();
+  for (let x = 0; x < w; x += 40) { ctx.moveTo(x, 0); ctx.lineTo(x, h); }
+  for (let y = 0; y < h; y += 40) { ctx.moveTo(0, y); ctx.lineTo(w, y); }
+  ctx.stroke();
+  for (let v = 0; v < 4; v++) {
+    ctx.strokeStyle = ['#f06', '#aab', '#3cf', '#fa3'][v]; ctx.lineWidth = 2; ctx.beginPath();
+    for (let i = 0; i < 400; i++) { const a = i / 60 + v; ctx.lineTo(w / 2 + (150 + 40 * v) * Math.cos(a + b[v]), h / 2 + (150 + 40 * v) * Math.sin(a + b[v])); }
+    ctx.stroke();
+    ctx.save(); ctx.translate(w / 2 + 100 * Math.cos(b[v]), h / 2 + 100 * Math.sin(b[v])); ctx.rotate(b[v]);
+    ctx.fillStyle = ctx.strokeStyle; ctx.fillRect(-22, -9, 44, 18); ctx.restore();
+  }
+};`;
+const FLOOR_HTML = `<!doctype html><meta charset="utf-8"><title>fourws bench: frame floor</title>
+<canvas id="c" width="800" height="500" style="width:800px;height:500px"></canvas>
+<script type="module">
+const worker = new Worker(URL.createObjectURL(new Blob([${JSON.stringify(FLOOR_WORKER)}], { type: 'text/javascript' })));
+const off = document.getElementById('c').transferControlToOffscreen();
+worker.postMessage({ canvas: off }, [off]);
+const buf = new Float64Array(2048);
+function frame(now) {
+  requestAnimationFrame(frame);
+  for (let i = 0; i < 64; i++) buf[i] = now / 1000 + i;
+  worker.postMessage({ buf });
+}
+requestAnimationFrame(frame);
+</script>`;
+
+async function floorTimings(browser, url) {
+  const context = await isolated(browser, { viewport: { width: 1280, height: 900 } });
+  const page = await context.newPage();
+  await page.route('**/__fourws-floor.html', (r) =>
+    r.fulfill({ contentType: 'text/html; charset=utf-8', headers: ISOLATION, body: FLOOR_HTML }));
+  await page.goto(url + '__fourws-floor.html');
+  await page.waitForTimeout(3000);
+  const trace = await traceMainThread(context, page, () => page.waitForTimeout(frameSeconds * 1000));
+  await context.close();
+  return trace;
+}
+
 const server = await serve(siteDir);
 const browser = await chromium.launch({ executablePath: process.env.FOURWS_CHROMIUM || '/usr/bin/chromium', args: CHROMIUM_ARGS });
 const report = { chromium: browser.version(), site: siteDir };
 try {
   if (doWasm) report.wasm = await wasmTimings(browser, server.url);
   if (pairedBin) report.paired = await pairedTimings(browser, server.url, resolve(pairedBin), pairs);
-  if (doFrames) report.frames = await frameTimings(browser, server.url);
+  if (doFrames) {
+    report.frames = await frameTimings(browser, server.url);
+    report.frames.floor = await floorTimings(browser, server.url);
+  }
 } finally {
   await browser.close();
   server.close();
