@@ -109,3 +109,34 @@ test('thinned trail: few vertices, every stored point within a fraction of a pix
   expect(results.out['circle @12'].full).toBe(true);
   expect(results.out['after clear'].minX).toBeGreaterThanOrEqual(100);
 });
+
+// Regression: the axes indicator (top left: X, Y, "ground frame") sits on a plate like the scale
+// bar's. Without it a path passing there ran through the letters (the README's screenshot).
+test('a path under the axes indicator is dimmed by its plate, and drawn in full beside it', async ({ page }) => {
+  await page.goto('./');
+  const px = await page.evaluate(async () => {
+    const { TopView, viewStyle } = await import('./js/top-view.js');
+    const { Trail } = await import('./js/trail.js');
+    const W = 600, H = 400;
+    const canvas = document.createElement('canvas');
+    const trails = [0, 1, 2, 3].map(() => new Trail(64));
+    const view = new TopView(canvas, trails, { a: 1.2, b: 1.4, track: 1.5, wheelRadius: 0.3 }, ['#f00', '#0f0', '#00f', '#ff0'], viewStyle());
+    view.resize(W, H, 1, W, H);
+    view.camera.setMode('free');
+    const s = view.camera.scale;
+    // A straight path along X through the middle of screen row 45: under the plate, clear of its
+    // letters (between "ground frame" and the "Y"); the car in the middle of the view.
+    const y = (45.5 - H / 2) / s;
+    trails[0].push(-W / s, y);
+    trails[0].push(W / s, y);
+    view.dirty = true;
+    view.draw();
+    const ctx = canvas.getContext('2d');
+    const at = (x, yy) => [...ctx.getImageData(x, yy, 1, 1).data.slice(0, 3)];
+    return { under: at(75, 45), beside: at(450, 45), ground: at(450, 60) };
+  });
+  const light = (c) => c[0] + c[1] + c[2];
+  expect(light(px.beside), `the path beside the plate ${px.beside} stands out of the ground ${px.ground}`).toBeGreaterThan(light(px.ground) + 150);
+  expect(light(px.under), `the path under the plate ${px.under} is dimmed (beside it ${px.beside})`).toBeLessThan(light(px.beside) * 0.5);
+  expect(light(px.under), 'but still seen through it').toBeGreaterThan(light(px.ground) * 0.6);
+});

@@ -30,6 +30,8 @@ const INSET_W = 150; // close-up box, CSS px (one car)
 const INSET_H = 214;
 const INSET_COL_W = 66; // compare mode: width per car in the close-up
 
+const HUD_PLATE = 'rgba(15, 20, 28, 0.75)'; // under the axes indicator and the scale bar
+
 function newCar() {
   return { x: 0, y: 0, psi: 0, u: 0, v: 0, r: 0, deltaF: 0, deltaR: 0, kl: 0, speed: 0 };
 }
@@ -115,6 +117,9 @@ export class TopView {
     this._insetKey = new Float64Array(8 + 4 * MAX_CARS).fill(NaN);
     this._insetGeometry = null;
     this._insetCompare = null;
+
+    this._hudKey = ''; // the fonts _hudW was measured in
+    this._hudW = 0;
 
     this._bounds = new Float64Array(4);
     this._fitBounds = new Float64Array(4);
@@ -552,6 +557,22 @@ export class TopView {
     }
   }
 
+  /** CSS px: the axes indicator's plate, as wide as its labels in the view's fonts (measured once per font). */
+  _hudPlateWidth(ctx, ox, L) {
+    const key = this.font + '|' + this.fontSmall;
+    if (this._hudKey !== key) {
+      const font = ctx.font;
+      ctx.font = this.font;
+      const x = ox + L + 6 + ctx.measureText('X').width;
+      ctx.font = this.fontSmall;
+      const label = ox + 14 + ctx.measureText('ground frame').width;
+      ctx.font = font;
+      this._hudKey = key;
+      this._hudW = Math.ceil(Math.max(x, label)) + 8 - (ox - 10);
+    }
+    return this._hudW;
+  }
+
   /** Axes indicator (top left) and scale bar (bottom left), in screen space. */
   _drawHud(ctx) {
     const dpr = this.dpr;
@@ -560,9 +581,12 @@ export class TopView {
     ctx.textBaseline = 'middle';
     ctx.lineWidth = 1.5;
     ctx.strokeStyle = this.colours.textDim;
-    ctx.fillStyle = this.colours.textDim;
-    // X to the right, Y downwards (to the right of the initial heading).
+    // X to the right, Y downwards (to the right of the initial heading), on a plate like the scale
+    // bar's, so that a path passing under them does not run through the letters.
     const ox = 18, oy = 18, L = 30;
+    ctx.fillStyle = HUD_PLATE;
+    ctx.fillRect(ox - 10, oy - 10, this._hudPlateWidth(ctx, ox, L), L + 30);
+    ctx.fillStyle = this.colours.textDim;
     arrow(ctx, ox, oy, ox + L, oy);
     arrow(ctx, ox, oy, ox, oy + L);
     ctx.fillText('X', ox + L + 6, oy);
@@ -586,7 +610,7 @@ export class TopView {
     const metres = niceUp(90 / scale);
     const len = metres * scale;
     const bx = 16, by = this.cssH - 20;
-    ctx.fillStyle = 'rgba(15, 20, 28, 0.75)';
+    ctx.fillStyle = HUD_PLATE;
     ctx.fillRect(bx - 8, by - 22, len + 16 + 96, 34);
     ctx.strokeStyle = this.colours.text;
     ctx.lineWidth = 2;
