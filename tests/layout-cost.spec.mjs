@@ -261,3 +261,38 @@ test('the drawing workers send the page nothing per frame, and still draw every 
   expect(view1, 'the top view changes as the cars drive').not.toBe(view0);
   expect(plot1, 'the yaw-rate plot grows').not.toBe(plot0);
 });
+
+// A copy posted to a worker is the whole buffer, whatever part of it holds the frame: the top
+// view's frame went as 16 KB and the plots' samples as 8 KB each frame, for a few hundred numbers.
+// Each post now takes the smallest buffer its numbers fit (offscreen.js PostBuffer).
+test('each frame posts its numbers to the drawing workers in a buffer sized to them, not the largest', async ({ page }) => {
+  await page.addInitScript(() => {
+    const sizes = (window.__postSizes = { frame: [], samples: [] });
+    const post = Worker.prototype.postMessage;
+    Worker.prototype.postMessage = function (m, transfer) {
+      if (m && (m.type === 'frame' || m.type === 'samples') && m.buf) sizes[m.type].push(m.buf.buffer.byteLength);
+      return post.call(this, m, transfer);
+    };
+  });
+  await openPage(page, '?steer=3&compare=1&kls=-0.3,0,0.3,0.19');
+  await page.evaluate(() => window.fourws.setPrediction('off'));
+  await page.waitForTimeout(500);
+  await page.evaluate(() => {
+    window.__postSizes.frame.length = 0;
+    window.__postSizes.samples.length = 0;
+  });
+  await page.waitForTimeout(1000);
+  const sizes = await page.evaluate(() => window.__postSizes);
+  const median = (v) => [...v].sort((a, b) => a - b)[v.length >> 1];
+  for (const [type, v] of Object.entries(sizes)) {
+    expect(v.length, `'${type}' posts in 1 s of four cars running`).toBeGreaterThan(30);
+    expect(median(v), `bytes a '${type}' post copies (median)`).toBeLessThanOrEqual(4096);
+  }
+  // Still drawing: the view follows the cars, the plots take the new samples.
+  const shots = () => Promise.all(['top-view', 'plot-yaw-rate'].map(async (id) => (await page.getByTestId(id).screenshot()).toString('base64')));
+  const [view0, plot0] = await shots();
+  await page.waitForTimeout(500);
+  const [view1, plot1] = await shots();
+  expect(view1, 'the top view changes as the cars drive').not.toBe(view0);
+  expect(plot1, 'the yaw-rate plot grows').not.toBe(plot0);
+});

@@ -116,19 +116,28 @@ export function startCanvasWorker(url, name, canvases, init, { what, snapshots, 
 }
 
 /**
- * The Float64Array a host fills each frame and posts to its worker as a copy (structured clone:
- * the whole buffer, a few KB), never transferred. A buffer transferred there and back arrived on
- * the page as a message, a task on its thread, and a new ArrayBuffer each frame for its garbage
- * collector (twice the minor collections). `take(n)`: this one if n numbers fit, else (rarely: a
- * trail sent whole again) a new array of exactly n, used once.
+ * The Float64Arrays a host fills each frame and posts to its worker as a copy, never transferred.
+ * A buffer transferred there and back arrived on the page as a message, a task on its thread, and
+ * a new ArrayBuffer each frame for its garbage collector (twice the minor collections).
+ * A copy is the whole buffer, whatever part of it is used (structured clone), and costs the page
+ * ~4 µs a KB (measured: 64 numbers 5 µs a post, 2048 numbers 31 µs). So there is one buffer per
+ * size from MIN_POST numbers up, doubling, and `take(n)` gives the smallest that n numbers fit (a
+ * frame's usual few hundred: 2 KB), else (rarely: a trail sent whole again) a new array of exactly
+ * n, used once. The workers read the counts in the buffer, never its length.
  */
+const MIN_POST = 256;
+
 export class PostBuffer {
   constructor(size) {
-    this.buf = new Float64Array(size);
+    this.bufs = [];
+    for (let n = MIN_POST; n < size; n *= 2) this.bufs.push(new Float64Array(n));
+    this.bufs.push(new Float64Array(size));
   }
 
   take(n) {
-    return n <= this.buf.length ? this.buf : new Float64Array(n);
+    const bufs = this.bufs;
+    for (let i = 0; i < bufs.length; i++) if (n <= bufs[i].length) return bufs[i];
+    return new Float64Array(n);
   }
 }
 
