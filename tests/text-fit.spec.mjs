@@ -1,0 +1,35 @@
+// Regression: no live number, unit or label is cut off, from a 320 px phone to a 2560 px screen.
+// Every such text sits in a box of fixed size (style.css .live-text) that clips what does not fit
+// with an ellipsis; between 861 and ~1250 px of window four readouts in a row, the sliders' values
+// beside their labels and the plots' values beside their titles did not fit ("−20.0 deg/…",
+// "−4.00 ° le…"), nor four compare-table columns of "+167.8" on a phone, and the sliders' values
+// were 2 px taller than their boxes at any width. Style.css container queries now give each the
+// room it needs. Checked with turning cars (values of 3 digits and a sign) at each width.
+import { test, expect } from '@playwright/test';
+import { openPage, setRunning } from './helpers/sim-page.mjs';
+
+const WIDTHS = [320, 375, 600, 820, 861, 900, 1000, 1100, 1180, 1250, 1366, 1920, 2560];
+
+/** The visible texts whose box is smaller than their content: ["testid or class: text"]. */
+function cutOff(page) {
+  return page.evaluate(() => [...document.querySelectorAll('.live-text, .readout-label, .compare-table td, .compare-table th')]
+    .filter((e) => e.offsetParent !== null && (e.scrollWidth > e.clientWidth + 0.5 || e.scrollHeight > e.clientHeight + 0.5))
+    .map((e) => (e.closest('[data-testid]')?.dataset.testid || e.className) + ` ${e.scrollWidth}×${e.scrollHeight} in ${e.clientWidth}×${e.clientHeight}: ` + JSON.stringify(e.textContent)));
+}
+
+for (const [what, query] of [
+  ['one car', '?steer=-10&kl=-0.5&speed=25'],
+  ['compare mode, four cars', '?steer=9&compare=1&kls=-0.5,0,0.5,0.25&speed=25'],
+]) {
+  test(`${what}: every live number, unit and label fits its box at every window width`, async ({ page }) => {
+    test.setTimeout(90_000);
+    await openPage(page, query);
+    await page.waitForTimeout(3500); // the turn develops: headings past ±100°, yaw rates of ±20 deg/s
+    await setRunning(page, false);
+    for (const width of WIDTHS) {
+      await page.setViewportSize({ width, height: width < 861 ? 900 : 800 });
+      await page.waitForTimeout(150);
+      expect(await cutOff(page), `cut off at ${width} px`).toEqual([]);
+    }
+  });
+}
