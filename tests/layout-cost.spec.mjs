@@ -227,6 +227,16 @@ test('a change not yet in the address is written when the window loses focus or 
   }
 });
 
+/** The workers still draw: the top view follows the cars, the yaw-rate plot takes the new samples. */
+async function expectStillDrawing(page) {
+  const shots = () => Promise.all(['top-view', 'plot-yaw-rate'].map(async (id) => (await page.getByTestId(id).screenshot()).toString('base64')));
+  const [view0, plot0] = await shots();
+  await page.waitForTimeout(500);
+  const [view1, plot1] = await shots();
+  expect(view1, 'the top view changes as the cars drive').not.toBe(view0);
+  expect(plot1, 'the yaw-rate plot grows').not.toBe(plot0);
+}
+
 // The top view's and the plots' workers get a copy of each frame's numbers and send nothing back
 // for it: a buffer sent back arrived on the page each frame as a task on its thread and a new
 // ArrayBuffer for its garbage collector.
@@ -253,13 +263,7 @@ test('the drawing workers send the page nothing per frame, and still draw every 
   for (const name of ['fourws-top-view', 'fourws-plots']) {
     expect(after[name] - before[name], `messages from ${name} in 1.5 s of running (~90 frames)`).toBeLessThanOrEqual(3);
   }
-  // Still drawing: the view follows the cars, the plots take the new samples.
-  const shots = () => Promise.all(['top-view', 'plot-yaw-rate'].map(async (id) => (await page.getByTestId(id).screenshot()).toString('base64')));
-  const [view0, plot0] = await shots();
-  await page.waitForTimeout(500);
-  const [view1, plot1] = await shots();
-  expect(view1, 'the top view changes as the cars drive').not.toBe(view0);
-  expect(plot1, 'the yaw-rate plot grows').not.toBe(plot0);
+  await expectStillDrawing(page);
 });
 
 // A copy posted to a worker is the whole buffer, whatever part of it holds the frame: the top
@@ -288,11 +292,5 @@ test('each frame posts its numbers to the drawing workers in a buffer sized to t
     expect(v.length, `'${type}' posts in 1 s of four cars running`).toBeGreaterThan(30);
     expect(median(v), `bytes a '${type}' post copies (median)`).toBeLessThanOrEqual(4096);
   }
-  // Still drawing: the view follows the cars, the plots take the new samples.
-  const shots = () => Promise.all(['top-view', 'plot-yaw-rate'].map(async (id) => (await page.getByTestId(id).screenshot()).toString('base64')));
-  const [view0, plot0] = await shots();
-  await page.waitForTimeout(500);
-  const [view1, plot1] = await shots();
-  expect(view1, 'the top view changes as the cars drive').not.toBe(view0);
-  expect(plot1, 'the yaw-rate plot grows').not.toBe(plot0);
+  await expectStillDrawing(page);
 });
