@@ -1,8 +1,9 @@
 // The page's side of the two live plots (plots.js PlotCanvas). Where the browser can, both canvases
 // go to a worker (plots-worker.js) that keeps a copy of the PlotBuffer: each frame with new samples
-// the page posts them in one buffer, copied (PlotBuffer.writeNew; offscreen.js PostBuffer), and the drawing and its
-// rasterisation leave the page's main thread. Elsewhere, or if the worker fails (the canvases are
-// then replaced by fresh ones), the plots are drawn on the page, taking turns frame by frame.
+// the page posts them in one buffer, copied (PlotBuffer.writeNew; offscreen.js PostBuffer), and
+// the drawing and its rasterisation leave the page's main thread. Elsewhere, or if the worker
+// fails (the canvases are then replaced by fresh ones), the plots are drawn on the page, taking
+// turns frame by frame.
 // Either way this class sizes the canvases, forwards the pointer (the cursor line) and keeps the
 // plot elements' counters: data-points (in the window), data-points-total, data-shown.
 

@@ -14,10 +14,10 @@
 // own Simulator of the same parameters. Each frame the page writes the live state into the
 // adapter's seed buffer (Simulator.writePredictionSeed: no allocation) and posts a copy of it (the
 // worker keeps nothing of it to send back); the worker's points come back in one of two buffers
-// that go back and forth (transferred, not copied), and are drawn from the next frame on (a frame later: at 20 m/s the path's start is a
-// third of a metre behind the car, under its body). One request is in flight at a time; a frame
-// that finds it busy asks again when the answer arrives. Without a worker (or if it fails) the
-// page computes the paths itself, as before, in the frame.
+// that go back and forth (transferred, not copied), and are drawn from the next frame on (a frame
+// later: at 20 m/s the path's start is a third of a metre behind the car, under its body). One
+// request is in flight at a time; a frame that finds it busy asks again when the answer arrives.
+// Without a worker (or if it fails) the page computes the paths itself, as before, in the frame.
 
 import { dashPolyline } from './dashes.js';
 import { MAX_CARS } from './top-view-frame.js';

@@ -118,8 +118,7 @@ export class TopView {
     this._insetGeometry = null;
     this._insetCompare = null;
 
-    this._hudKey = ''; // the fonts _hudW was measured in
-    this._hudW = 0;
+    this._hudW = 0; // the axes indicator's plate, CSS px: measured on the first draw (the fonts are fixed)
 
     this._bounds = new Float64Array(4);
     this._fitBounds = new Float64Array(4);
@@ -557,17 +556,15 @@ export class TopView {
     }
   }
 
-  /** CSS px: the axes indicator's plate, as wide as its labels in the view's fonts (measured once per font). */
+  /** CSS px: the axes indicator's plate, as wide as its labels in the view's fonts (measured once). */
   _hudPlateWidth(ctx, ox, L) {
-    const key = this.font + '|' + this.fontSmall;
-    if (this._hudKey !== key) {
+    if (this._hudW === 0) {
       const font = ctx.font;
       ctx.font = this.font;
       const x = ox + L + 6 + ctx.measureText('X').width;
       ctx.font = this.fontSmall;
       const label = ox + 14 + ctx.measureText('ground frame').width;
       ctx.font = font;
-      this._hudKey = key;
       this._hudW = Math.ceil(Math.max(x, label)) + 8 - (ox - 10);
     }
     return this._hudW;
