@@ -51,6 +51,12 @@ test.describe('failures a user can cause', () => {
       await expect(page.locator('body')).toHaveClass(/sim-unavailable/);
       // Not blank: the explanation is there, the controls are visibly off.
       await expect(page.locator('details.explain').first()).toBeVisible();
+      // All of it opened, the explanation grows the page (not a short box of its own to scroll).
+      expect(await page.evaluate(() => {
+        document.querySelectorAll('details.explain').forEach((d) => { d.open = true; });
+        const side = document.querySelector('.side-pane');
+        return side.scrollHeight - side.clientHeight;
+      }), 'the explanation is not cut to a scrolling box').toBeLessThanOrEqual(1);
       await expect(page.getByTestId('play')).toBeDisabled();
       await expect(page.getByTestId('reset')).toBeDisabled();
       expect(await page.evaluate(() => window.fourws)).toBeUndefined();
