@@ -29,6 +29,19 @@ const WHEEL_WIDTH_M = 0.21;
 const INSET_W = 150; // close-up box, CSS px (one car)
 const INSET_H = 214;
 const INSET_COL_W = 66; // compare mode: width per car in the close-up
+// The close-up's bottom, CSS px above the canvas's: the hint under it ("Wheel or pinch to zoom",
+// style.css .view-hint: 11 px text 6 px from the bottom, ~16 px tall and wider than one car's box)
+// has its own line below the box rather than running into the rear angle's label.
+const INSET_BOTTOM = 26;
+const INSET_TEXT_H = 60; // CSS px of the close-up's height for its title, front and rear labels
+// The wheels' guide lines: GUIDE_M either side of a wheel, or GUIDE_PX where that is longer on screen.
+const GUIDE_M = 1.1;
+const GUIDE_PX = 26;
+
+/** How far, CSS px, a straight wheel's guide line reaches past the body `overhang_m` beyond its axle. */
+function guideReach(pxPerM, overhang_m) {
+  return Math.max(0, Math.max(GUIDE_M * pxPerM, GUIDE_PX) - overhang_m * pxPerM);
+}
 
 const HUD_PLATE = 'rgba(15, 20, 28, 0.75)'; // under the axes indicator and the scale bar
 
@@ -218,13 +231,26 @@ export class TopView {
     return n <= 1 ? INSET_W : Math.max(INSET_W, n * INSET_COL_W + 16);
   }
 
-  /** Height of the close-up: up to INSET_H, kept below the legend. */
+  /** Height of the close-up: up to INSET_H, no taller than its cars need, kept below the legend. */
   get insetH() {
-    return Math.min(INSET_H, this.cssH - 10 - (this.legendBottom + 8));
+    const need = INSET_TEXT_H + this._insetCarsH(this._insetScaleByWidth());
+    return Math.min(INSET_H, Math.ceil(need), this.cssH - INSET_BOTTOM - (this.legendBottom + 8));
+  }
+
+  /** The close-up's scale, px per m, that fits a car and its wheels across its column. */
+  _insetScaleByWidth() {
+    const n = this.insetCars;
+    return n <= 1 ? (INSET_W - 40) / (this.geometry.track + 1.2) : (INSET_COL_W - 14) / (this.geometry.track + 1.2);
+  }
+
+  /** CSS px from the tip of the front wheels' guide lines to the tip of the rear ones, at `s` px per m. */
+  _insetCarsH(s) {
+    const g = this.geometry;
+    return (g.a + g.b + FRONT_OVERHANG_M + REAR_OVERHANG_M) * s + guideReach(s, FRONT_OVERHANG_M) + guideReach(s, REAR_OVERHANG_M);
   }
 
   get insetShown() {
-    return this.cssW >= 420 + (this.insetW - INSET_W) && this.cssH >= 300 && this.insetH >= 160 && this.insetCars > 0;
+    return this.cssW >= 420 + (this.insetW - INSET_W) && this.cssH >= 300 && this.insetH >= 140 && this.insetCars > 0;
   }
 
   /** CSS px of the canvas kept free of the path by "fit path" (overlays sit there). */
@@ -413,7 +439,8 @@ export class TopView {
 
   /**
    * Car `c` at (x, y) heading psi, in the current world transform; `px` is one CSS pixel in
-   * metres (for line widths); `full` also draws the velocity arrow; `body` is its fill colour.
+   * metres (for line widths); `full` also draws the heading line and the velocity arrow (not in
+   * the close-up); `body` is its fill colour.
    */
   _drawCar(ctx, c, x, y, psi, px, full, body) {
     const g = this.geometry;
@@ -426,14 +453,17 @@ export class TopView {
     ctx.rotate(psi);
     ctx.setLineDash(NO_DASH);
 
-    // Heading line ahead of the car (compare with the velocity arrow: the angle is the sideslip).
-    ctx.strokeStyle = this.colours.text;
-    ctx.globalAlpha = 0.35;
-    ctx.lineWidth = 1 * px;
-    ctx.beginPath();
-    dashSegment(ctx, front, 0, front + Math.max(4, 60 * px), 0, 6 * px, 5 * px);
-    ctx.stroke();
-    ctx.globalAlpha = 1;
+    if (full) {
+      // Heading line ahead of the car (compare with the velocity arrow: the angle is the sideslip;
+      // not in the close-up, which has no velocity arrow and where it ran through the front label).
+      ctx.strokeStyle = this.colours.text;
+      ctx.globalAlpha = 0.35;
+      ctx.lineWidth = 1 * px;
+      ctx.beginPath();
+      dashSegment(ctx, front, 0, front + Math.max(4, 60 * px), 0, 6 * px, 5 * px);
+      ctx.stroke();
+      ctx.globalAlpha = 1;
+    }
 
     // Body.
     ctx.fillStyle = body;
@@ -508,7 +538,7 @@ export class TopView {
     ctx.globalAlpha = 0.75;
     ctx.lineWidth = 1.2 * px;
     ctx.beginPath();
-    const guide = Math.max(1.1, 26 * px);
+    const guide = Math.max(GUIDE_M, GUIDE_PX * px);
     ctx.moveTo(-guide, 0);
     ctx.lineTo(guide, 0);
     ctx.stroke();
@@ -633,7 +663,7 @@ export class TopView {
     if (!this.insetShown) return;
     const dpr = this.dpr;
     const W = this.insetW, IH = this.insetH;
-    const x0 = this.cssW - W - 10, y0 = this.cssH - IH - 10;
+    const x0 = this.cssW - W - 10, y0 = this.cssH - IH - INSET_BOTTOM;
     // The layer covers the box and a pixel around it, at whole device pixels: copied 1:1.
     const ox = Math.floor((x0 - 1) * dpr), oy = Math.floor((y0 - 1) * dpr);
     const lw = Math.ceil((x0 + W + 2) * dpr) - ox, lh = Math.ceil((y0 + IH + 2) * dpr) - oy;
@@ -697,8 +727,10 @@ export class TopView {
     const g = this.geometry;
     const n = this.insetCars;
     const colW = n <= 1 ? INSET_W : INSET_COL_W;
-    const bodyLen = g.a + g.b + FRONT_OVERHANG_M + REAR_OVERHANG_M;
-    const s = Math.min((IH - 20 - 32 - 8) / bodyLen, (colW - (n <= 1 ? 40 : 14)) / (g.track + 1.2)); // px per m
+    // px per m: the cars and their wheels' guide lines fit between the labels, and across a column.
+    let s = Math.min((IH - INSET_TEXT_H) / (g.a + g.b + FRONT_OVERHANG_M + REAR_OVERHANG_M), this._insetScaleByWidth());
+    const carsH = this._insetCarsH(s);
+    if (carsH > IH - INSET_TEXT_H) s *= (IH - INSET_TEXT_H) / carsH;
     ctx.setTransform(dpr, 0, 0, dpr, dx, dy);
     ctx.fillStyle = 'rgba(15, 20, 28, 0.82)';
     ctx.strokeStyle = this.colours.line;
@@ -711,10 +743,12 @@ export class TopView {
     ctx.textBaseline = 'top';
     ctx.fillText(n <= 1 ? 'close-up (car points up)' : 'close-up (cars point up)', x0 + 8, y0 + 6);
 
-    // Front label, cars (heading up: psi = −90° on screen), rear labels, top to bottom.
-    const carTop = y0 + 20 + 16;
+    // Front label, cars (heading up: psi = −90° on screen), rear labels, top to bottom; the labels
+    // clear of the wheels' guide lines.
+    const labelY = y0 + 20 + 12; // the front label's baseline
+    const carTop = labelY + 4 + guideReach(s, FRONT_OVERHANG_M);
     const cyp = carTop + (g.a + FRONT_OVERHANG_M) * s;
-    const rearY = cyp + (g.b + REAR_OVERHANG_M) * s + 14;
+    const rearY = cyp + (g.b + REAR_OVERHANG_M) * s + guideReach(s, REAR_OVERHANG_M) + 14;
     let k = 0;
     for (let v = 0; v < this.nveh; v++) {
       if (!this.isShown(v)) continue;
@@ -733,7 +767,7 @@ export class TopView {
       ctx.textAlign = 'center';
       if (n <= 1) {
         ctx.fillStyle = this.colours.front;
-        ctx.fillText('front δf ' + degText(c.deltaF), cxp, carTop - 4);
+        ctx.fillText('front δf ' + degText(c.deltaF), cxp, labelY);
         ctx.fillStyle = this.rearColour(c.kl);
         ctx.fillText('rear δr ' + degText(c.deltaR), cxp, rearY);
       } else {
@@ -747,7 +781,7 @@ export class TopView {
       const c = this.cars[0];
       ctx.fillStyle = this.colours.front;
       ctx.textAlign = 'center';
-      ctx.fillText('front δf ' + degText(c.deltaF) + ' (all cars)', x0 + W / 2, carTop - 4);
+      ctx.fillText('front δf ' + degText(c.deltaF) + ' (all cars)', x0 + W / 2, labelY);
     }
     ctx.textAlign = 'start';
     ctx.setTransform(1, 0, 0, 1, 0, 0);
