@@ -21,7 +21,7 @@ async function atStart(page, query = '?compare=1&kls=-0.3,0,0.3,0.19&steer=2') {
 const differs = (page, before, tol) => differsFrom(page, 'topViewPixels', before, tol);
 const pixels = (page) => pixelsOf(page, 'topViewPixels');
 
-/** Wheel, drag and double-click on the canvas, checked through data-camera and the pixels. */
+/** Wheel, drag, arrow keys and double-click on the canvas, checked through data-camera and the pixels. */
 async function cameraGestures(page) {
   const canvas = canvasOf(page);
   await expect(canvas).toHaveAttribute('data-camera', 'follow');
@@ -52,9 +52,38 @@ async function cameraGestures(page) {
   await expect(canvas).toHaveAttribute('data-camera-moving', 'false', { timeout: 10_000 });
   await grabTopView(page);
   expect(await differs(page, zoomed), 'back on the cars').toBeLessThan(0.002);
+  // The arrow keys pan where the canvas has the focus: → shows what is to the right, the same
+  // view as dragging the ground 40 px to the left.
+  await canvas.focus();
+  await page.keyboard.press('ArrowRight');
+  await expect(canvas).toHaveAttribute('data-camera', 'free');
+  await grabTopView(page);
+  expect(await differs(page, zoomed), 'the view moved').toBeGreaterThan(0.005);
+  const byKey = await pixels(page);
+  await canvas.dblclick({ position: { x: box.width / 2, y: box.height / 2 } });
+  await expect(canvas).toHaveAttribute('data-camera', 'follow');
+  await expect(canvas).toHaveAttribute('data-camera-moving', 'false', { timeout: 10_000 });
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  await page.mouse.move(cx - 40, cy, { steps: 4 });
+  await page.mouse.up();
+  await expect(canvas).toHaveAttribute('data-camera', 'free');
+  await grabTopView(page);
+  expect(await differs(page, byKey), 'the arrow pans as the drag does').toBeLessThan(0.002);
+  // ↑ then ↓ (Shift: four steps each way) comes back to the same view, and the page did not scroll.
+  const scrollY = await page.evaluate(() => window.scrollY);
+  await canvas.focus();
+  await page.keyboard.press('Shift+ArrowUp');
+  await page.keyboard.press('Shift+ArrowDown');
+  await grabTopView(page);
+  expect(await differs(page, byKey), 'up and down again').toBeLessThan(0.002);
+  expect(await page.evaluate(() => window.scrollY)).toBe(scrollY);
+  await canvas.dblclick({ position: { x: box.width / 2, y: box.height / 2 } });
+  await expect(canvas).toHaveAttribute('data-camera', 'follow');
 }
 
-test('the top view is drawn in a worker, and the camera answers the wheel, a drag and a double-click', async ({ page, baseURL }) => {
+test('the top view is drawn in a worker, and the camera answers the wheel, a drag, the arrow keys and a double-click', async ({ page, baseURL }) => {
+  test.setTimeout(120_000); // each gesture waits for the view to settle (slowest where the page draws it)
   const watch = await watchPage(page, baseURL);
   await atStart(page);
   expect((await grabTopView(page)).worker, 'drawn in a worker').toBe(true);
@@ -63,6 +92,7 @@ test('the top view is drawn in a worker, and the camera answers the wheel, a dra
 });
 
 test('where the canvas cannot go to a worker the page draws the same view itself', async ({ browser, baseURL }) => {
+  test.setTimeout(120_000); // each gesture waits for the view to settle (slowest where the page draws it)
   const { context, inWorker, onPage } = await workerAndPage(browser, baseURL);
   const watch = await watchPage(onPage, baseURL);
   await atStart(inWorker);
@@ -80,6 +110,7 @@ test('where the canvas cannot go to a worker the page draws the same view itself
 });
 
 test('if the top view\'s worker fails, the page draws on a fresh canvas and keeps going', async ({ page }) => {
+  test.setTimeout(120_000); // each gesture waits for the view to settle (slowest where the page draws it)
   const warnings = await blockWorker(page, 'top-view-worker.js');
   await atStart(page);
   await expect.poll(async () => (await grabTopView(page)).worker).toBe(false);

@@ -1,5 +1,6 @@
-// The top view's camera: follows the car, fits the whole path, or stays where the user dragged it;
-// zoom with the wheel, a pinch, the +/− buttons or keys. Scale is in CSS pixels per metre.
+// The top view's camera: follows the car, fits the whole path, or stays where the user dragged it
+// (or moved it with the arrow keys); zoom with the wheel, a pinch, the +/− buttons or keys. Scale
+// is in CSS pixels per metre.
 // With several cars (compare mode), "follow" keeps the visible cars' centre in view and zooms out
 // as far as needed to keep them all on screen; "fit" fits every visible path.
 
@@ -7,6 +8,8 @@ const MIN_SCALE = 0.2;
 const MAX_SCALE = 250;
 const DEFAULT_SCALE = 22;
 const SMOOTH = 0.22; // fraction of the remaining way covered per frame
+const PAN_KEY_PX = 40; // CSS px an arrow key pans the view
+const PAN_KEYS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
 
 function clampScale(s) {
   return Math.min(MAX_SCALE, Math.max(MIN_SCALE, s));
@@ -142,8 +145,8 @@ export class Camera {
 }
 
 /**
- * The canvas's gestures: mouse wheel, drag to pan, two-finger pinch to zoom; double-click: follow
- * the car again. `camera` is a Camera, or the page's stand-in for the one in the top view's worker
+ * The canvas's gestures: mouse wheel, drag or the arrow keys to pan, two-finger pinch to zoom;
+ * double-click: follow the car again. `camera` is a Camera, or the page's stand-in for the one in the top view's worker
  * (top-view-host.js): anything with `mode`, zoomBy(factor, x, y), panBy(dx, dy) and setMode(mode).
  */
 export function attachGestures(canvas, camera) {
@@ -201,4 +204,14 @@ export function attachGestures(canvas, camera) {
   canvas.addEventListener('pointerup', end);
   canvas.addEventListener('pointercancel', end);
   canvas.addEventListener('dblclick', () => camera.setMode('follow'));
+  // The arrow keys pan as a drag would, where the canvas has the focus (Tab, or a click on it): the
+  // view moves the arrow's way, PAN_KEY_PX a press, four times that with Shift.
+  canvas.addEventListener('keydown', (e) => {
+    const d = PAN_KEYS[e.key];
+    if (!d || e.ctrlKey || e.metaKey || e.altKey) return;
+    e.preventDefault(); // not the page's scroll
+    const px = e.shiftKey ? 4 * PAN_KEY_PX : PAN_KEY_PX;
+    camera.panBy(-d[0] * px, -d[1] * px);
+  });
 }
+
