@@ -188,24 +188,26 @@ test('dragging a slider writes the address once it stops, not while it moves; a 
   await watchAddressWrites(page);
   const box = await page.getByTestId('steer').boundingBox();
   const y = box.y + box.height / 2, x0 = box.x + box.width * 0.5;
-  const drag = async (ms) => {
+  // Right of the centre (`side` 1) or left of it (−1): the long drag never passes the value the
+  // first one left in the address, where a due write would find nothing to change (no replaceState).
+  const drag = async (ms, side) => {
     await page.mouse.move(x0, y);
     await page.mouse.down();
     const t0 = Date.now();
     for (let k = 0; Date.now() - t0 < ms; k++) {
-      await page.mouse.move(x0 + box.width * (0.05 + 0.1 * Math.abs(Math.sin(k / 7))), y);
+      await page.mouse.move(x0 + side * box.width * (0.05 + 0.1 * Math.abs(Math.sin(k / 7))), y);
       await page.waitForTimeout(30);
     }
     await page.mouse.up();
   };
-  await drag(1200);
+  await drag(1200, 1);
   expect(await addressWrites(page), 'addresses written while the slider moved for 1.2 s').toBe(0);
   await expect.poll(() => addressWrites(page), { timeout: 3000 }).toBe(1);
   const steer = await page.getByTestId('steer').inputValue();
   expect(new URL(page.url()).searchParams.get('steer'), 'the address holds where the slider stopped').toBe(steer);
 
   await watchAddressWrites(page);
-  await drag(5000);
+  await drag(5000, -1);
   const long = await addressWrites(page);
   expect(long, 'addresses written in a 5 s drag (every 2 s or so)').toBeGreaterThanOrEqual(1);
   expect(long, 'addresses written in a 5 s drag (every 2 s or so)').toBeLessThanOrEqual(3);
