@@ -146,8 +146,9 @@ export class Camera {
 
 /**
  * The canvas's gestures: mouse wheel, drag or the arrow keys to pan, two-finger pinch to zoom;
- * double-click: follow the car again. `camera` is a Camera, or the page's stand-in for the one in the top view's worker
- * (top-view-host.js): anything with `mode`, zoomBy(factor, x, y), panBy(dx, dy) and setMode(mode).
+ * double-click: follow the car again. `camera` is a Camera, or the page's stand-in for the one in
+ * the top view's worker (top-view-host.js): anything with `mode`, zoomBy(factor, x, y),
+ * panBy(dx, dy) and setMode(mode).
  */
 export function attachGestures(canvas, camera) {
   const pointers = new Map();
@@ -214,4 +215,3 @@ export function attachGestures(canvas, camera) {
     camera.panBy(-d[0] * px, -d[1] * px);
   });
 }
-

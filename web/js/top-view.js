@@ -239,14 +239,18 @@ export class TopView {
 
   /** The close-up's scale, px per m, that fits a car and its wheels across its column. */
   _insetScaleByWidth() {
-    const n = this.insetCars;
-    return n <= 1 ? (INSET_W - 40) / (this.geometry.track + 1.2) : (INSET_COL_W - 14) / (this.geometry.track + 1.2);
+    return (this.insetCars <= 1 ? INSET_W - 40 : INSET_COL_W - 14) / (this.geometry.track + 1.2);
+  }
+
+  /** The drawn body's length, m, bumper to bumper. */
+  get _bodyLengthM() {
+    const g = this.geometry;
+    return g.a + g.b + FRONT_OVERHANG_M + REAR_OVERHANG_M;
   }
 
   /** CSS px from the tip of the front wheels' guide lines to the tip of the rear ones, at `s` px per m. */
   _insetCarsH(s) {
-    const g = this.geometry;
-    return (g.a + g.b + FRONT_OVERHANG_M + REAR_OVERHANG_M) * s + guideReach(s, FRONT_OVERHANG_M) + guideReach(s, REAR_OVERHANG_M);
+    return this._bodyLengthM * s + guideReach(s, FRONT_OVERHANG_M) + guideReach(s, REAR_OVERHANG_M);
   }
 
   get insetShown() {
@@ -728,7 +732,7 @@ export class TopView {
     const n = this.insetCars;
     const colW = n <= 1 ? INSET_W : INSET_COL_W;
     // px per m: the cars and their wheels' guide lines fit between the labels, and across a column.
-    let s = Math.min((IH - INSET_TEXT_H) / (g.a + g.b + FRONT_OVERHANG_M + REAR_OVERHANG_M), this._insetScaleByWidth());
+    let s = Math.min((IH - INSET_TEXT_H) / this._bodyLengthM, this._insetScaleByWidth());
     const carsH = this._insetCarsH(s);
     if (carsH > IH - INSET_TEXT_H) s *= (IH - INSET_TEXT_H) / carsH;
     ctx.setTransform(dpr, 0, 0, dpr, dx, dy);
