@@ -36,6 +36,7 @@ for (const [what, query, n] of [
           const view = new TopView(canvas, [0, 1, 2, 3].map(() => new Trail(16)), geometry, ['#f33', '#ccc', '#3cf', '#fa3'], viewStyle());
           view.resize(W, H, 1, W, H);
           view.legendBottom = legendBottom;
+          view.hint = { left: hint.left - c.left, top: hint.top - c.top }; // as the page's host measures it
           view.configure(n > 1, n, [true, true, true, true]);
           view.camera.setMode('free');
           for (const car of view.cars) Object.assign(car, { deltaF: 0.035, deltaR: 0.035 * 0.3, kl: 0.3 });

@@ -74,7 +74,9 @@ function start(bridge) {
   const trails = [];
   for (let v = 0; v < MAX_VEHICLES; v++) trails.push(new Trail());
   // The top view: drawn in a worker where the browser can (top-view-host.js), else on the page.
-  const view = new TopViewHost($('top-view'), trails, geometryOf(paper), colours, document.querySelector('.view-legend'));
+  const view = new TopViewHost($('top-view'), trails, geometryOf(paper), colours, {
+    legend: document.querySelector('.view-legend'), hint: document.querySelector('.view-hint'),
+  });
   const readouts = new Readouts($('readouts'));
   const compareReadouts = new CompareReadouts($('compare-readouts'), MAX_VEHICLES);
   const sampleDt = bridge.sampleEvery * 0.001;

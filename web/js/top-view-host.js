@@ -53,15 +53,16 @@ export class TopViewHost {
   /**
    * @param canvas the <canvas>; @param trails a Trail per vehicle slot (trail.js), filled by the page
    * @param geometry {a, b, track, wheelRadius} in metres; @param vehicleColours the slots' colours
-   * @param legend the HTML legend over the canvas (the close-up keeps below it)
+   * @param overlays {legend, hint}: the HTML legend over the canvas (the close-up keeps below it)
+   *   and the hint over its bottom right corner (the close-up and the scale bar keep above it)
    * @param options.useWorker draw in a worker (default: where the browser can)
    */
-  constructor(canvas, trails, geometry, vehicleColours, legend, { useWorker = canDrawInWorker() } = {}) {
+  constructor(canvas, trails, geometry, vehicleColours, overlays, { useWorker = canDrawInWorker() } = {}) {
     this.canvas = canvas;
     this.trails = trails;
     this.geometry = geometry;
     this.vehicleColours = vehicleColours;
-    this.legend = legend;
+    this.overlays = overlays;
     this.style = viewStyle();
     this.colours = this.style.colours;
     this._overlay = null; // the predicted paths (prediction.js): drawn by the TopView, wherever it is
@@ -69,7 +70,8 @@ export class TopViewHost {
     this.n = 1;
     this.shownCars = [true, true, true, true];
     this.size = measureCanvas(canvas, null);
-    this.legendBottom = 0;
+    this.legendBottom = 0; // CSS px of the canvas (see TopView.legendBottom, TopView.hint)
+    this.hint = null;
     this._local = null; // the TopView when it draws on the page
     this._worker = null;
     this._dirty = true;
@@ -84,7 +86,7 @@ export class TopViewHost {
     this.ready = new Promise((resolve) => (this._ready = resolve));
     this._resize = new ResizeObserver((entries) => this._onResize(entries[entries.length - 1]));
     observeSize(this._resize, this.canvas);
-    this._measureLegend();
+    this._measureOverlays();
     if (useWorker) this._startWorker();
     if (!this._worker) this._startLocal();
   }
@@ -123,6 +125,7 @@ export class TopViewHost {
     const s = this.size;
     view.resize(s.cssW, s.cssH, s.dpr, s.w, s.h);
     view.legendBottom = this.legendBottom;
+    view.hint = this.hint;
     view.configure(this.compare, this.n, this.shownCars);
     view.overlay = this.overlay;
     readCars(this._cars, 0, view.cars); // as last sent to the worker (after its failure: the page may be paused)
@@ -141,6 +144,7 @@ export class TopViewHost {
       ([canvas]) => ({
         canvas, trailCapacity: this.trails[0].capacity, geometry: this.geometry,
         vehicleColours: this.vehicleColours, style: this.style, size: this.size, legendBottom: this.legendBottom,
+        hint: this.hint,
       }),
       {
         what: 'top view', snapshots: this._snapshots, onReady: () => this._ready(),
@@ -183,7 +187,7 @@ export class TopViewHost {
 
   _onResize(entry) {
     this.size = measureCanvas(this.canvas, entry);
-    this._measureLegend();
+    this._measureOverlays();
     const s = this.size;
     if (this._local) {
       this._local.resize(s.cssW, s.cssH, s.dpr, s.w, s.h);
@@ -194,16 +198,26 @@ export class TopViewHost {
     }
   }
 
-  _measureLegend() {
-    const l = this.legend;
+  /** Where the HTML over the canvas is, in the canvas's CSS px (on a resize and a new legend: rare). */
+  _measureOverlays() {
+    const { legend: l, hint: h } = this.overlays || {};
     const px = l && l.offsetParent ? l.offsetTop + l.offsetHeight : 0;
-    if (px === this.legendBottom) return;
+    let hint = null;
+    if (h && h.offsetParent) {
+      const c = this.canvas.getBoundingClientRect(), r = h.getBoundingClientRect();
+      hint = { left: r.left - c.left, top: r.top - c.top };
+    }
+    const old = this.hint;
+    const same = hint === old || (hint && old && hint.left === old.left && hint.top === old.top);
+    if (px === this.legendBottom && same) return;
     this.legendBottom = px;
+    this.hint = hint;
     if (this._local) {
       this._local.legendBottom = px;
+      this._local.hint = hint;
       this._local.dirty = true;
     } else if (this._worker) {
-      this._worker.postMessage({ type: 'legend', px });
+      this._worker.postMessage({ type: 'overlays', legendBottom: px, hint });
       this._dirty = true;
     }
   }
@@ -216,7 +230,7 @@ export class TopViewHost {
     if (this._local) this._local.configure(compare, n, shown);
     else this._worker.postMessage({ type: 'configure', compare, n, shown: this.shownCars });
     this._dirty = true;
-    this._measureLegend();
+    this._measureOverlays();
   }
 
   setGeometry(geometry) {

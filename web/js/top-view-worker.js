@@ -2,10 +2,11 @@
 // (HTMLCanvasElement.transferControlToOffscreen); the same TopView, camera and trails as on the page.
 // Its strokes are rasterised here, not in the page's frame, and shown by the compositor.
 //
-// Messages in:  {type: 'init', canvas, trailCapacity, geometry, vehicleColours, style, size, legendBottom}
+// Messages in:  {type: 'init', canvas, trailCapacity, geometry, vehicleColours, style, size, legendBottom, hint}
 //               {type: 'frame', buf}     (layout: top-view-frame.js; a copy)
 //               {type: 'resize', size}   size {cssW, cssH, dpr, w, h}
-//               {type: 'legend', px} · {type: 'configure', compare, n, shown} · {type: 'geometry', geometry}
+//               {type: 'overlays', legendBottom, hint} (the HTML over the canvas: TopView.legendBottom, .hint)
+//               {type: 'configure', compare, n, shown} · {type: 'geometry', geometry}
 //               {type: 'camera', op: 'mode' | 'zoom' | 'pan', ...}
 //               {type: 'snapshot', id}
 // Messages out: {type: 'status', camera, moving, paths} after a frame that changed them (camera: its
@@ -56,6 +57,7 @@ function handle(m) {
     view = new TopView(m.canvas, trails, m.geometry, m.vehicleColours, m.style);
     view.overlay = paths;
     view.legendBottom = m.legendBottom;
+    view.hint = m.hint;
     const s = m.size;
     view.resize(s.cssW, s.cssH, s.dpr, s.w, s.h);
     postMessage({ type: 'ready' });
@@ -76,8 +78,9 @@ function handle(m) {
       status(true);
       return;
     }
-    case 'legend':
-      view.legendBottom = m.px;
+    case 'overlays':
+      view.legendBottom = m.legendBottom;
+      view.hint = m.hint;
       view.dirty = true;
       return;
     case 'configure':

@@ -29,10 +29,14 @@ const WHEEL_WIDTH_M = 0.21;
 const INSET_W = 150; // close-up box, CSS px (one car)
 const INSET_H = 214;
 const INSET_COL_W = 66; // compare mode: width per car in the close-up
-// The close-up's bottom, CSS px above the canvas's: the hint under it ("Wheel or pinch to zoom",
-// style.css .view-hint: 11 px text 6 px from the bottom, ~16 px tall and wider than one car's box)
-// has its own line below the box rather than running into the rear angle's label.
-const INSET_BOTTOM = 26;
+// The HTML hint over the bottom right corner ("Wheel or pinch to zoom, drag to pan", style.css
+// .view-hint) has its own line: the close-up ends HINT_GAP above its top rather than run into the
+// rear angle's label, and so does the scale bar where the two would meet (a narrow view). The host
+// measures it (TopView.hint); without a measurement the close-up keeps EDGE from the bottom.
+const HINT_GAP = 4;
+const EDGE = 8; // CSS px between the scale bar's plate (or the close-up) and the canvas's edge
+const SCALE_PLATE_H = 30; // the scale bar's plate: its label's line and the bar
+const SCALE_PLATE_MAX_W = 225 + 16; // the longest bar and the plate's margins (its label is shorter)
 const INSET_TEXT_H = 60; // CSS px of the close-up's height for its title, front and rear labels
 // The wheels' guide lines: GUIDE_M either side of a wheel, or GUIDE_PX where that is longer on screen.
 const GUIDE_M = 1.1;
@@ -93,6 +97,7 @@ export class TopView {
   constructor(canvas, trails, geometry, vehicleColours, style) {
     this.canvas = canvas; // an HTMLCanvasElement or an OffscreenCanvas
     this.legendBottom = 0; // CSS px: the HTML legend over the canvas ends here (the close-up stays below it)
+    this.hint = null; // {left, top} CSS px: the HTML hint over the bottom right corner (null: none)
     this.ctx = canvas.getContext('2d', { alpha: false });
     this.trails = trails;
     this._clip = new Float64Array(2);
@@ -132,6 +137,9 @@ export class TopView {
     this._insetCompare = null;
 
     this._hudW = 0; // the axes indicator's plate, CSS px: measured on the first draw (the fonts are fixed)
+    this._barMetres = NaN; // the scale bar's length, m, its label and the label's width, CSS px (measured when it changes)
+    this._barLabel = '';
+    this._barLabelW = 0;
 
     this._bounds = new Float64Array(4);
     this._fitBounds = new Float64Array(4);
@@ -234,7 +242,12 @@ export class TopView {
   /** Height of the close-up: up to INSET_H, no taller than its cars need, kept below the legend. */
   get insetH() {
     const need = INSET_TEXT_H + this._insetCarsH(this._insetScaleByWidth());
-    return Math.min(INSET_H, Math.ceil(need), this.cssH - INSET_BOTTOM - (this.legendBottom + 8));
+    return Math.min(INSET_H, Math.ceil(need), this._hintLine - (this.legendBottom + 8));
+  }
+
+  /** CSS px from the top: the close-up ends above it, and so does the scale bar where it reaches the hint. */
+  get _hintLine() {
+    return this.hint ? this.hint.top - HINT_GAP : this.cssH - EDGE;
   }
 
   /** The close-up's scale, px per m, that fits a car and its wheels across its column. */
@@ -261,6 +274,7 @@ export class TopView {
   get fitPadding() {
     const p = this._pad;
     p.right = this.insetShown ? this.insetW + 56 : 24;
+    p.bottom = this.cssH - this._scaleBarBottom(EDGE + SCALE_PLATE_MAX_W) + SCALE_PLATE_H + 6;
     return p;
   }
 
@@ -636,13 +650,31 @@ export class TopView {
       return;
     }
 
-    // Scale bar: one major grid square (a 1-2-5 length of 90–225 px).
-    const scale = this.camera.scale;
-    const metres = niceUp(90 / scale);
-    const len = metres * scale;
-    const bx = 16, by = this.cssH - 20;
+    this._drawScaleBar(ctx);
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+  }
+
+  /**
+   * The scale bar (bottom left, screen space): one major grid square, a 1-2-5 length of 90–225 px,
+   * under its label ("5 m = 1 grid square"). Its plate is at most SCALE_PLATE_MAX_W px wide, so it
+   * stays left of the close-up (shown from 420 px up, insetW + 10 px from the right); where it would reach the hint
+   * (a narrow view) it sits on the hint's line, above it.
+   */
+  _drawScaleBar(ctx) {
+    const metres = niceUp(90 / this.camera.scale);
+    const len = metres * this.camera.scale;
+    ctx.font = this.font;
+    if (metres !== this._barMetres) {
+      this._barMetres = metres;
+      this._barLabel = (metres >= 1000 ? metres / 1000 + ' km' : metres >= 1 ? metres + ' m' : Math.round(metres * 100) + ' cm') +
+        ' = 1 grid square';
+      this._barLabelW = Math.ceil(ctx.measureText(this._barLabel).width);
+    }
+    const plateW = Math.max(len, this._barLabelW) + 16;
+    const plateBottom = this._scaleBarBottom(EDGE + plateW);
+    const bx = EDGE + 8, by = plateBottom - 8;
     ctx.fillStyle = HUD_PLATE;
-    ctx.fillRect(bx - 8, by - 22, len + 16 + 96, 34);
+    ctx.fillRect(EDGE, plateBottom - SCALE_PLATE_H, plateW, SCALE_PLATE_H);
     ctx.strokeStyle = this.colours.text;
     ctx.lineWidth = 2;
     ctx.beginPath();
@@ -652,14 +684,15 @@ export class TopView {
     ctx.lineTo(bx + len, by - 5);
     ctx.stroke();
     ctx.fillStyle = this.colours.text;
-    ctx.font = this.font;
     ctx.textBaseline = 'alphabetic';
-    const label = metres >= 1000 ? metres / 1000 + ' km' : metres >= 1 ? metres + ' m' : Math.round(metres * 100) + ' cm';
-    ctx.fillText(label, bx, by - 9);
-    ctx.fillStyle = this.colours.textDim;
-    ctx.fillText('= 1 grid square', bx + len + 8, by + 2);
+    ctx.fillText(this._barLabel, bx, by - 9);
     ctx.textBaseline = 'middle';
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
+  }
+
+  /** CSS px from the top where the scale bar's plate ends, for a plate reaching `right` px. */
+  _scaleBarBottom(right) {
+    const bottom = this.cssH - EDGE;
+    return this.hint && right + 6 > this.hint.left ? Math.min(bottom, this._hintLine) : bottom;
   }
 
   /** The close-up (bottom right; see _paintInset), from its layer, repainted when it changed. */
@@ -667,7 +700,7 @@ export class TopView {
     if (!this.insetShown) return;
     const dpr = this.dpr;
     const W = this.insetW, IH = this.insetH;
-    const x0 = this.cssW - W - 10, y0 = this.cssH - IH - INSET_BOTTOM;
+    const x0 = this.cssW - W - 10, y0 = this._hintLine - IH;
     // The layer covers the box and a pixel around it, at whole device pixels: copied 1:1.
     const ox = Math.floor((x0 - 1) * dpr), oy = Math.floor((y0 - 1) * dpr);
     const lw = Math.ceil((x0 + W + 2) * dpr) - ox, lh = Math.ceil((y0 + IH + 2) * dpr) - oy;
