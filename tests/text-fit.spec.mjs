@@ -4,7 +4,8 @@
 // beside their labels and the plots' values beside their titles did not fit ("−20.0 deg/…",
 // "−4.00 ° le…"), nor four compare-table columns of "+167.8" on a phone, and the sliders' values
 // were 2 px taller than their boxes at any width. Style.css container queries now give each the
-// room it needs. Checked with turning cars (values of 3 digits and a sign) at each width.
+// room it needs. Checked with turning cars (values of 3 digits and a sign) at each width, and with
+// cars nearly straight (a turn radius from 10 km up reads "> 10 km", not its growing number of km).
 import { test, expect } from '@playwright/test';
 import { openPage, setRunning } from './helpers/sim-page.mjs';
 
@@ -17,15 +18,33 @@ function cutOff(page) {
     .map((e) => (e.closest('[data-testid]')?.dataset.testid || e.className) + ` ${e.scrollWidth}×${e.scrollHeight} in ${e.clientWidth}×${e.clientHeight}: ` + JSON.stringify(e.textContent)));
 }
 
-for (const [what, query] of [
+// After the saw the cars drive nearly straight: turn radii of hundreds to thousands of km, which
+// the compare table printed in full ("6418.9 km" in a cell for six characters on a phone).
+const NEARLY_STRAIGHT = async (page) => {
+  await page.evaluate(() => window.fourws.fastForward(7));
+  await setRunning(page, false);
+  const radii = await page.evaluate(() => [...document.querySelectorAll('[data-testid^="radius"]')]
+    .filter((e) => e.offsetParent !== null).map((e) => [Number(e.dataset.value), e.textContent]));
+  const far = radii.filter(([r]) => Number.isFinite(r) && Math.abs(r) >= 1e4);
+  expect(far.length, `cars turning on more than 10 km: ${JSON.stringify(radii)}`).toBeGreaterThan(0);
+  for (const [r, text] of far) expect(text, `the radius ${r} m`).toMatch(/(^|radius)> ?10 km/);
+};
+
+for (const [what, query, settle] of [
   ['one car', '?steer=-10&kl=-0.5&speed=25'],
   ['compare mode, four cars', '?steer=9&compare=1&kls=-0.5,0,0.5,0.25&speed=25'],
+  ['one car nearly straight after the saw', '?kl=0.25&preset=saw', NEARLY_STRAIGHT],
+  ['compare mode, four cars nearly straight after the saw', '?compare=1&kls=-0.5,0,0.5,0.25&preset=saw', NEARLY_STRAIGHT],
 ]) {
   test(`${what}: every live number, unit and label fits its box at every window width`, async ({ page }) => {
     test.setTimeout(90_000);
     await openPage(page, query);
-    await page.waitForTimeout(3500); // the turn develops: headings past ±100°, yaw rates of ±20 deg/s
-    await setRunning(page, false);
+    if (settle) {
+      await settle(page);
+    } else {
+      await page.waitForTimeout(3500); // the turn develops: headings past ±100°, yaw rates of ±20 deg/s
+      await setRunning(page, false);
+    }
     for (const width of WIDTHS) {
       await page.setViewportSize({ width, height: width < 861 ? 900 : 800 });
       await page.waitForTimeout(150);

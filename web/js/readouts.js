@@ -1,6 +1,6 @@
-// The live readouts. Each shows human units (km/h, deg/s, m/s² and g, deg, m, ∞ when straight)
-// and carries its unrounded SI value (m/s, rad/s, m/s², rad, m) in data-value. A non-finite
-// value shows "—". The DOM is touched only where the text changed.
+// The live readouts. Each shows human units (km/h, deg/s, m/s² and g, deg, m, "> 10 km" when nearly
+// straight, ∞ when straight) and carries its unrounded SI value (m/s, rad/s, m/s², rad, m) in
+// data-value. A non-finite value shows "—". The DOM is touched only where the text changed.
 //
 // Compare mode shows the same quantities as a table, one column per vehicle; its cells are
 // data-testid'd like the single readouts with the vehicle index appended (radius-0, yaw-rate-2, …).
@@ -46,6 +46,8 @@ function wrapAngle(a) {
 }
 
 const BEYOND = 'beyond the model\'s range';
+const STRAIGHT_M = 10000; // a turn radius from which the readouts say "> 10 km"
+
 
 const phaseWord = (kl) => side(kl, 1e-9, 'same phase as front', 'opposite to front', '2WS: rear fixed');
 
@@ -74,18 +76,20 @@ const DEFS = [
     sub: (v) => side(v, 1e-6, 'moves right of nose', 'moves left of nose', 'moves where it points'),
   },
   {
+    // From 10 km up (a yaw rate of 0.1 deg/s at 20 m/s) the car drives nearly straight: the readout
+    // says "> 10 km" rather than a number of kilometres that grows without bound as r goes to 0.
     testid: 'radius', ch: 'radius', label: 'Turn radius', si: 'm',
     main: (v) => {
       if (v === Infinity || v === -Infinity) return '∞';
       if (!Number.isFinite(v)) return DASH;
       const a = Math.abs(v);
-      return a >= 10000 ? fixed(a / 1000, 1) : a >= 100 ? fixed(a, 0) : fixed(a, 1);
+      return a >= STRAIGHT_M ? '> 10' : a >= 100 ? fixed(a, 0) : fixed(a, 1);
     },
-    unit: (v) => (Number.isFinite(v) && Math.abs(v) >= 10000 ? 'km' : 'm'),
+    unit: (v) => (Number.isFinite(v) && Math.abs(v) >= STRAIGHT_M ? 'km' : 'm'),
     sub: (v) => {
       if (Number.isNaN(v)) return '';
       if (!Number.isFinite(v)) return 'driving straight';
-      return 'centre ' + side(v, 0, 'to the right', 'to the left', '');
+      return Math.abs(v) >= STRAIGHT_M ? 'nearly straight' : 'centre ' + side(v, 0, 'to the right', 'to the left', '');
     },
   },
   {
@@ -277,7 +281,7 @@ export class CompareReadouts {
         c.td.title = beyond ? BEYOND : '';
       }
       let text = beyond ? boundText(c.def, v) : c.def.main(v);
-      if (c.def.testid === 'radius' && Number.isFinite(v) && Math.abs(v) >= 10000) text += ' km';
+      if (c.def.testid === 'radius' && Number.isFinite(v) && Math.abs(v) >= STRAIGHT_M) text = '>10 km'; // the row's unit is m
       if (text !== c.text) {
         c.text = text;
         setLiveText(c.num, text);
