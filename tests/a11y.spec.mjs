@@ -48,6 +48,16 @@ test('the live page past the tyres\' peak, its banner up: no accessibility viola
   expect(await violations(page)).toEqual([]);
 });
 
+test('the live page showing the link to copy by hand (the clipboard refused): no accessibility violation', async ({ page }) => {
+  await page.addInitScript(() => {
+    Object.defineProperty(navigator, 'clipboard', { value: { writeText: () => Promise.reject(new DOMException('refused', 'NotAllowedError')) } });
+  });
+  await openPage(page, '?steer=3');
+  await page.getByTestId('copy-link').click();
+  await expect(page.getByTestId('copy-link-box')).toBeVisible();
+  expect(await violations(page)).toEqual([]);
+});
+
 test('the live page whose model could not load (its explanation): no accessibility violation', async ({ page }) => {
   await page.route('**/pkg/fourws_wasm_bg.wasm', (r) => r.abort('blockedbyclient'));
   await page.goto('./');

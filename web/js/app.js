@@ -682,18 +682,38 @@ function start(bridge) {
   $('export-png-ay').addEventListener('click', exportImage(() => plots.snapshot(1), plots,
     'fourws · lateral acceleration ay (m/s², right axis g) against simulated time (s)', 'fourws-lat-accel'));
 
+  // The link with every setting: to the clipboard, or (where the browser refuses: an embedding frame
+  // without clipboard-write, no Clipboard API) in a field of its own, selected, to copy by hand.
+  const linkBox = $('copy-link-box'), linkField = $('copy-link-field'), linkNote = $('copy-link-note');
+  let linkNoteTimer = 0;
+  const closeLinkBox = () => {
+    linkBox.hidden = true;
+  };
+  linkField.addEventListener('blur', closeLinkBox);
+  linkField.addEventListener('keydown', (e) => {
+    if (e.key === 'Escape' || e.key === 'Enter') {
+      closeLinkBox();
+      $('copy-link').focus();
+    }
+  });
   $('copy-link').addEventListener('click', async () => {
     address.flush();
-    const note = $('copy-link-note');
+    const url = location.href;
+    clearTimeout(linkNoteTimer);
     try {
-      await navigator.clipboard.writeText(location.href);
-      note.textContent = 'Link copied.';
+      await navigator.clipboard.writeText(url);
+      closeLinkBox();
+      linkNote.textContent = 'Link copied.';
+      linkNoteTimer = setTimeout(() => {
+        linkNote.textContent = '';
+      }, 4000);
     } catch {
-      note.textContent = 'Copy the address bar: it holds every setting.';
+      linkNote.textContent = '';
+      linkField.value = url;
+      linkBox.hidden = false;
+      linkField.focus();
+      linkField.select();
     }
-    setTimeout(() => {
-      note.textContent = '';
-    }, 4000);
   });
 
   let last = -1;
