@@ -6,10 +6,11 @@
 // were 2 px taller than their boxes at any width. Style.css container queries now give each the
 // room it needs. Checked with turning cars (values of 3 digits and a sign) at each width, and with
 // cars nearly straight (a turn radius from 10 km up reads "> 10 km", not its growing number of km).
+// The sliders' ticks keep apart too (a narrow slider leaves out "phase" and the km/h).
 import { test, expect } from '@playwright/test';
 import { openPage, setRunning } from './helpers/sim-page.mjs';
 
-const WIDTHS = [320, 375, 600, 820, 861, 900, 1000, 1100, 1180, 1250, 1366, 1920, 2560];
+const WIDTHS = [320, 375, 600, 759, 760, 800, 820, 861, 900, 1000, 1100, 1180, 1250, 1366, 1920, 2560];
 
 /** The visible texts whose box is smaller than their content: ["testid or class: text"]. */
 function cutOff(page) {
@@ -31,7 +32,7 @@ const NEARLY_STRAIGHT = async (page) => {
 };
 
 for (const [what, query, settle] of [
-  ['one car', '?steer=-10&kl=-0.5&speed=25'],
+  ['one car, wide range', '?steer=-10&kl=-0.5&speed=25&wide=1'],
   ['compare mode, four cars', '?steer=9&compare=1&kls=-0.5,0,0.5,0.25&speed=25'],
   ['one car nearly straight after the saw', '?kl=0.25&preset=saw', NEARLY_STRAIGHT],
   ['compare mode, four cars nearly straight after the saw', '?compare=1&kls=-0.5,0,0.5,0.25&preset=saw', NEARLY_STRAIGHT],
@@ -49,6 +50,36 @@ for (const [what, query, settle] of [
       await page.setViewportSize({ width, height: width < 861 ? 900 : 800 });
       await page.waitForTimeout(150);
       expect(await cutOff(page), `cut off at ${width} px`).toEqual([]);
+      expect(await crowdedTicks(page), `slider ticks run together at ${width} px`).toEqual([]);
     }
   });
 }
+
+/** Slider ticks (under each slider: "−10° left", "straight", …) closer than 6 px to the next or past the slider. */
+function crowdedTicks(page) {
+  return page.evaluate(() => [...document.querySelectorAll('.slider-ticks')].flatMap((row) => {
+    const box = row.getBoundingClientRect();
+    const spans = [...row.children].map((e) => [e.textContent, e.getBoundingClientRect()]);
+    const bad = [];
+    spans.forEach(([text, r], i) => {
+      if (r.left < box.left - 0.5 || r.right > box.right + 0.5) bad.push(`${JSON.stringify(text)} leaves its slider`);
+      const next = spans[i + 1];
+      if (next && next[1].left - r.right < 6) bad.push(`${JSON.stringify(text)} and ${JSON.stringify(next[0])} ${Math.round(next[1].left - r.right)} px apart`);
+      if (r.height > 20) bad.push(`${JSON.stringify(text)} wraps`);
+    });
+    return bad;
+  }));
+}
+
+// Three sliders in a row from 760 px of window (a course page's column, a tablet held upright):
+// they took a row each below 861 px, putting the top view a screen's height down.
+test('the three sliders share one row from 760 px of window up, and take one each below', async ({ page }) => {
+  await openPage(page, '?steer=3&kl=-0.3');
+  for (const [width, row] of [[390, false], [759, false], [760, true], [800, true], [860, true], [861, true], [1280, true]]) {
+    await page.setViewportSize({ width, height: 800 });
+    await page.waitForTimeout(100);
+    const tops = await page.evaluate(() => [...document.querySelectorAll('.slider')].map((e) => Math.round(e.getBoundingClientRect().top)));
+    expect(tops.length).toBe(3);
+    expect(new Set(tops).size === 1, `at ${width} px the sliders' tops are ${tops}`).toBe(row);
+  }
+});

@@ -53,7 +53,7 @@ class Slider {
 
     const ticks = el('div', 'slider-ticks');
     ticks.setAttribute('aria-hidden', 'true');
-    for (const [text, cls] of cfg.ticks) ticks.append(el('span', cls || '', text));
+    for (const tick of cfg.ticks) ticks.append(setTick(el('span', tick[1] || ''), tick));
     this.ticksEl = ticks;
     this.noteEl = el('div', 'slider-note', '');
     this.noteEl.setAttribute('aria-live', 'polite');
@@ -119,8 +119,8 @@ class Slider {
     this.input.max = String(max);
     if (this.cfg.ticksFor) {
       const spans = this.ticksEl.children;
-      this.cfg.ticksFor(min, max).forEach(([text], i) => {
-        if (spans[i]) spans[i].textContent = text;
+      this.cfg.ticksFor(min, max).forEach((tick, i) => {
+        if (spans[i]) setTick(spans[i], tick);
       });
     }
     const after = this.value;
@@ -132,6 +132,16 @@ class Slider {
   note(text) {
     if (this.noteEl.textContent !== text) this.noteEl.textContent = text;
   }
+}
+
+/**
+ * Writes tick [text, class, extra] into `span`: `extra` (" phase", " (72 km/h)") in a span of its
+ * own, which a narrow slider leaves out (style.css .tick-extra) rather than run the ticks together.
+ */
+function setTick(span, [text, , extra]) {
+  span.textContent = text;
+  if (extra) span.append(el('span', 'tick-extra', extra));
+  return span;
 }
 
 /** Builds the sliders; `on` has steer(deg), kl(kl), speed(mps) callbacks. */
@@ -179,9 +189,9 @@ export function buildSliders(container, bridge, on) {
     step: klStep,
     initial: klSpec.default,
     ticks: [
-      [MINUS + fixed(Math.abs(klSpec.min), 0) + ' negative phase', 'tick-neg'],
+      [MINUS + fixed(Math.abs(klSpec.min), 0) + ' negative', 'tick-neg', ' phase'],
       ['0 · 2WS'],
-      ['+' + fixed(klSpec.max, 0) + ' positive phase', 'tick-pos'],
+      ['+' + fixed(klSpec.max, 0) + ' positive', 'tick-pos', ' phase'],
     ],
     format: (v) => {
       const phase = side(v, 1e-9, 'positive (same) phase', 'negative (opposite) phase', '2WS (front steer only)');
@@ -202,8 +212,8 @@ export function buildSliders(container, bridge, on) {
     const mid = (min + max) / 2;
     return [
       [fixed(min, 0) + ' m/s'],
-      [fixed(mid, 0) + ' m/s (' + kmh(mid) + ')'],
-      [fixed(max, 0) + ' m/s (' + kmh(max) + ')'],
+      [fixed(mid, 0) + ' m/s', '', ' (' + kmh(mid) + ')'],
+      [fixed(max, 0) + ' m/s', '', ' (' + kmh(max) + ')'],
     ];
   };
   speedSpec.doc = speedSpec.doc || 'The speed the car drives to, through its own drive and brake torques (never set directly).';
