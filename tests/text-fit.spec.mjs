@@ -6,7 +6,8 @@
 // were 2 px taller than their boxes at any width. Style.css container queries now give each the
 // room it needs. Checked with turning cars (values of 3 digits and a sign) at each width, and with
 // cars nearly straight (a turn radius from 10 km up reads "> 10 km", not its growing number of km).
-// The sliders' ticks keep apart too (a narrow slider leaves out "phase" and the km/h).
+// The sliders' ticks keep apart too (a narrow slider leaves out "phase" and the km/h), and each
+// drop-down is as wide as its widest option.
 import { test, expect } from '@playwright/test';
 import { openPage, setRunning } from './helpers/sim-page.mjs';
 
@@ -51,8 +52,24 @@ for (const [what, query, settle] of [
       await page.waitForTimeout(150);
       expect(await cutOff(page), `cut off at ${width} px`).toEqual([]);
       expect(await crowdedTicks(page), `slider ticks run together at ${width} px`).toEqual([]);
+      expect(await narrowedSelects(page), `drop-downs too narrow for their options at ${width} px`).toEqual([]);
     }
   });
+}
+
+/**
+ * The visible drop-downs narrower than their widest option ("ramp: steer in over 1 s, then hold (p"
+ * was all the steering input showed of its option): their width with and without their max-width.
+ */
+function narrowedSelects(page) {
+  return page.evaluate(() => [...document.querySelectorAll('select')].filter((e) => e.offsetParent !== null).flatMap((e) => {
+    const shown = e.getBoundingClientRect().width;
+    const old = e.style.maxWidth;
+    e.style.maxWidth = 'none';
+    const natural = e.getBoundingClientRect().width;
+    e.style.maxWidth = old;
+    return natural > shown + 0.5 ? [`${e.dataset.testid || e.id}: ${Math.round(natural)} px wide shown in ${Math.round(shown)}`] : [];
+  }));
 }
 
 /** Slider ticks (under each slider: "−10° left", "straight", …) closer than 6 px to the next or past the slider. */

@@ -1,10 +1,12 @@
 // The transport and input controls of the top bar: play/pause, step, reset, time scale, steering
 // preset with its amplitude, the camera buttons, and keyboard shortcuts.
 
+// Short enough for the drop-down's 290 px (it cut "ramp: steer in over 1 s, then hold (paper Fig. 7)"
+// after "(p"); each option's title is the core's full description.
 const PRESETS = [
-  ['ramp', 'ramp: steer in over 1 s, then hold (paper Fig. 7)'],
-  ['saw', 'saw: quick lane change (paper Fig. 16)'],
-  ['halfsaw', 'half-saw: steer in and back (paper Fig. 20)'],
+  ['ramp', 'ramp: steer in and hold (Fig. 7)'],
+  ['saw', 'saw: lane change (Fig. 16)'],
+  ['halfsaw', 'half-saw: in and back (Fig. 20)'],
   ['step', 'step'],
   ['sine', 'sine'],
 ];
