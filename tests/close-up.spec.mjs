@@ -4,10 +4,11 @@
 // - the wheels' guide lines and the heading line ran through the front label ("front δf +2.0°"),
 //   and the rear guide lines into the rear labels;
 // - in compare mode the box kept one car's height, its lower half empty.
-// Drawn by the page's own TopView (top-view.js, as in its worker) at the page's sizes: what the
+// Drawn by the page's own TopView (helpers/top-view-copy.mjs) at the page's sizes: what the
 // cars add and what the labels add to the picture are compared row by row.
 import { test, expect } from '@playwright/test';
 import { openPage } from './helpers/sim-page.mjs';
+import { installTopViewCopy } from './helpers/top-view-copy.mjs';
 
 for (const [what, query, n] of [
   ['one car', '?steer=3', 1],
@@ -17,28 +18,18 @@ for (const [what, query, n] of [
   test(`${what}: the close-up's labels, its cars and the hint under it keep clear of each other`, async ({ page }) => {
     test.setTimeout(60_000);
     await openPage(page, query);
+    await installTopViewCopy(page);
     for (const [width, height] of [[1280, 720], [1280, 800], [1440, 900], [1920, 1080]]) {
       await page.setViewportSize({ width, height });
       await page.waitForTimeout(150);
       const r = await page.evaluate(async (n) => {
-        const { TopView, viewStyle } = await import('./js/top-view.js');
-        const { Trail } = await import('./js/trail.js');
-        const c = document.querySelector('#top-view').getBoundingClientRect();
-        const hint = document.querySelector('.view-hint').getBoundingClientRect();
-        const W = Math.round(c.width), H = Math.round(c.height);
-        const p = window.fourws.bridge.params;
-        const geometry = { a: p.a_m, b: p.b_m, track: p.track_m, wheelRadius: p.wheel_radius_m };
-        const legendBottom = document.querySelector('.view-legend').getBoundingClientRect().bottom - c.top;
         // One picture of the view, parked cars steered 2° (so their guide lines point straight at
         // the labels), with the close-up's cars, its text or all of it left out.
-        const draw = (leave) => {
-          const canvas = document.createElement('canvas');
-          const view = new TopView(canvas, [0, 1, 2, 3].map(() => new Trail(16)), geometry, ['#f33', '#ccc', '#3cf', '#fa3'], viewStyle());
-          view.resize(W, H, 1, W, H);
-          view.legendBottom = legendBottom;
-          view.hint = { left: hint.left - c.left, top: hint.top - c.top }; // as the page's host measures it
-          view.configure(n > 1, n, [true, true, true, true]);
-          view.camera.setMode('free');
+        let W = 0, H = 0, hint = null;
+        const draw = async (leave) => {
+          const copy = await window.newTopViewCopy(n);
+          const { TopView, view, canvas } = copy;
+          ({ W, H, hint } = copy);
           for (const car of view.cars) Object.assign(car, { deltaF: 0.035, deltaR: 0.035 * 0.3, kl: 0.3 });
           if (leave === 'inset') Object.defineProperty(view, 'insetShown', { get: () => false });
           if (leave === 'cars') view._drawCar = function (ctx, car, x, y, psi, px, full, body) {
@@ -54,7 +45,7 @@ for (const [what, query, n] of [
           view.draw();
           return { px: canvas.getContext('2d').getImageData(0, 0, W, H).data, shown: view.insetShown, h: view.insetH };
         };
-        const all = draw(null), noInset = draw('inset'), noCars = draw('cars'), noText = draw('text');
+        const all = await draw(null), noInset = await draw('inset'), noCars = await draw('cars'), noText = await draw('text');
         // Rows (and columns) where two pictures differ, inside a rectangle.
         const diff = (a, b, x0, y0, x1, y1) => {
           const rows = new Set();
@@ -67,8 +58,7 @@ for (const [what, query, n] of [
           }
           return { rows, count };
         };
-        const hx0 = hint.left - c.left, hy0 = hint.top - c.top;
-        const underHint = diff(all.px, noInset.px, hx0, hy0, hx0 + hint.width, hy0 + hint.height).count;
+        const underHint = diff(all.px, noInset.px, hint.left, hint.top, hint.right, hint.bottom).count;
         const inset = diff(all.px, noInset.px, 0, 0, W, H).count;
         const carRows = diff(all.px, noCars.px, W / 2, 0, W, H).rows;
         const textRows = diff(all.px, noText.px, W / 2, 0, W, H).rows;

@@ -7,6 +7,7 @@
 import { test, expect } from '@playwright/test';
 import { openPage, setRunning } from './helpers/sim-page.mjs';
 import { grabTopView } from './helpers/canvas-pixels.mjs';
+import { installTopViewCopy } from './helpers/top-view-copy.mjs';
 
 const SIZES = [[390, 844], [600, 900], [870, 700], [960, 720], [1280, 800]];
 
@@ -17,25 +18,12 @@ for (const [what, query, n] of [
   test(`${what}: at every zoom the scale bar keeps clear of the hint and the close-up`, async ({ page }) => {
     test.setTimeout(90_000);
     await openPage(page, query);
+    await installTopViewCopy(page);
     for (const [width, height] of SIZES) {
       await page.setViewportSize({ width, height });
       await page.waitForTimeout(150);
       const r = await page.evaluate(async (n) => {
-        const { TopView, viewStyle } = await import('./js/top-view.js');
-        const { Trail } = await import('./js/trail.js');
-        const c = document.querySelector('#top-view').getBoundingClientRect();
-        const h = document.querySelector('.view-hint').getBoundingClientRect();
-        const W = Math.round(c.width), H = Math.round(c.height);
-        const p = window.fourws.bridge.params;
-        const geometry = { a: p.a_m, b: p.b_m, track: p.track_m, wheelRadius: p.wheel_radius_m };
-        const hint = { left: h.left - c.left, top: h.top - c.top };
-        const canvas = document.createElement('canvas');
-        const view = new TopView(canvas, [0, 1, 2, 3].map(() => new Trail(16)), geometry, ['#f33', '#ccc', '#3cf', '#fa3'], viewStyle());
-        view.resize(W, H, 1, W, H);
-        view.legendBottom = document.querySelector('.view-legend').getBoundingClientRect().bottom - c.top;
-        view.hint = hint; // as the page's host measures it
-        view.configure(n > 1, n, [true, true, true, true]);
-        view.camera.setMode('free');
+        const { TopView, view, canvas, W, H, hint } = await window.newTopViewCopy(n);
         const ctx = canvas.getContext('2d');
         // The bottom of the view, below the axes' plate (its top 70 px): the bar, the hint and the close-up.
         const band = Math.min(H - 70, 320);
@@ -62,7 +50,7 @@ for (const [what, query, n] of [
               bar++;
               const Y = H - band + y;
               out.lowest = Math.max(out.lowest, Y);
-              if (x >= hint.left && x < h.right - c.left && Y >= hint.top && Y < h.bottom - c.top) out.underHint++;
+              if (x >= hint.left && x < hint.right && Y >= hint.top && Y < hint.bottom) out.underHint++;
               if (differ(insetOnly, none, i)) out.underInset++;
             }
           }
