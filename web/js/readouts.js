@@ -48,7 +48,6 @@ function wrapAngle(a) {
 const BEYOND = 'beyond the model\'s range';
 const STRAIGHT_M = 10000; // a turn radius from which the readouts say "> 10 km"
 
-
 const phaseWord = (kl) => side(kl, 1e-9, 'same phase as front', 'opposite to front', '2WS: rear fixed');
 
 /** Readout definitions: channel key (SimBridge.ch), label, SI unit, and the human formatting. */

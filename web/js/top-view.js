@@ -657,8 +657,8 @@ export class TopView {
   /**
    * The scale bar (bottom left, screen space): one major grid square, a 1-2-5 length of 90–225 px,
    * under its label ("5 m = 1 grid square"). Its plate is at most SCALE_PLATE_MAX_W px wide, so it
-   * stays left of the close-up (shown from 420 px up, insetW + 10 px from the right); where it would reach the hint
-   * (a narrow view) it sits on the hint's line, above it.
+   * stays left of the close-up (shown from 420 px of view up, insetW + 10 px from the right edge);
+   * where it would reach the hint (a narrow view) it sits on the hint's line, above it.
    */
   _drawScaleBar(ctx) {
     const metres = niceUp(90 / this.camera.scale);
