@@ -6,8 +6,8 @@
 // were 2 px taller than their boxes at any width. Style.css container queries now give each the
 // room it needs. Checked with turning cars (values of 3 digits and a sign) at each width, and with
 // cars nearly straight (a turn radius from 10 km up reads "> 10 km", not its growing number of km).
-// The sliders' ticks keep apart too (a narrow slider leaves out "phase" and the km/h), and each
-// drop-down is as wide as its widest option.
+// The sliders' ticks keep apart too (a narrow slider leaves out "phase" and the km/h), each
+// drop-down is as wide as its widest option, and no button's text takes two lines.
 import { test, expect } from '@playwright/test';
 import { openPage, setRunning } from './helpers/sim-page.mjs';
 
@@ -53,6 +53,7 @@ for (const [what, query, settle] of [
       expect(await cutOff(page), `cut off at ${width} px`).toEqual([]);
       expect(await crowdedTicks(page), `slider ticks run together at ${width} px`).toEqual([]);
       expect(await narrowedSelects(page), `drop-downs too narrow for their options at ${width} px`).toEqual([]);
+      expect(await wrappedButtons(page), `buttons whose text takes two lines at ${width} px`).toEqual([]);
     }
   });
 }
@@ -69,6 +70,20 @@ function narrowedSelects(page) {
     const natural = e.getBoundingClientRect().width;
     e.style.maxWidth = old;
     return natural > shown + 0.5 ? [`${e.dataset.testid || e.id}: ${Math.round(natural)} px wide shown in ${Math.round(shown)}`] : [];
+  }));
+}
+
+/** The visible buttons with a text that wraps ("Copy / link" on a 320 px phone, in a 34 px tall button). */
+function wrappedButtons(page) {
+  return page.evaluate(() => [...document.querySelectorAll('.btn')].filter((b) => b.offsetParent !== null).flatMap((b) => {
+    const walker = document.createTreeWalker(b, NodeFilter.SHOW_TEXT);
+    const range = document.createRange();
+    for (let t = walker.nextNode(); t; t = walker.nextNode()) {
+      if (!t.data.trim()) continue;
+      range.selectNodeContents(t);
+      if (new Set([...range.getClientRects()].map((r) => Math.round(r.top))).size > 1) return [JSON.stringify(b.textContent.trim())];
+    }
+    return [];
   }));
 }
 

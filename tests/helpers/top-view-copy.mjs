@@ -2,8 +2,9 @@
 // TopView class (top-view.js, as its worker runs it) drawn on a canvas of the test's, at the size
 // of the page's canvas, with the legend and the hint where the page's host measures them.
 // installTopViewCopy(page) defines window.newTopViewCopy(n) in the page, for the
-// test's own evaluate: it resolves to { TopView, view, canvas, W, H, hint } (hint: the DOM rect of
-// the hint in the canvas's CSS px), a view of `n` cars (compare mode if n > 1), camera free.
+// test's own evaluate: it resolves to { TopView, view, canvas, W, H, hint, legend } (the DOM rects
+// of the hint and the legend in the canvas's CSS px), a view of `n` cars (compare mode if n > 1),
+// camera free.
 
 export function installTopViewCopy(page) {
   return page.evaluate(() => {
@@ -18,12 +19,14 @@ export function installTopViewCopy(page) {
       const canvas = document.createElement('canvas');
       const view = new TopView(canvas, [0, 1, 2, 3].map(() => new Trail(16)), geometry, ['#f33', '#ccc', '#3cf', '#fa3'], viewStyle());
       view.resize(W, H, 1, W, H);
-      view.legendBottom = document.querySelector('.view-legend').getBoundingClientRect().bottom - c.top;
+      const l = document.querySelector('.view-legend').getBoundingClientRect();
       const hint = { left: h.left - c.left, top: h.top - c.top, right: h.right - c.left, bottom: h.bottom - c.top };
-      view.hint = { left: hint.left, top: hint.top }; // as the page's host measures it
+      const legend = { left: l.left - c.left, top: l.top - c.top, right: l.right - c.left, bottom: l.bottom - c.top };
+      // As the page's host measures them:
+      view.setOverlays({ legendBottom: legend.bottom, legendLeft: legend.left, hint: { left: hint.left, top: hint.top } });
       view.configure(n > 1, n, [true, true, true, true]);
       view.camera.setMode('free');
-      return { TopView, view, canvas, W, H, hint };
+      return { TopView, view, canvas, W, H, hint, legend };
     };
   });
 }

@@ -70,8 +70,7 @@ export class TopViewHost {
     this.n = 1;
     this.shownCars = [true, true, true, true];
     this.size = measureCanvas(canvas, null);
-    this.legendBottom = 0; // CSS px of the canvas (see TopView.legendBottom, TopView.hint)
-    this.hint = null;
+    this.overlaysAt = { legendBottom: 0, legendLeft: Infinity, hint: null }; // see TopView.setOverlays
     this._local = null; // the TopView when it draws on the page
     this._worker = null;
     this._dirty = true;
@@ -86,6 +85,9 @@ export class TopViewHost {
     this.ready = new Promise((resolve) => (this._ready = resolve));
     this._resize = new ResizeObserver((entries) => this._onResize(entries[entries.length - 1]));
     observeSize(this._resize, this.canvas);
+    // The legend's width changes with its text (the rear wheels' phase, the cars' Kl): measured again then.
+    this._legendSize = new ResizeObserver(() => this._measureOverlays());
+    if (overlays && overlays.legend) this._legendSize.observe(overlays.legend);
     this._measureOverlays();
     if (useWorker) this._startWorker();
     if (!this._worker) this._startLocal();
@@ -124,8 +126,7 @@ export class TopViewHost {
     const view = new TopView(this.canvas, this.trails, this.geometry, this.vehicleColours, this.style);
     const s = this.size;
     view.resize(s.cssW, s.cssH, s.dpr, s.w, s.h);
-    view.legendBottom = this.legendBottom;
-    view.hint = this.hint;
+    view.setOverlays(this.overlaysAt);
     view.configure(this.compare, this.n, this.shownCars);
     view.overlay = this.overlay;
     readCars(this._cars, 0, view.cars); // as last sent to the worker (after its failure: the page may be paused)
@@ -143,8 +144,7 @@ export class TopViewHost {
     this._worker = startCanvasWorker(new URL('./top-view-worker.js', import.meta.url), 'fourws-top-view', [this.canvas],
       ([canvas]) => ({
         canvas, trailCapacity: this.trails[0].capacity, geometry: this.geometry,
-        vehicleColours: this.vehicleColours, style: this.style, size: this.size, legendBottom: this.legendBottom,
-        hint: this.hint,
+        vehicleColours: this.vehicleColours, style: this.style, size: this.size, overlays: this.overlaysAt,
       }),
       {
         what: 'top view', snapshots: this._snapshots, onReady: () => this._ready(),
@@ -201,23 +201,21 @@ export class TopViewHost {
   /** Where the HTML over the canvas is, in the canvas's CSS px (on a resize and a new legend: rare). */
   _measureOverlays() {
     const { legend: l, hint: h } = this.overlays || {};
-    const px = l && l.offsetParent ? l.offsetTop + l.offsetHeight : 0;
+    const shown = l && l.offsetParent;
+    const legendBottom = shown ? l.offsetTop + l.offsetHeight : 0, legendLeft = shown ? l.offsetLeft : Infinity;
     let hint = null;
     if (h && h.offsetParent) {
       const c = this.canvas.getBoundingClientRect(), r = h.getBoundingClientRect();
       hint = { left: r.left - c.left, top: r.top - c.top };
     }
-    const old = this.hint;
-    const same = hint === old || (hint && old && hint.left === old.left && hint.top === old.top);
-    if (px === this.legendBottom && same) return;
-    this.legendBottom = px;
-    this.hint = hint;
+    const old = this.overlaysAt;
+    const sameHint = hint === old.hint || (hint && old.hint && hint.left === old.hint.left && hint.top === old.hint.top);
+    if (legendBottom === old.legendBottom && legendLeft === old.legendLeft && sameHint) return;
+    const o = (this.overlaysAt = { legendBottom, legendLeft, hint });
     if (this._local) {
-      this._local.legendBottom = px;
-      this._local.hint = hint;
-      this._local.dirty = true;
+      this._local.setOverlays(o);
     } else if (this._worker) {
-      this._worker.postMessage({ type: 'overlays', legendBottom: px, hint });
+      this._worker.postMessage({ type: 'overlays', overlays: o });
       this._dirty = true;
     }
   }

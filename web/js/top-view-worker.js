@@ -2,10 +2,10 @@
 // (HTMLCanvasElement.transferControlToOffscreen); the same TopView, camera and trails as on the page.
 // Its strokes are rasterised here, not in the page's frame, and shown by the compositor.
 //
-// Messages in:  {type: 'init', canvas, trailCapacity, geometry, vehicleColours, style, size, legendBottom, hint}
+// Messages in:  {type: 'init', canvas, trailCapacity, geometry, vehicleColours, style, size, overlays}
 //               {type: 'frame', buf}     (layout: top-view-frame.js; a copy)
 //               {type: 'resize', size}   size {cssW, cssH, dpr, w, h}
-//               {type: 'overlays', legendBottom, hint} (the HTML over the canvas: TopView.legendBottom, .hint)
+//               {type: 'overlays', overlays} (where the HTML over the canvas is: TopView.setOverlays)
 //               {type: 'configure', compare, n, shown} · {type: 'geometry', geometry}
 //               {type: 'camera', op: 'mode' | 'zoom' | 'pan', ...}
 //               {type: 'snapshot', id}
@@ -56,8 +56,7 @@ function handle(m) {
     for (let v = 0; v < MAX_CARS; v++) trails.push(new Trail(m.trailCapacity));
     view = new TopView(m.canvas, trails, m.geometry, m.vehicleColours, m.style);
     view.overlay = paths;
-    view.legendBottom = m.legendBottom;
-    view.hint = m.hint;
+    view.setOverlays(m.overlays);
     const s = m.size;
     view.resize(s.cssW, s.cssH, s.dpr, s.w, s.h);
     postMessage({ type: 'ready' });
@@ -79,9 +78,7 @@ function handle(m) {
       return;
     }
     case 'overlays':
-      view.legendBottom = m.legendBottom;
-      view.hint = m.hint;
-      view.dirty = true;
+      view.setOverlays(m.overlays);
       return;
     case 'configure':
       view.configure(m.compare, m.n, m.shown);

@@ -96,8 +96,12 @@ export class TopView {
    */
   constructor(canvas, trails, geometry, vehicleColours, style) {
     this.canvas = canvas; // an HTMLCanvasElement or an OffscreenCanvas
-    this.legendBottom = 0; // CSS px: the HTML legend over the canvas ends here (the close-up stays below it)
-    this.hint = null; // {left, top} CSS px: the HTML hint over the bottom right corner (null: none)
+    // The HTML over the canvas, in its CSS px (setOverlays): the legend (top right) ends at
+    // legendBottom and starts at legendLeft (the close-up stays below it, the cars clear of it), the
+    // hint over the bottom right corner is at hint {left, top} (null: none).
+    this.legendBottom = 0;
+    this.legendLeft = Infinity;
+    this.hint = null;
     this.ctx = canvas.getContext('2d', { alpha: false });
     this.trails = trails;
     this._clip = new Float64Array(2);
@@ -245,6 +249,14 @@ export class TopView {
     return Math.min(INSET_H, Math.ceil(need), this._hintLine - (this.legendBottom + 8));
   }
 
+  /** Where the HTML over the canvas is: {legendBottom, legendLeft, hint} as the host measured it (see the constructor). */
+  setOverlays(o) {
+    this.legendBottom = o.legendBottom;
+    this.legendLeft = o.legendLeft;
+    this.hint = o.hint;
+    this.dirty = true;
+  }
+
   /** CSS px from the top: the close-up ends above it, and so does the scale bar where it reaches the hint. */
   get _hintLine() {
     return this.hint ? this.hint.top - HINT_GAP : this.cssH - EDGE;
@@ -274,7 +286,15 @@ export class TopView {
   get fitPadding() {
     const p = this._pad;
     p.right = this.insetShown ? this.insetW + 56 : 24;
+    p.top = 40;
     p.bottom = this.cssH - this._scaleBarBottom(EDGE + SCALE_PLATE_MAX_W) + SCALE_PLATE_H + 6;
+    // The legend (top right): the cars keep left of it where that leaves half the width or more,
+    // else below it (a phone, where it spans most of the width).
+    const right = this.cssW - this.legendLeft + 8;
+    if (this.legendBottom > 0 && right > p.right) {
+      if (this.cssW - p.left - right >= 0.5 * this.cssW) p.right = right;
+      else p.top = Math.max(p.top, this.legendBottom + 8);
+    }
     return p;
   }
 
