@@ -11,8 +11,12 @@ import { startServer } from './helpers/server.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 
+async function grantClipboard(context, urls) {
+  for (const url of urls) await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(url).origin });
+}
+
 test('the link goes to the clipboard, with the settings changed on the page', async ({ page, context, baseURL }) => {
-  await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(baseURL).origin });
+  await grantClipboard(context, [baseURL]);
   await openPage(page, '?compare=1&kls=-0.5,0,0.25');
   await setSlider(page, 'steer', 2.5);
   await page.getByTestId('copy-link').click();
@@ -66,9 +70,6 @@ async function openCoursePage(page, baseURL, allow, testInfo) {
   return { frame, server };
 }
 
-async function grantClipboard(context, urls) {
-  for (const url of urls) await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(url).origin });
-}
 
 test('embedded in another site\'s page without allow="clipboard-write": the link is shown to copy', async ({ page, context, baseURL }, testInfo) => {
   const { frame, server } = await openCoursePage(page, baseURL, '', testInfo);

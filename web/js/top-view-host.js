@@ -201,13 +201,10 @@ export class TopViewHost {
   /** Where the HTML over the canvas is, in the canvas's CSS px (on a resize and a new legend: rare). */
   _measureOverlays() {
     const { legend: l, hint: h } = this.overlays || {};
+    // Both are placed in the canvas's wrapper, whose corner is the canvas's: offsets are canvas px.
     const shown = l && l.offsetParent;
     const legendBottom = shown ? l.offsetTop + l.offsetHeight : 0, legendLeft = shown ? l.offsetLeft : Infinity;
-    let hint = null;
-    if (h && h.offsetParent) {
-      const c = this.canvas.getBoundingClientRect(), r = h.getBoundingClientRect();
-      hint = { left: r.left - c.left, top: r.top - c.top };
-    }
+    const hint = h && h.offsetParent ? { left: h.offsetLeft, top: h.offsetTop } : null;
     const old = this.overlaysAt;
     const sameHint = hint === old.hint || (hint && old.hint && hint.left === old.hint.left && hint.top === old.hint.top);
     if (legendBottom === old.legendBottom && legendLeft === old.legendLeft && sameHint) return;
