@@ -1,10 +1,11 @@
 // Accessibility audit with axe-core (the engine of the common browser audits), on both pages in
 // the states a user reaches: one car and four, the parameters panel and the Export menu open, a
-// phone, an address with bad values, the banner past the tyres' peak, the page whose model could not load,
-// and the experiments page with every explanation open. Every rule axe checks by default must
-// pass (contrast, names and labels, landmarks, heading order, ARIA use); a failure lists the rule
-// and the elements. Regressions it guards: the Export menu's headings skipped a level (h1 → h3),
-// and the experiments page's Kl bar sat outside every landmark.
+// phone upright and on its side (the compact layout), an address with bad values, the banner
+// past the tyres' peak, the page whose model could not load, and the experiments page with every
+// explanation open. Every rule axe checks by default must pass (contrast, names and labels,
+// landmarks, heading order, ARIA use); a failure lists the rule and the elements. Regressions it
+// guards: the Export menu's headings skipped a level (h1 → h3), and the experiments page's Kl bar
+// sat outside every landmark.
 import { test, expect } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
@@ -26,6 +27,7 @@ const LIVE = [
   ['four cars, the Export menu open', '?steer=3&compare=1&kls=-0.3,0,0.3,0.19', 1280, 800, 'export-menu'],
   ['the parameters panel open', '', 1280, 800, 'params-open'],
   ['a phone, four cars', '?steer=3&compare=1&kls=-0.3,0,0.3,0.19', 390, 844, null],
+  ['a phone on its side (the compact layout), four cars', '?steer=3&compare=1&kls=-0.3,0,0.3,0.19', 844, 390, null],
   ['an address with bad values (the notice)', '?steer=zz&kl=9&speed=-4', 1280, 800, null],
 ];
 

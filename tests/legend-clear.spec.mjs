@@ -18,7 +18,7 @@ for (const [what, query, n] of [
     await page.evaluate(() => window.fourws.fastForward(4));
     await setRunning(page, false);
     await installTopViewCopy(page);
-    for (const [width, height] of [[320, 700], [390, 844], [600, 900], [861, 700], [1280, 800]]) {
+    for (const [width, height] of [[320, 700], [390, 844], [600, 900], [844, 390], [861, 700], [1280, 800]]) {
       await page.setViewportSize({ width, height });
       await page.waitForTimeout(150);
       const r = await page.evaluate(async (n) => {

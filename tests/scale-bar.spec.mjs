@@ -9,7 +9,7 @@ import { openPage, setRunning } from './helpers/sim-page.mjs';
 import { grabTopView } from './helpers/canvas-pixels.mjs';
 import { installTopViewCopy } from './helpers/top-view-copy.mjs';
 
-const SIZES = [[390, 844], [600, 900], [870, 700], [960, 720], [1280, 800]];
+const SIZES = [[390, 844], [600, 900], [844, 390], [870, 700], [960, 720], [1280, 800]];
 
 for (const [what, query, n] of [
   ['one car', '?steer=3', 1],

@@ -31,6 +31,7 @@ import { makeFastForward } from './fast-forward.js';
 import { FrameStats } from './frame-stats.js';
 import { setLiveText } from './live-text.js';
 import { Prediction } from './prediction.js';
+import { compactLayout } from './compact-layout.js';
 import { parseQuery, buildQuery, AddressWriter, beforeAddressRead, errorText } from './url-state.js';
 import { download, composePng, scenarioConfig, fileNum } from './export.js';
 import {
@@ -48,6 +49,11 @@ function $(id) {
 }
 
 function start(bridge) {
+  // First, so that the top view is measured in the layout it will have.
+  compactLayout({
+    moved: [document.querySelector('.transport'), $('sliders'), $('toolbar')], column: document.querySelector('.side-pane'),
+    layout: document.querySelector('.layout'),
+  });
   const ch = bridge.ch;
   const api = bridge.api;
   const paper = { ...bridge.params };

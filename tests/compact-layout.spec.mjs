@@ -1,0 +1,111 @@
+// Regression: on a window too short for the stacked layout (a phone on its side, a course page's
+// frame of 800 × 600) the top bar, the sliders and the toolbar came first and the top view started
+// at y = 420 px or lower, below the first screen: a student steering saw no car (at 844 × 390 not
+// one pixel of it). The compact layout (web/js/compact-layout.js) puts the transport, the sliders
+// and the toolbar at the head of the right-hand column: the top view beside them fills the first
+// screen and stays in sight while the page scrolls.
+import { test, expect } from '@playwright/test';
+import { openPage } from './helpers/sim-page.mjs';
+
+const COMPACT = [[844, 390], [932, 430], [667, 375], [800, 600], [700, 760], [1280, 480]];
+
+/** Window px of the top view's canvas, the play button and the steering slider, and what is at the slider's thumb. */
+function layout(page) {
+  return page.evaluate(() => {
+    const rect = (sel) => {
+      const r = document.querySelector(sel).getBoundingClientRect();
+      return { top: r.top, bottom: r.bottom, left: r.left, right: r.right, width: r.width, height: r.height };
+    };
+    const steer = document.querySelector('[data-testid="steer"]');
+    const s = steer.getBoundingClientRect();
+    const canvas = rect('[data-testid="top-view"]');
+    return {
+      canvas, play: rect('[data-testid="play"]'), steer: rect('[data-testid="steer"]'),
+      steerOnTop: document.elementFromPoint(s.left + s.width / 2, s.top + s.height / 2) === steer,
+      canvasOnTop: document.elementFromPoint(canvas.left + 30, canvas.bottom - 30) === document.querySelector('[data-testid="top-view"]'),
+      W: innerWidth, H: innerHeight,
+    };
+  });
+}
+
+const inWindow = (r, l) => r.top >= -0.5 && r.left >= -0.5 && r.bottom <= l.H + 0.5 && r.right <= l.W + 0.5;
+
+for (const [what, query] of [
+  ['one car', '?steer=3'],
+  ['compare mode, four cars', '?steer=3&compare=1&kls=-0.3,0,0.3,0.19'],
+]) {
+  test(`${what}: on short windows the top view, the play button and the steering slider are all on the first screen`, async ({ page }) => {
+    test.setTimeout(90_000);
+    await openPage(page, query);
+    for (const [width, height] of COMPACT) {
+      await page.setViewportSize({ width, height });
+      await page.evaluate(() => scrollTo(0, 0));
+      await page.waitForTimeout(150);
+      const at = `at ${width} × ${height}`;
+      const l = await layout(page);
+      expect(inWindow(l.canvas, l), `the whole top view is on the first screen ${at}: ${JSON.stringify(l.canvas)}`).toBe(true);
+      expect(l.canvas.height, `the top view takes most of the window's height ${at}`).toBeGreaterThanOrEqual(0.45 * height);
+      expect(l.canvas.width, `and a good part of its width ${at}`).toBeGreaterThanOrEqual(0.4 * width);
+      expect(inWindow(l.play, l), `the play button is on the first screen ${at}`).toBe(true);
+      expect(inWindow(l.steer, l), `the steering slider is on the first screen ${at}`).toBe(true);
+      expect(l.steerOnTop, `nothing covers the steering slider ${at}`).toBe(true);
+      expect(l.canvasOnTop, `nothing covers the top view ${at}`).toBe(true);
+      // Scrolled to the end (the plots, the explanation), the top view is still in sight.
+      await page.evaluate(() => scrollTo(0, document.documentElement.scrollHeight));
+      await page.waitForTimeout(50);
+      const end = await layout(page);
+      expect(inWindow(end.canvas, end), `the top view stays in sight, scrolled to the end ${at}`).toBe(true);
+      const footer = await page.evaluate(() => document.querySelector('.footer').getBoundingClientRect().bottom <= innerHeight + 0.5);
+      expect(footer, `the footer can be scrolled to ${at}`).toBe(true);
+    }
+  });
+}
+
+test('turning a phone: the layout follows, and the focused slider keeps its focus and still steers', async ({ page }) => {
+  test.setTimeout(60_000);
+  await page.setViewportSize({ width: 844, height: 390 });
+  await openPage(page, '');
+  const place = () => page.evaluate(() => ({
+    compact: document.body.classList.contains('is-compact'),
+    transportInTopBar: !!document.querySelector('.topbar .transport'),
+    // In document order: the transport, the sliders, the toolbar, then the top view (stacked) or the
+    // top view first (compact: the controls head the column beside it).
+    order: [...document.querySelectorAll('.transport, #sliders, #toolbar, .view-pane, .readouts-pane')].map((e) => e.id || e.className.split(' ')[0]),
+    focused: document.activeElement && document.activeElement.dataset.testid,
+  }));
+  expect(await place()).toMatchObject({ compact: true, transportInTopBar: false, order: ['view-pane', 'transport', 'sliders', 'toolbar', 'readouts-pane'] });
+  const steer = page.getByTestId('steer');
+  await steer.focus();
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.waitForTimeout(100);
+  expect(await place()).toMatchObject({ compact: false, transportInTopBar: true, order: ['transport', 'sliders', 'toolbar', 'view-pane', 'readouts-pane'], focused: 'steer' });
+  await page.setViewportSize({ width: 844, height: 390 });
+  await page.waitForTimeout(100);
+  expect(await place()).toMatchObject({ compact: true, transportInTopBar: false, focused: 'steer' });
+  const before = Number(await steer.inputValue());
+  await page.keyboard.press('ArrowRight');
+  expect(Number(await steer.inputValue()), 'the moved slider still takes the keys').toBeGreaterThan(before);
+  // The slider still drives the model: the steering readout follows.
+  await expect.poll(() => page.evaluate(() => window.fourws.bridge.latest(window.fourws.bridge.ch.deltaF))).toBeGreaterThan(0);
+});
+
+test('a banner above the layout (the address notice, the tyres past their peak): the top view still fits the first screen', async ({ page }) => {
+  test.setTimeout(60_000);
+  await page.setViewportSize({ width: 844, height: 390 });
+  await openPage(page, '?steer=zz&wide=1');
+  await expect(page.getByTestId('url-messages')).toBeVisible();
+  await page.waitForTimeout(100);
+  let l = await layout(page);
+  expect(inWindow(l.canvas, l), `with the address notice: ${JSON.stringify(l.canvas)}`).toBe(true);
+  await page.getByTestId('url-messages-close').click();
+  const steer = page.getByTestId('steer');
+  await steer.fill('40');
+  const banner = page.locator('#status-banner');
+  for (let k = 0; k < 24 && !(await banner.isVisible()); k++) await page.evaluate(() => window.fourws.fastForward(0.5));
+  await expect(banner).toBeVisible();
+  await page.evaluate(() => scrollTo(0, 0));
+  await page.waitForTimeout(100);
+  l = await layout(page);
+  expect(inWindow(l.canvas, l), `with the banner past the tyres' peak: ${JSON.stringify(l.canvas)}`).toBe(true);
+  expect(l.canvas.height, 'the view keeps a usable height (its pane\'s 200 px less its head)').toBeGreaterThanOrEqual(140);
+});
