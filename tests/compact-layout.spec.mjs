@@ -1,9 +1,11 @@
-// Regression: on a window too short for the stacked layout (a phone on its side, a course page's
-// frame of 800 × 600) the top bar, the sliders and the toolbar came first and the top view started
-// at y = 420 px or lower, below the first screen: a student steering saw no car (at 844 × 390 not
-// one pixel of it). The compact layout (web/js/compact-layout.js) puts the transport, the sliders
-// and the toolbar at the head of the right-hand column: the top view beside them fills the first
-// screen and stays in sight while the page scrolls.
+// Regression: where the stacked layout hides the car, a student steering saw no car on the first
+// screen. Stacked, the top bar, the sliders and the toolbar came first and the top view started at
+// y = 420 px or lower on a short window (a phone on its side, a course page's frame of 800 × 600:
+// at 844 × 390 not one pixel of it), and at y = 755 on a phone upright (390 × 844).
+// web/js/compact-layout.js now moves them: on a short window the transport, the sliders and the
+// toolbar head the right-hand column, and the top view beside them fills the first screen and
+// stays in sight while the page scrolls (compact); on a phone upright the sliders come right after
+// the top view (narrow).
 import { test, expect } from '@playwright/test';
 import { openPage } from './helpers/sim-page.mjs';
 
@@ -29,6 +31,10 @@ function layout(page) {
 }
 
 const inWindow = (r, l) => r.top >= -0.5 && r.left >= -0.5 && r.bottom <= l.H + 0.5 && r.right <= l.W + 0.5;
+
+// Phones upright, with the height a browser leaves the page under its bars, and whether the Kl
+// slider fits too (not on the smallest phones: there the steering slider does).
+const NARROW = [[390, 750, true], [360, 660, true], [412, 800, true], [375, 553, false], [320, 600, false]];
 
 for (const [what, query] of [
   ['one car', '?steer=3'],
@@ -61,31 +67,61 @@ for (const [what, query] of [
   });
 }
 
+for (const [what, query] of [
+  ['one car', '?steer=3'],
+  ['compare mode, four cars', '?steer=3&compare=1&kls=-0.3,0,0.3,0.19'],
+]) {
+  test(`${what}: on a phone upright the top view and the steering and Kl sliders share the first screen`, async ({ page }) => {
+    test.setTimeout(90_000);
+    await openPage(page, query);
+    for (const [width, height, klToo] of NARROW) {
+      await page.setViewportSize({ width, height });
+      await page.evaluate(() => scrollTo(0, 0));
+      await page.waitForTimeout(150);
+      const at = `at ${width} × ${height}`;
+      const l = await layout(page);
+      expect(inWindow(l.canvas, l), `the whole top view is on the first screen ${at}: ${JSON.stringify(l.canvas)}`).toBe(true);
+      expect(l.canvas.height, `the top view takes a good part of the height ${at}`).toBeGreaterThanOrEqual(0.4 * height);
+      expect(inWindow(l.steer, l), `the steering slider is on the first screen ${at}`).toBe(true);
+      expect(l.steerOnTop, `nothing covers the steering slider ${at}`).toBe(true);
+      const kl = await page.evaluate(() => {
+        const r = document.querySelector('[data-testid="kl"]').getBoundingClientRect();
+        return r.bottom <= innerHeight + 0.5 && r.top >= 0;
+      });
+      // In compare mode the Kl slider is parked (each car has its own); one car: it is on screen.
+      if (klToo && !query.includes('compare')) expect(kl, `the Kl slider is on the first screen ${at}`).toBe(true);
+    }
+  });
+}
+
 test('turning a phone: the layout follows, and the focused slider keeps its focus and still steers', async ({ page }) => {
   test.setTimeout(60_000);
   await page.setViewportSize({ width: 844, height: 390 });
   await openPage(page, '');
   const place = () => page.evaluate(() => ({
-    compact: document.body.classList.contains('is-compact'),
+    layout: ['is-compact', 'is-narrow'].filter((c) => document.body.classList.contains(c)).join(' ') || 'stacked',
     transportInTopBar: !!document.querySelector('.topbar .transport'),
-    // In document order: the transport, the sliders, the toolbar, then the top view (stacked) or the
-    // top view first (compact: the controls head the column beside it).
+    // In document order: where the transport, the sliders and the toolbar are against the top view.
     order: [...document.querySelectorAll('.transport, #sliders, #toolbar, .view-pane, .readouts-pane')].map((e) => e.id || e.className.split(' ')[0]),
     focused: document.activeElement && document.activeElement.dataset.testid,
   }));
-  expect(await place()).toMatchObject({ compact: true, transportInTopBar: false, order: ['view-pane', 'transport', 'sliders', 'toolbar', 'readouts-pane'] });
+  const COMPACT_ORDER = ['view-pane', 'transport', 'sliders', 'toolbar', 'readouts-pane'];
+  expect(await place()).toMatchObject({ layout: 'is-compact', transportInTopBar: false, order: COMPACT_ORDER });
   const steer = page.getByTestId('steer');
   await steer.focus();
-  await page.setViewportSize({ width: 390, height: 844 });
-  await page.waitForTimeout(100);
-  expect(await place()).toMatchObject({ compact: false, transportInTopBar: true, order: ['transport', 'sliders', 'toolbar', 'view-pane', 'readouts-pane'], focused: 'steer' });
-  await page.setViewportSize({ width: 844, height: 390 });
-  await page.waitForTimeout(100);
-  expect(await place()).toMatchObject({ compact: true, transportInTopBar: false, focused: 'steer' });
+  for (const [width, height, expected] of [
+    [390, 844, { layout: 'is-narrow', transportInTopBar: false, order: ['view-pane', 'sliders', 'transport', 'toolbar', 'readouts-pane'] }],
+    [1024, 900, { layout: 'stacked', transportInTopBar: true, order: ['transport', 'sliders', 'toolbar', 'view-pane', 'readouts-pane'] }],
+    [844, 390, { layout: 'is-compact', transportInTopBar: false, order: COMPACT_ORDER }],
+  ]) {
+    await page.setViewportSize({ width, height });
+    await page.waitForTimeout(100);
+    expect(await place(), `at ${width} × ${height}`).toEqual({ ...expected, focused: 'steer' });
+  }
   const before = Number(await steer.inputValue());
   await page.keyboard.press('ArrowRight');
   expect(Number(await steer.inputValue()), 'the moved slider still takes the keys').toBeGreaterThan(before);
-  // The slider still drives the model: the steering readout follows.
+  // The slider still drives the model: the front wheels follow.
   await expect.poll(() => page.evaluate(() => window.fourws.bridge.latest(window.fourws.bridge.ch.deltaF))).toBeGreaterThan(0);
 });
 

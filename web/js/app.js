@@ -51,8 +51,8 @@ function $(id) {
 function start(bridge) {
   // First, so that the top view is measured in the layout it will have.
   compactLayout({
-    moved: [document.querySelector('.transport'), $('sliders'), $('toolbar')], column: document.querySelector('.side-pane'),
-    layout: document.querySelector('.layout'),
+    elements: { transport: document.querySelector('.transport'), sliders: $('sliders'), toolbar: $('toolbar') },
+    column: document.querySelector('.side-pane'), layout: document.querySelector('.layout'),
   });
   const ch = bridge.ch;
   const api = bridge.api;

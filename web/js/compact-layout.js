@@ -1,49 +1,65 @@
-// The compact layout, for a window too short for the stacked one: a phone on its side, a course
-// page's frame of 800 × 600, a small laptop window. Stacked, the top bar, the sliders and the
-// toolbar come first and the top view starts at about y = 420 px, below the first screen: a
-// student steering sees no car. Compact, the transport (play, step, reset, the steering input),
-// the sliders and the toolbar head the right-hand column, beside the top view, which fills the
-// rest of the first screen and stays in sight while the page scrolls (style.css, .is-compact).
+// Layouts for windows where the stacked one hides the car. Stacked, the top bar, the sliders and
+// the toolbar come first and the top view starts at about y = 420 px (three sliders a row) or 750
+// (a phone: a slider a row): on a phone, on its side or upright, or in a course page's frame of
+// 800 × 600, a student steering sees no car on the first screen.
+// - compact (short windows: a phone on its side, a course page's frame, a small laptop window):
+//   the transport (play, step, reset, the steering input), the sliders and the toolbar head the
+//   right-hand column, beside the top view, which fills the rest of the first screen and stays in
+//   sight while the page scrolls (style.css, .is-compact);
+// - narrow (a phone upright): the sliders come right after the top view, then the transport and
+//   the toolbar, so that the car and the steering and Kl sliders share the first screen (the run
+//   starts by itself; .is-narrow).
 //
-// They are moved in the document (not only drawn elsewhere), so that the order read and tabbed
-// through is the order seen. Their listeners and state go with them; the focus is given back if it
-// was inside.
+// The elements are moved in the document (not only drawn elsewhere), so that the order read and
+// tabbed through is the order seen. Their listeners and state go with them; the focus is given
+// back if it was inside.
 
-/** Where the compact layout applies: short windows, and narrow ones no taller than a course frame. */
-export const COMPACT_MEDIA =
-  '(min-width: 640px) and (max-height: 500px), (min-width: 640px) and (max-width: 860.98px) and (max-height: 760px)';
+/** The layouts, first match wins: a body class, where it applies, and which elements it moves. */
+export const LAYOUTS = [
+  {
+    name: 'compact',
+    media: '(min-width: 640px) and (max-height: 500px), (min-width: 640px) and (max-width: 860.98px) and (max-height: 760px)',
+    moves: ['transport', 'sliders', 'toolbar'],
+  },
+  { name: 'narrow', media: '(max-width: 639.98px)', moves: ['sliders', 'transport', 'toolbar'] },
+];
 
 /**
- * Keeps `body.is-compact` and the place of `moved` (elements, in order) in step with COMPACT_MEDIA:
- * at the start of `column` when it matches, else back where each was. Also keeps the CSS variable
- * --above-layout (px) at `layout`'s distance from the page's top, so that the top view can fit
- * the first screen exactly.
+ * Keeps the body class `is-<name>` of the layout that matches (LAYOUTS) and the places of the
+ * elements it moves in step with the window: `elements[key]` at the start of `column` (in the
+ * order of `moves`), or back where it was in the stacked layout. Also keeps the CSS variable
+ * --above-layout (px) at `layout`'s distance from the page's top, so that the compact layout's top
+ * view can fit the first screen exactly.
  */
-export function compactLayout({ moved, column, layout, media = COMPACT_MEDIA }) {
-  const query = window.matchMedia(media);
+export function compactLayout({ elements, column, layout, layouts = LAYOUTS }) {
   const body = document.body;
-  // Each element's place in the stacked layout: its parent and the element after it there.
-  const homes = moved.map((el) => [el.parentNode, el.nextSibling]);
+  const queries = layouts.map((l) => window.matchMedia(l.media));
+  // Each element's place in the stacked layout: its parent and the node after it there.
+  const homes = new Map(Object.values(elements).map((el) => [el, [el.parentNode, el.nextSibling]]));
+  let current = null;
   const apply = () => {
-    const on = query.matches;
-    if (on === body.classList.contains('is-compact')) return;
+    const i = queries.findIndex((q) => q.matches);
+    const next = i < 0 ? null : layouts[i];
+    if (next === current) return;
     const focused = document.activeElement;
-    const hadFocus = moved.some((el) => el.contains(focused));
-    if (on) column.prepend(...moved);
-    else moved.forEach((el, i) => homes[i][0].insertBefore(el, homes[i][1]));
-    body.classList.toggle('is-compact', on);
+    const hadFocus = [...homes.keys()].some((el) => el.contains(focused));
+    // Back to the stacked order (in reverse, so that each finds the node it went before), then moved.
+    for (const [el, [parent, after]] of [...homes].reverse()) parent.insertBefore(el, after);
+    if (next) column.prepend(...next.moves.map((key) => elements[key]));
+    if (current) body.classList.remove('is-' + current.name);
+    if (next) body.classList.add('is-' + next.name);
+    current = next;
     if (hadFocus && document.activeElement !== focused) focused.focus({ preventScroll: true });
     measure();
   };
   const measure = () => {
-    const px = Math.max(0, Math.round(layout.getBoundingClientRect().top + window.scrollY));
-    const value = px + 'px';
+    const value = Math.max(0, Math.round(layout.getBoundingClientRect().top + window.scrollY)) + 'px';
     if (body.style.getPropertyValue('--above-layout') !== value) body.style.setProperty('--above-layout', value);
   };
   // What is above the layout changes height: the top bar wrapping, a banner shown or hidden.
   const watch = new ResizeObserver(measure);
   for (let el = layout.previousElementSibling; el; el = el.previousElementSibling) watch.observe(el);
-  query.addEventListener('change', apply);
+  for (const q of queries) q.addEventListener('change', apply);
   apply();
   measure();
 }
