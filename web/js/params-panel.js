@@ -320,7 +320,7 @@ export class ParamsPanel {
       return;
     }
     if (obj === null || typeof obj !== 'object' || Array.isArray(obj)) {
-      this._say(name + ' must hold a JSON object of name: value, as `fourws params` prints. Nothing was loaded.', 'error');
+      this._say(name + ' must hold a JSON object of name: value, as the command fourws params prints. Nothing was loaded.', 'error');
       return;
     }
     const full = { ...this.paper, ...obj };

@@ -246,12 +246,17 @@ function start(engine, uPlot) {
     $('exp-input-title').textContent = inp.title;
     $('exp-input-paper').textContent = '· paper ' + inp.paper;
     $('exp-input-note').textContent = inp.note;
-    $('exp-setup').textContent =
+    const rk4 = `RK4 at ${num(catalog.dtS * 1000, 3)} ms`;
+    const dense = catalog.pageMethod && state.method !== 'rk4';
+    const cli = document.createElement('code'); // the command, as a command (not in backticks)
+    cli.textContent = 'fourws figures';
+    $('exp-setup').replaceChildren(
       `Each car starts straight at ${state.speed} m/s, which is then held; the front wheels follow the input with ` +
-      `amplitude A = ${num(state.amplitudeDeg, 2)}°; ${num(catalog.durationS, 1)} s simulated with ` +
-      (catalog.pageMethod && state.method !== 'rk4' ? `${catalog.pageMethod} (its curves agree with RK4 at ${num(catalog.dtS * 1000, 3)} ms, as ` +
-        '`fourws figures` draws them, within 1e-6 of the peak yaw rate)' : `RK4 at ${num(catalog.dtS * 1000, 3)} ms`) +
-      `, one point drawn every ${num(catalog.dtS * catalog.plotEvery * 1000, 3)} ms.`;
+        `amplitude A = ${num(state.amplitudeDeg, 2)}°; ${num(catalog.durationS, 1)} s simulated with ` +
+        (dense ? `${catalog.pageMethod} (its curves agree with ${rk4}, as ` : rk4),
+      ...(dense ? [cli, ' draws them, within 1e-6 of the peak yaw rate)'] : []),
+      `, one point drawn every ${num(catalog.dtS * catalog.plotEvery * 1000, 3)} ms.`,
+    );
     const checked = $('exp-checked');
     const standard = state.preset === 'paper' && Math.abs(state.amplitudeDeg - catalog.amplitudeDeg) < 1e-9;
     let hint = '';
