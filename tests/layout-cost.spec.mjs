@@ -88,7 +88,7 @@ async function layerPaints(page, act) {
   const after = counts();
   const ids = {};
   const { root } = await cdp.send('DOM.getDocument');
-  for (const sel of ['#readouts', '#compare-readouts', '.topbar']) {
+  for (const sel of ['#readouts', '#compare-readouts', '.topbar', '.transport']) {
     const { nodeId } = await cdp.send('DOM.querySelector', { nodeId: root.nodeId, selector: sel });
     if (nodeId) ids[(await cdp.send('DOM.describeNode', { nodeId })).node.backendNodeId] = sel;
   }
@@ -113,6 +113,23 @@ for (const [what, query, readouts] of [['one car', '?steer=2', '#readouts'],
     expect(find(readouts), `${readouts} is a layer`).toBeTruthy();
     expect(find(readouts).paints, `${readouts} repainted while running`).toBeGreaterThan(5);
     expect(find('.topbar').paints, 'the top bar (the time) repainted while running').toBeGreaterThan(5);
+  });
+}
+
+// The layouts that move the transport into the page's column (compact-layout.js): there the time
+// changes in the transport's own layer, not the top bar's, and still not in the page's.
+for (const [what, width, height] of [['compact (a phone on its side)', 844, 390], ['narrow (a phone upright)', 390, 750]]) {
+  test(`the ${what} layout: the running page's changing text repaints its own layers, not the page's`, async ({ page }) => {
+    await page.setViewportSize({ width, height });
+    await openPage(page, '?steer=2');
+    await page.waitForTimeout(500);
+    const layers = await layerPaints(page, () => page.waitForTimeout(1500));
+    const page0 = layers.reduce((a, l) => (l.area > a.area ? l : a));
+    expect(page0.area, 'the largest layer is the page\'s').toBeGreaterThanOrEqual(width * height);
+    expect(page0.paints, 'the page\'s own layer repainted while the text changed').toBeLessThanOrEqual(2);
+    const find = (sel) => layers.find((l) => l.node === sel);
+    expect(find('#readouts') && find('#readouts').paints, '#readouts repainted while running').toBeGreaterThan(5);
+    expect(find('.transport') && find('.transport').paints, 'the transport (the time) repainted while running').toBeGreaterThan(5);
   });
 }
 
