@@ -11,7 +11,10 @@ import { openPage } from './helpers/sim-page.mjs';
 
 const COMPACT = [[844, 390], [932, 430], [667, 375], [800, 600], [700, 760], [1280, 480]];
 
-/** Window px of the top view's canvas, the play button and the steering slider, and what is at the slider's thumb. */
+/**
+ * Window px of the top view's canvas, the play button and the steering and Kl sliders, and
+ * whether the steering slider's middle and the canvas's corner are the topmost elements there.
+ */
 function layout(page) {
   return page.evaluate(() => {
     const rect = (sel) => {
@@ -22,7 +25,7 @@ function layout(page) {
     const s = steer.getBoundingClientRect();
     const canvas = rect('[data-testid="top-view"]');
     return {
-      canvas, play: rect('[data-testid="play"]'), steer: rect('[data-testid="steer"]'),
+      canvas, play: rect('[data-testid="play"]'), steer: rect('[data-testid="steer"]'), kl: rect('[data-testid="kl"]'),
       steerOnTop: document.elementFromPoint(s.left + s.width / 2, s.top + s.height / 2) === steer,
       canvasOnTop: document.elementFromPoint(canvas.left + 30, canvas.bottom - 30) === document.querySelector('[data-testid="top-view"]'),
       W: innerWidth, H: innerHeight,
@@ -36,6 +39,14 @@ const inWindow = (r, l) => r.top >= -0.5 && r.left >= -0.5 && r.bottom <= l.H + 
 // slider fits too (not on the smallest phones: there the steering slider does).
 const NARROW = [[390, 750, true], [360, 660, true], [412, 800, true], [375, 553, false], [320, 600, false]];
 
+/** The layout at the top of the page in a window of `width` × `height`. */
+async function firstScreen(page, width, height) {
+  await page.setViewportSize({ width, height });
+  await page.evaluate(() => scrollTo(0, 0));
+  await page.waitForTimeout(150);
+  return layout(page);
+}
+
 for (const [what, query] of [
   ['one car', '?steer=3'],
   ['compare mode, four cars', '?steer=3&compare=1&kls=-0.3,0,0.3,0.19'],
@@ -44,11 +55,8 @@ for (const [what, query] of [
     test.setTimeout(90_000);
     await openPage(page, query);
     for (const [width, height] of COMPACT) {
-      await page.setViewportSize({ width, height });
-      await page.evaluate(() => scrollTo(0, 0));
-      await page.waitForTimeout(150);
       const at = `at ${width} × ${height}`;
-      const l = await layout(page);
+      const l = await firstScreen(page, width, height);
       expect(inWindow(l.canvas, l), `the whole top view is on the first screen ${at}: ${JSON.stringify(l.canvas)}`).toBe(true);
       expect(l.canvas.height, `the top view takes most of the window's height ${at}`).toBeGreaterThanOrEqual(0.45 * height);
       expect(l.canvas.width, `and a good part of its width ${at}`).toBeGreaterThanOrEqual(0.4 * width);
@@ -65,31 +73,19 @@ for (const [what, query] of [
       expect(footer, `the footer can be scrolled to ${at}`).toBe(true);
     }
   });
-}
 
-for (const [what, query] of [
-  ['one car', '?steer=3'],
-  ['compare mode, four cars', '?steer=3&compare=1&kls=-0.3,0,0.3,0.19'],
-]) {
   test(`${what}: on a phone upright the top view and the steering and Kl sliders share the first screen`, async ({ page }) => {
     test.setTimeout(90_000);
     await openPage(page, query);
     for (const [width, height, klToo] of NARROW) {
-      await page.setViewportSize({ width, height });
-      await page.evaluate(() => scrollTo(0, 0));
-      await page.waitForTimeout(150);
       const at = `at ${width} × ${height}`;
-      const l = await layout(page);
+      const l = await firstScreen(page, width, height);
       expect(inWindow(l.canvas, l), `the whole top view is on the first screen ${at}: ${JSON.stringify(l.canvas)}`).toBe(true);
       expect(l.canvas.height, `the top view takes a good part of the height ${at}`).toBeGreaterThanOrEqual(0.4 * height);
       expect(inWindow(l.steer, l), `the steering slider is on the first screen ${at}`).toBe(true);
       expect(l.steerOnTop, `nothing covers the steering slider ${at}`).toBe(true);
-      const kl = await page.evaluate(() => {
-        const r = document.querySelector('[data-testid="kl"]').getBoundingClientRect();
-        return r.bottom <= innerHeight + 0.5 && r.top >= 0;
-      });
       // In compare mode the Kl slider is parked (each car has its own); one car: it is on screen.
-      if (klToo && !query.includes('compare')) expect(kl, `the Kl slider is on the first screen ${at}`).toBe(true);
+      if (klToo && !query.includes('compare')) expect(inWindow(l.kl, l), `the Kl slider is on the first screen ${at}`).toBe(true);
     }
   });
 }
