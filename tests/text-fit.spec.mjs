@@ -1,4 +1,5 @@
-// Regression: no live number, unit or label is cut off, from a 320 px phone to a 2560 px screen.
+// Regression: no live number, unit or label is cut off, from a 320 px phone to a 2560 px screen
+// and on short windows (the compact layout).
 // Every such text sits in a box of fixed size (style.css .live-text) that clips what does not fit
 // with an ellipsis; between 861 and ~1250 px of window four readouts in a row, the sliders' values
 // beside their labels and the plots' values beside their titles did not fit ("−20.0 deg/…",
@@ -12,6 +13,9 @@ import { test, expect } from '@playwright/test';
 import { openPage, setRunning } from './helpers/sim-page.mjs';
 
 const WIDTHS = [320, 375, 600, 759, 760, 800, 820, 861, 900, 1000, 1100, 1180, 1250, 1366, 1920, 2560];
+// Each width at a tall window, then short ones (the compact layout: a phone on its side, a course
+// page's frame, a short laptop window), where the sliders and the readouts share a column.
+const SIZES = [...WIDTHS.map((w) => [w, w < 861 ? 900 : 800]), [667, 375], [844, 390], [800, 600], [1280, 480]];
 
 /** The visible texts whose box is smaller than their content: ["testid or class: text"]. */
 function cutOff(page) {
@@ -47,13 +51,14 @@ for (const [what, query, settle] of [
       await page.waitForTimeout(3500); // the turn develops: headings past ±100°, yaw rates of ±20 deg/s
       await setRunning(page, false);
     }
-    for (const width of WIDTHS) {
-      await page.setViewportSize({ width, height: width < 861 ? 900 : 800 });
+    for (const [width, height] of SIZES) {
+      await page.setViewportSize({ width, height });
       await page.waitForTimeout(150);
-      expect(await cutOff(page), `cut off at ${width} px`).toEqual([]);
-      expect(await crowdedTicks(page), `slider ticks run together at ${width} px`).toEqual([]);
-      expect(await narrowedSelects(page), `drop-downs too narrow for their options at ${width} px`).toEqual([]);
-      expect(await wrappedButtons(page), `buttons whose text takes two lines at ${width} px`).toEqual([]);
+      const at = `at ${width} × ${height}`;
+      expect(await cutOff(page), `cut off ${at}`).toEqual([]);
+      expect(await crowdedTicks(page), `slider ticks run together ${at}`).toEqual([]);
+      expect(await narrowedSelects(page), `drop-downs too narrow for their options ${at}`).toEqual([]);
+      expect(await wrappedButtons(page), `buttons whose text takes two lines ${at}`).toEqual([]);
     }
   });
 }
