@@ -1,7 +1,9 @@
 // Regression: where the stacked layout hides the car, a student steering saw no car on the first
 // screen. Stacked, the top bar, the sliders and the toolbar came first and the top view started at
 // y = 420 px or lower on a short window (a phone on its side, a course page's frame of 800 × 600:
-// at 844 × 390 not one pixel of it), and at y = 755 on a phone upright (390 × 844).
+// at 844 × 390 not one pixel of it), and at y = 755 on a phone upright (390 × 844). On any window
+// under 620 px tall the view also grew to the right column's height, 1000 px and more, with the
+// car in its middle: at 1280 × 600, a laptop's browser window, the car was at y = 830.
 // web/js/compact-layout.js now moves them: on a short window the transport, the sliders and the
 // toolbar head the right-hand column, and the top view beside them fills the first screen and
 // stays in sight while the page scrolls (compact); on a phone upright the sliders come right after
@@ -9,7 +11,7 @@
 import { test, expect } from '@playwright/test';
 import { openPage } from './helpers/sim-page.mjs';
 
-const COMPACT = [[844, 390], [932, 430], [667, 375], [800, 600], [700, 760], [1280, 480]];
+const COMPACT = [[844, 390], [932, 430], [667, 375], [800, 600], [700, 760], [1024, 600], [1280, 590], [1280, 480], [1920, 610]];
 
 /**
  * Window px of the top view's canvas, the play button and the steering and Kl sliders, and

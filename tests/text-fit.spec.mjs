@@ -15,7 +15,7 @@ import { openPage, setRunning } from './helpers/sim-page.mjs';
 const WIDTHS = [320, 375, 600, 759, 760, 800, 820, 861, 900, 1000, 1100, 1180, 1250, 1366, 1920, 2560];
 // Each width at a tall window, then short ones (the compact layout: a phone on its side, a course
 // page's frame, a short laptop window), where the sliders and the readouts share a column.
-const SIZES = [...WIDTHS.map((w) => [w, w < 861 ? 900 : 800]), [667, 375], [844, 390], [800, 600], [1280, 480]];
+const SIZES = [...WIDTHS.map((w) => [w, w < 861 ? 900 : 800]), [667, 375], [844, 390], [800, 600], [1024, 600], [1280, 480], [1920, 610]];
 
 /** The visible texts whose box is smaller than their content: ["testid or class: text"]. */
 function cutOff(page) {

@@ -1,8 +1,10 @@
 // Layouts for windows where the stacked one hides the car. Stacked, the top bar, the sliders and
-// the toolbar come first and the top view starts at about y = 420 px (three sliders a row) or 750
-// (a phone: a slider a row): on a phone, on its side or upright, or in a course page's frame of
-// 800 × 600, a student steering sees no car on the first screen.
-// - compact (short windows: a phone on its side, a course page's frame, a small laptop window):
+// the toolbar come first and the top view starts at about y = 300–420 px (three sliders a row) or
+// 750 (a phone: a slider a row); on a window under 620 px tall the view also grows to the right
+// column's height (1000 px and more), with the car in its middle. On a phone, on its side or
+// upright, in a course page's frame of 800 × 600 or in a laptop's browser window of 1280 × 590, a
+// student steering sees no car on the first screen.
+// - compact (short windows: a phone on its side, a course page's frame, a laptop's window):
 //   the transport (play, step, reset, the steering input), the sliders and the toolbar head the
 //   right-hand column, beside the top view, which fills the rest of the first screen and stays in
 //   sight while the page scrolls (style.css, .is-compact);
@@ -18,7 +20,7 @@
 export const LAYOUTS = [
   {
     name: 'compact',
-    media: '(min-width: 640px) and (max-height: 500px), (min-width: 640px) and (max-width: 860.98px) and (max-height: 760px)',
+    media: '(min-width: 640px) and (max-height: 619.98px), (min-width: 640px) and (max-width: 860.98px) and (max-height: 760px)',
     moves: ['transport', 'sliders', 'toolbar'],
   },
   { name: 'narrow', media: '(max-width: 639.98px)', moves: ['sliders', 'transport', 'toolbar'] },
