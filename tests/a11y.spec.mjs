@@ -9,7 +9,7 @@
 import { test, expect } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
-import { openPage } from './helpers/sim-page.mjs';
+import { openPage, refuseClipboard } from './helpers/sim-page.mjs';
 
 const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 
@@ -51,9 +51,7 @@ test('the live page past the tyres\' peak, its banner up: no accessibility viola
 });
 
 test('the live page showing the link to copy by hand (the clipboard refused): no accessibility violation', async ({ page }) => {
-  await page.addInitScript(() => {
-    Object.defineProperty(navigator, 'clipboard', { value: { writeText: () => Promise.reject(new DOMException('refused', 'NotAllowedError')) } });
-  });
+  await refuseClipboard(page);
   await openPage(page, '?steer=3');
   await page.getByTestId('copy-link').click();
   await expect(page.getByTestId('copy-link-box')).toBeVisible();

@@ -6,7 +6,7 @@ import { test, expect } from '@playwright/test';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, join, relative } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { openPage, setSlider } from './helpers/sim-page.mjs';
+import { openPage, setSlider, refuseClipboard } from './helpers/sim-page.mjs';
 import { startServer } from './helpers/server.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
@@ -30,9 +30,7 @@ test('the link goes to the clipboard, with the settings changed on the page', as
 });
 
 test('where the clipboard is refused the link is shown, selected, to copy by hand', async ({ page }) => {
-  await page.addInitScript(() => {
-    Object.defineProperty(navigator, 'clipboard', { value: { writeText: () => Promise.reject(new DOMException('refused', 'NotAllowedError')) } });
-  });
+  await refuseClipboard(page);
   await openPage(page, '?steer=3');
   await page.getByTestId('copy-link').click();
   const field = page.getByTestId('copy-link-field');

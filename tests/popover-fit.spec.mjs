@@ -4,7 +4,7 @@
 // the window's right. Both drop-downs (the menu and the link to copy by hand) now hang from the
 // toolbar's end. Checked at phone, tablet, compact and desktop sizes, one car and four.
 import { test, expect } from '@playwright/test';
-import { openPage } from './helpers/sim-page.mjs';
+import { openPage, refuseClipboard } from './helpers/sim-page.mjs';
 
 const SIZES = [[320, 700], [360, 740], [390, 844], [600, 900], [760, 1000], [844, 390], [1000, 800], [1280, 800]];
 
@@ -20,9 +20,7 @@ for (const [what, query] of [
 ]) {
   test(`${what}: the Export menu and the link to copy by hand open inside the window at every width`, async ({ page }) => {
     test.setTimeout(90_000);
-    await page.addInitScript(() => {
-      Object.defineProperty(navigator, 'clipboard', { value: { writeText: () => Promise.reject(new DOMException('refused', 'NotAllowedError')) } });
-    });
+    await refuseClipboard(page);
     await openPage(page, query);
     for (const [width, height] of SIZES) {
       await page.setViewportSize({ width, height });

@@ -17,6 +17,16 @@ export async function openPage(page, query = '') {
   await page.evaluate(() => window.fourws.ready);
 }
 
+/**
+ * Makes the page's clipboard refuse every write, as a course page's frame without
+ * allow="clipboard-write" does (call before openPage): "Copy link" then shows the link to copy by hand.
+ */
+export function refuseClipboard(page) {
+  return page.addInitScript(() => {
+    Object.defineProperty(navigator, 'clipboard', { value: { writeText: () => Promise.reject(new DOMException('refused', 'NotAllowedError')) } });
+  });
+}
+
 export async function value(page, testid) {
   return Number(await page.getByTestId(testid).getAttribute('data-value'));
 }

@@ -2,7 +2,7 @@
 // the toolbar come first and the top view starts at about y = 300–420 px (three sliders a row) or
 // 750 (a phone: a slider a row); on a window under 620 px tall the view also grows to the right
 // column's height (1000 px and more), with the car in its middle. On a phone, on its side or
-// upright, in a course page's frame of 800 × 600 or in a laptop's browser window of 1280 × 590, a
+// upright, in a course page's frame of 800 × 600 or in a laptop's browser window of 1280 × 600, a
 // student steering sees no car on the first screen.
 // - compact (short windows: a phone on its side, a course page's frame, a laptop's window):
 //   the transport (play, step, reset, the steering input), the sliders and the toolbar head the
