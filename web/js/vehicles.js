@@ -61,5 +61,5 @@ export function fourthKl(p, speed) {
 
 export function fourthKlNote(p, speed) {
   const u = Number.isFinite(speed) && speed >= 5 ? speed : 20;
-  return 'zero-sideslip ratio Kl0 at ' + fixed(u, 1) + ' m/s (linear model, MODEL.md §8 d)';
+  return 'zero-sideslip ratio Kl0 at ' + fixed(u, 1) + ' m/s, at which the linear bicycle model turns without sideslip';
 }

@@ -358,6 +358,11 @@ fn every_figure_of_every_input_with_index() {
     );
     assert!(!html.contains("Han & Dai") && html.contains("Han &amp; Dai"));
     assert!(html.contains("They apply to these figures."));
+    // Regression: the notes sent the reader to "MODEL.md §6" and "§8", a file the page is shared
+    // without (it goes to a course site or a colleague on its own).
+    for needle in ["MODEL.md", "API.md", "`"] {
+        assert!(!html.contains(needle), "index.html cites {needle}");
+    }
     for k in &KL_CASES {
         assert!(html.contains(k.colour) && html.contains(&esc(k.label)));
     }

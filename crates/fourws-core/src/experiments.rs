@@ -116,7 +116,7 @@ pub const INPUTS: [Input; 3] = [
         title: "Ramp steer",
         paper: "§6.1, Figs 7–15",
         note: "The paper's \"linear angular turning displacement\": the front wheels are turned steadily to \
-               a fixed angle and held. Our reconstruction (MODEL.md §6): 0 until 0.5 s, then to 2° over 1 s, \
+               a fixed angle and held. Our reconstruction: 0 until 0.5 s, then to 2° over 1 s, \
                held; the speed is held constant. The paper reports that negative phase turns tightest with the \
                highest yaw rate, positive phase widest with the lowest and slowest-rising yaw rate, and that \
                roll and pitch settle smoothly. The model agrees on the turning and yaw-rate orderings. It \
@@ -289,7 +289,7 @@ pub const FIGURES: [Figure; 10] = [
                  \"proportional to the travelling speed\".",
                 "Same order at every speed: steady radii 114 m, 149 m and 214 m at 20 m/s. The radius grows \
                  with speed but not in proportion: 93 m, 149 m and 242 m for 2WS at 10, 20 and 30 m/s, \
-                 roughly as 1 + K·u² (the understeer of MODEL.md §8).",
+                 roughly as 1 + K·u², K being the car's understeer gradient.",
             ),
             note(
                 Some(17),
@@ -320,8 +320,8 @@ pub const FIGURES: [Figure; 10] = [
                 "Agrees: v is within 5 % of its final value from 4 s on. At 20 m/s it settles at −0.42 m/s \
                  (Kl = −0.3), −0.16 m/s (2WS) and +0.10 m/s (Kl = +0.3); negative v points to the outside of \
                  this right turn. The order v(−0.3) < v(0) < v(+0.3) holds at every speed, but which is nearest \
-                 zero depends on speed: the ratio that cancels it is about +0.19 at 20 m/s and −0.43 at 10 m/s \
-                 (MODEL.md §8 d).",
+                 zero depends on speed: the linear model's zero-sideslip ratio Kl0, which cancels it, is about \
+                 +0.19 at 20 m/s and −0.43 at 10 m/s.",
             ),
             note(
                 None,

@@ -168,7 +168,7 @@ macro_rules! define_params {
 }
 
 define_params! {
-    /// Offset of the roll/pitch pivot A ahead of O (no effect: MODEL.md §4.10). Typ. 0–0.1 m.
+    /// Offset of the roll/pitch pivot A ahead of O (no effect: the paper's equations drop it). Typ. 0–0.1 m.
     c_m ["c", "m"] = 0.026, [-1.0, 1.0];
     /// Crank length: sprung CG above the pivot A. Typ. 0.1–0.5 m.
     h_m ["h", "m"] = 0.2, [0.0, 1.0];
@@ -216,9 +216,9 @@ define_params! {
     k_roll_nm_per_rad ["Kφ", "N·m/rad"] = 85000.0, [100.0, 1.0e7];
     /// Pitch stiffness (Table 1's "Kh"). Typ. 40 000–150 000 N·m/rad.
     k_pitch_nm_per_rad ["Kθ", "N·m/rad"] = 76185.0, [100.0, 1.0e7];
-    /// Roll damping (MODEL.md §9; 0 in the paper). Typ. 0–8 000 N·m·s/rad.
+    /// Roll damping (an addition to the paper, which has none: 0). Typ. 0–8 000 N·m·s/rad.
     c_roll_nms_per_rad ["c_roll", "N·m·s/rad"] = 0.0, [0.0, 1.0e6];
-    /// Pitch damping (MODEL.md §9; 0 in the paper). Typ. 0–10 000 N·m·s/rad.
+    /// Pitch damping (an addition to the paper, which has none: 0). Typ. 0–10 000 N·m·s/rad.
     c_pitch_nms_per_rad ["c_pitch", "N·m·s/rad"] = 0.0, [0.0, 1.0e6];
     /// Spin inertia of each wheel. Typ. 0.5–3 kg·m².
     i_wheel_front_kgm2 ["If", "kg·m²"] = 2.1, [0.0, 100.0];

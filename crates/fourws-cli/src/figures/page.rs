@@ -87,7 +87,7 @@ pub fn html(all: &[InputRuns], settings: &Settings) -> String {
         "<p>Made by <code>fourws figures</code> {}: each steering input run three times, with the rear wheels \
          steered δr = Kl·δf at Kl = −0.3, 0 and +0.3; front amplitude {}°, speed held at {} m/s, {} s, \
          RK4 at {} ms; {}. The paper's own figures are not available to us: what it reports comes from its \
-         text (MODEL.md §6 says how its inputs were reconstructed).</p>",
+         text, and its inputs are reconstructed from its description (each input's note says how).</p>",
         escape(env!("CARGO_PKG_VERSION")),
         sig(experiments::AMPLITUDE_DEG, 6),
         sig(settings.speed_m_s, 6),
