@@ -257,6 +257,9 @@ function start(engine, uPlot) {
       ...(dense ? [cli, ' draws them, within 1e-6 of the peak yaw rate)'] : []),
       `, one point drawn every ${num(catalog.dtS * catalog.plotEvery * 1000, 3)} ms.`,
     );
+    // On paper the settings' controls are not printed: this line, shown only there, says what they were.
+    $('exp-print-settings').textContent = `Settings: ${inp.title.toLowerCase()}, ${state.speed} m/s, amplitude ` +
+      `A = ${num(state.amplitudeDeg, 2)}°, car: ${ui.preset.selectedOptions[0]?.textContent ?? state.preset}.`;
     const checked = $('exp-checked');
     const standard = state.preset === 'paper' && Math.abs(state.amplitudeDeg - catalog.amplitudeDeg) < 1e-9;
     let hint = '';
@@ -419,6 +422,17 @@ function start(engine, uPlot) {
       for (const v of views) v.resize();
     });
   }).observe(ui.figures);
+
+  // A printed page has no "open" to press: the explanations closed on screen print open, and close again after.
+  let openedForPrint = [];
+  addEventListener('beforeprint', () => {
+    openedForPrint = [...document.querySelectorAll('details:not([open])')];
+    for (const d of openedForPrint) d.open = true;
+  });
+  addEventListener('afterprint', () => {
+    for (const d of openedForPrint) d.open = false;
+    openedForPrint = [];
+  });
 
   for (const c of [ui.input, ui.speed, ui.amplitude, ui.preset, ui.klCustom, ui.klAdd, ...ui.speedQuick]) c.disabled = false;
   $('exp-version').textContent = engine.version ? 'fourws ' + engine.version : '';
