@@ -1,7 +1,9 @@
 // The experiments page on paper (a teacher's handout). Regression: it printed the screen's dark
 // theme (light text that Chromium darkens on a white sheet, or on black with backgrounds on), its
 // form controls and buttons, figures cut by page breaks, "How to read these figures" closed, and a
-// plot at the width it was drawn on screen, cut at the sheet's edge when the sheet was narrower.
+// plot at the width it was drawn on screen, cut at the sheet's edge when the sheet was narrower;
+// and, as printing drops backgrounds, without its title (gradient text) or the colour dots that
+// tell the cars apart in the chips and legends.
 import { test, expect } from '@playwright/test';
 
 /** Contrast ratio (WCAG) of two CSS rgb()/rgba() colours, the second opaque. */
@@ -58,8 +60,17 @@ test('printed, the experiments page is dark on white, with its settings as text 
     return out;
   });
   expect(texts.length).toBeGreaterThan(40);
-  const poor = texts.filter((t) => contrast(t.fg, t.bg) < (t.large ? 3 : 4.5)).map((t) => `${t.text}: ${t.fg} on ${t.bg}`);
+  // Transparent text (the title's gradient, clipped to the text) vanishes with the background.
+  const alpha = (c) => { const v = c.match(/[\d.]+/g).map(Number); return v.length > 3 ? v[3] : 1; };
+  const poor = texts.filter((t) => alpha(t.fg) < 0.9 || contrast(t.fg, t.bg) < (t.large ? 3 : 4.5)).map((t) => `${t.text}: ${t.fg} on ${t.bg}`);
   expect(poor).toEqual([]);
+  await expect(page.locator('.brand h1')).toHaveText('fourws');
+  // The colour dots that say which car a chip or a legend entry is are backgrounds, which a
+  // printer drops unless told not to.
+  const dots = await page.locator('.exp-kl-swatch, .exp-swatch-dot').evaluateAll((els) =>
+    els.map((el) => { const cs = getComputedStyle(el); return cs.printColorAdjust || cs.webkitPrintColorAdjust; }));
+  expect(dots.length).toBeGreaterThan(3);
+  expect(dots.every((d) => d === 'exact'), dots.join()).toBe(true);
 });
 
 test('printed, each figure is one block a page break does not cut, its plot scaled to the sheet', async ({ page }) => {
