@@ -9,27 +9,28 @@ import { openPage } from './helpers/sim-page.mjs';
 const PORTRAIT = [[640, 900], [768, 1024], [800, 1280], [820, 1180], [860, 1000]];
 const WIDER = [[861, 1000], [1024, 1366], [1280, 800], [1440, 900]];
 
-/** The transport's items: test id or label, and window px. */
-const items = (page) => page.evaluate(() => {
-  const t = document.querySelector('.transport');
-  return [...t.children].map((el) => {
-    const r = el.getBoundingClientRect();
-    return {
-      what: el.dataset.testid || el.querySelector('[data-testid]')?.dataset.testid || el.className,
-      top: r.top, bottom: r.bottom, left: r.left, right: r.right,
-    };
-  }).concat([{ what: 'W', right: innerWidth, top: 0, bottom: 0, left: 0 }]);
-});
+/** In a window of `width` × `height`: the window's width W and the transport's items (test id or class, window px). */
+async function transportAt(page, width, height) {
+  await page.setViewportSize({ width, height });
+  await page.waitForTimeout(150);
+  return page.evaluate(() => ({
+    W: innerWidth,
+    all: [...document.querySelector('.transport').children].map((el) => {
+      const r = el.getBoundingClientRect();
+      return {
+        what: el.dataset.testid || el.querySelector('[data-testid]')?.dataset.testid || el.className,
+        top: r.top, bottom: r.bottom, left: r.left, right: r.right,
+      };
+    }),
+  }));
+}
 
 const overlap = (a, b) => Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top) > 10;
 
 test('a portrait tablet: the simulated time shares the buttons\' line, the steering input\'s fields the next', async ({ page }) => {
   await openPage(page, '');
   for (const [width, height] of PORTRAIT) {
-    await page.setViewportSize({ width, height });
-    await page.waitForTimeout(150);
-    const all = await items(page);
-    const W = all.pop().right;
+    const { W, all } = await transportAt(page, width, height);
     const by = Object.fromEntries(all.map((i) => [i.what, i]));
     const at = `at ${width} × ${height}`;
     const time = by['sim-time'], play = by.play;
@@ -52,10 +53,7 @@ test('a portrait tablet: the simulated time shares the buttons\' line, the steer
 test('wider windows: the transport stays on one line', async ({ page }) => {
   await openPage(page, '');
   for (const [width, height] of WIDER) {
-    await page.setViewportSize({ width, height });
-    await page.waitForTimeout(150);
-    const all = await items(page);
-    const W = all.pop().right;
+    const { W, all } = await transportAt(page, width, height);
     const play = all.find((i) => i.what === 'play');
     for (const i of all) {
       expect(overlap(i, play), `at ${width} × ${height}: ${i.what} on the play button's line`).toBe(true);
