@@ -107,7 +107,8 @@ const targets = [
     value: frames
       ? 'whole main-frame task, thread CPU time: ' + (traced.length ? traced.map(([m, f]) => `${m} p99 ${fmt(f.trace.frameTask.p99Ms, 2)} ms`).join(', ') : 'not traced') +
         '; the frame callback alone, wall clock: ' + Object.entries(frameModes).map(([m, f]) => `${m} p99 ${fmt(f.p99Ms, 2)} ms`).join(', ') +
-        (frames.floor && frames.floor.frameTask ? `. For scale, the floor (a frame that only posts one message to a drawing worker), traced alike: p99 ${fmt(frames.floor.frameTask.p99Ms, 2)} ms` : '')
+        (frames.floor && frames.floor.frameTask ? `. For scale, the floor (a frame that only posts one message to a drawing worker), traced alike: p99 ${fmt(frames.floor.frameTask.p99Ms, 2)} ms` : '') +
+        (frames.floorNumbers ? `; the floor with the numbers (the same and 32 numbers changed at 20 Hz, nothing else): p99 ${fmt(frames.floorNumbers.idle.frameTask.p99Ms, 2)} ms, ${fmt(frames.floorNumbers.drag.frameTask.p99Ms, 2)} ms while a range input is dragged` : '')
       : 'not measured',
     met: frames ? traced.length === Object.keys(frameModes).length && worstTask.p99 < 2 && worstFrame.p99 < 2 : false,
   },
@@ -193,15 +194,19 @@ if (frames) {
     L.push('');
     L.push('| prediction | frames | main-frame task median, ms | p99, ms | frame callback median, ms | p99, ms | commit median, ms | p99, ms | busy, ms per s | workers, ms per s |');
     L.push('|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|');
-    for (const [m, f] of traced) {
-      const t = f.trace;
-      L.push(`| ${m} | ${t.frameTask.n} | ${fmt(t.frameTask.medianMs, 3)} | ${fmt(t.frameTask.p99Ms, 3)} | ${fmt(t.callback.medianMs, 3)} | ${fmt(t.callback.p99Ms, 3)} | ${fmt(t.commit.medianMs, 3)} | ${fmt(t.commit.p99Ms, 3)} | ${fmt(t.busyMsPerS, 0)} | ${fmt(t.workersBusyMsPerS, 0)} |`);
-    }
+    const row = (name, t) => `| ${name} | ${t.frameTask.n} | ${fmt(t.frameTask.medianMs, 3)} | ${fmt(t.frameTask.p99Ms, 3)} | ${fmt(t.callback.medianMs, 3)} | ${fmt(t.callback.p99Ms, 3)} | ${fmt(t.commit.medianMs, 3)} | ${fmt(t.commit.p99Ms, 3)} | ${fmt(t.busyMsPerS, 0)} | ${fmt(t.workersBusyMsPerS, 0)} |`;
+    for (const [m, f] of traced) L.push(row(m, f.trace));
     const fl = frames.floor;
     if (fl && fl.frameTask) {
-      L.push(`| *floor* | ${fl.frameTask.n} | ${fmt(fl.frameTask.medianMs, 3)} | ${fmt(fl.frameTask.p99Ms, 3)} | ${fmt(fl.callback.medianMs, 3)} | ${fmt(fl.callback.p99Ms, 3)} | ${fmt(fl.commit.medianMs, 3)} | ${fmt(fl.commit.p99Ms, 3)} | ${fmt(fl.busyMsPerS, 0)} | ${fmt(fl.workersBusyMsPerS, 0)} |`);
+      L.push(row('*floor*', fl));
+      const fn = frames.floorNumbers;
+      if (fn) L.push(row('*floor with the numbers*', fn.idle), row('*the same, a slider dragged*', fn.drag));
       L.push('');
       L.push('*floor*: not the page, but the least a frame costs here, for scale: a page whose frame callback only posts a copy of a 16 KB Float64Array to a worker that draws four cars and their trails on an OffscreenCanvas (bench/wasm-bench.mjs, FLOOR_HTML): no DOM change, no wasm, traced alike. A page that moved all of its work off the main thread would still measure about this.');
+      if (fn) {
+        L.push('');
+        L.push('*floor with the numbers*: the same page with only what any page showing four cars\' values live as text must add: 32 numbers and a time, each in a fixed-size box laid out alone, in a region painted apart on its own layer (as the page\'s readouts), changed every third frame (20 Hz, as the readouts while the cars turn); then the same while a range input on it is dragged, its value shown as text. No wasm, no physics, no plots.');
+      }
     }
     L.push('');
   }

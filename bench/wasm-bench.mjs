@@ -16,7 +16,9 @@
 //    main-thread times (window.fourws.frameStats(): physics, prediction, top view and plots,
 //    performance.now() around the frame callback's work), then each mode again under Chrome's
 //    tracing (thread CPU time), and, for scale, the floor: a frame that only posts one message to a
-//    drawing worker (FLOOR_HTML), traced the same way.
+//    drawing worker (FLOOR_HTML), traced the same way; then the floor with the numbers: the same
+//    page with 32 numbers and the time changed at 20 Hz, as the readouts, idle and while a range
+//    input on it is dragged.
 // 3. paired (with --paired, the path of examples/bench_native built --release): each shared row
 //    timed as pairs (about 1.5 s of them a row: short rows get more, up to 10 N, N = 31 by
 //    default; at least 11) of one native call (bench_native --serve, a process kept
@@ -294,6 +296,22 @@ async function traceMainThread(context, page, during) {
   };
 }
 
+// Drags a range input back and forth for the frame modes' time, as a user steering would.
+async function dragSlider(page, slider) {
+  const box = await slider.boundingBox();
+  const y = box.y + box.height / 2;
+  const x0 = box.x + box.width * 0.5, amp = box.width * 0.08;
+  await page.mouse.move(x0, y);
+  await page.mouse.down();
+  const t0 = Date.now();
+  let k = 0;
+  while (Date.now() - t0 < frameSeconds * 1000) {
+    await page.mouse.move(x0 + amp * Math.sin(k++ / 10), y);
+    await page.waitForTimeout(16);
+  }
+  await page.mouse.up();
+}
+
 async function frameTimings(browser, url) {
   const context = await isolated(browser, { viewport: { width: 1280, height: 900 } });
   const page = await context.newPage();
@@ -321,25 +339,7 @@ async function frameTimings(browser, url) {
     await page.evaluate((m) => window.fourws.setPrediction && window.fourws.setPrediction(m), mode);
     await page.getByTestId('reset').click();
     await page.waitForTimeout(300);
-    const drive = async () => {
-      if (mode === 'drag') {
-        // Drag the steering slider back and forth for the whole time, as a user would.
-        const box = await page.getByTestId('steer').boundingBox();
-        const y = box.y + box.height / 2;
-        const x0 = box.x + box.width * 0.5, amp = box.width * 0.08;
-        await page.mouse.move(x0, y);
-        await page.mouse.down();
-        const t0 = Date.now();
-        let k = 0;
-        while (Date.now() - t0 < frameSeconds * 1000) {
-          await page.mouse.move(x0 + amp * Math.sin(k++ / 10), y);
-          await page.waitForTimeout(16);
-        }
-        await page.mouse.up();
-      } else {
-        await page.waitForTimeout(frameSeconds * 1000);
-      }
-    };
+    const drive = () => (mode === 'drag' ? dragSlider(page, page.getByTestId('steer')) : page.waitForTimeout(frameSeconds * 1000));
     await page.evaluate(() => window.fourws.frameStats({ reset: true }));
     await drive();
     result[mode] = await page.evaluate(() => window.fourws.frameStats());
@@ -375,31 +375,53 @@ onmessage = (e) => {
     ctx.fillStyle = ctx.strokeStyle; ctx.fillRect(-22, -9, 44, 18); ctx.restore();
   }
 };`;
+// With ?numbers=1 (the floor with the numbers): also what any page that shows four cars' values
+// live must do, with nothing else: a 4 × 8 table of numbers and the simulated time, each in a
+// fixed-size box the browser lays out alone, in a region painted apart on a layer of its own (as
+// the page's readouts), changed every third frame (20 Hz, as the readouts while the cars turn),
+// and a range input whose value is shown as text while it is dragged (this page's 'drag' run).
 const FLOOR_HTML = `<!doctype html><meta charset="utf-8"><title>fourws bench: frame floor</title>
+<style>body { margin: 16px; font: 14px sans-serif; } #numbers { contain: paint; transform: translateZ(0); } .n { display: block; contain: strict; width: 64px; height: 18px; }
+input { display: block; contain: strict; width: 400px; height: 20px; }</style>
 <canvas id="c" width="800" height="500" style="width:800px;height:500px"></canvas>
+<div id="numbers"></div>
 <script type="module">
 const worker = new Worker(URL.createObjectURL(new Blob([${JSON.stringify(FLOOR_WORKER)}], { type: 'text/javascript' })));
 const off = document.getElementById('c').transferControlToOffscreen();
 worker.postMessage({ canvas: off }, [off]);
 const buf = new Float64Array(2048);
+const texts = [];
+if (new URLSearchParams(location.search).has('numbers')) {
+  const root = document.getElementById('numbers');
+  root.innerHTML = '<span class="n">0.00</span><input type="range" id="slider" min="-10" max="10" step="0.01" value="0">' +
+    '<span class="n" id="value">0.00</span><table>' +
+    Array.from({ length: 8 }, () => '<tr>' + '<td><span class="n">0.00</span></td>'.repeat(4) + '</tr>').join('') + '</table>';
+  for (const n of root.querySelectorAll('span.n:not(#value)')) texts.push(n.firstChild);
+  const slider = document.getElementById('slider'), value = document.getElementById('value').firstChild;
+  slider.addEventListener('input', () => { value.data = Number(slider.value).toFixed(2); });
+}
+let frames = 0;
 function frame(now) {
   requestAnimationFrame(frame);
   for (let i = 0; i < 64; i++) buf[i] = now / 1000 + i;
   worker.postMessage({ buf });
+  if (texts.length && frames++ % 3 === 0) texts.forEach((t, i) => { t.data = (Math.sin(now / 700 + i) * 50).toFixed(2); });
 }
 requestAnimationFrame(frame);
 </script>`;
 
-async function floorTimings(browser, url) {
+// The floor page traced: idle, or with ?numbers=1 idle and while its range input is dragged.
+async function floorTimings(browser, url, numbers) {
   const context = await isolated(browser, { viewport: { width: 1280, height: 900 } });
   const page = await context.newPage();
-  await page.route('**/__fourws-floor.html', (r) =>
+  await page.route('**/__fourws-floor.html*', (r) =>
     r.fulfill({ contentType: 'text/html; charset=utf-8', headers: ISOLATION, body: FLOOR_HTML }));
-  await page.goto(url + '__fourws-floor.html');
+  await page.goto(url + '__fourws-floor.html' + (numbers ? '?numbers=1' : ''));
   await page.waitForTimeout(3000);
   const trace = await traceMainThread(context, page, () => page.waitForTimeout(frameSeconds * 1000));
+  const dragged = numbers ? await traceMainThread(context, page, () => dragSlider(page, page.locator('#slider'))) : undefined;
   await context.close();
-  return trace;
+  return numbers ? { idle: trace, drag: dragged } : trace;
 }
 
 const server = await serve(siteDir);
@@ -410,7 +432,8 @@ try {
   if (pairedBin) report.paired = await pairedTimings(browser, server.url, resolve(pairedBin), pairs);
   if (doFrames) {
     report.frames = await frameTimings(browser, server.url);
-    report.frames.floor = await floorTimings(browser, server.url);
+    report.frames.floor = await floorTimings(browser, server.url, false);
+    report.frames.floorNumbers = await floorTimings(browser, server.url, true);
   }
 } finally {
   await browser.close();
