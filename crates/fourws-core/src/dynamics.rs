@@ -67,6 +67,27 @@ pub struct Evaluation {
 
 /// Evaluates the model at time `t_s` (used only to label errors), state vector `s` and inputs.
 pub fn evaluate(p: &Params, t_s: f64, s: &[f64; N_STATES], inputs: &Inputs) -> Result<Evaluation, Error> {
+    let mut outputs = Outputs::default();
+    let derivative = evaluate_into(p, t_s, s, inputs, Some(&mut outputs))?;
+    Ok(Evaluation { derivative, outputs })
+}
+
+/// The state derivative alone, as [`evaluate`] computes it (the same value to the bit), without
+/// the outputs: what the integrators' stages need.
+pub fn derivative(p: &Params, t_s: f64, s: &[f64; N_STATES], inputs: &Inputs) -> Result<[f64; N_STATES], Error> {
+    evaluate_into(p, t_s, s, inputs, None)
+}
+
+/// [`evaluate`], writing the outputs only where asked: the integrators' stages skip their
+/// sideslip, radius, loads and forces, and no ~400-byte [`Evaluation`] is copied per stage. One
+/// body for both, not two inlined copies: the wasm stays small.
+fn evaluate_into(
+    p: &Params,
+    t_s: f64,
+    s: &[f64; N_STATES],
+    inputs: &Inputs,
+    want: Option<&mut Outputs>,
+) -> Result<[f64; N_STATES], Error> {
     let [_, _, psi, u, v, r, phi, p_roll, theta, q] = *s;
     let d = p.track_m;
     let rw = p.wheel_radius_m;
@@ -185,10 +206,11 @@ pub fn evaluate(p: &Params, t_s: f64, s: &[f64; N_STATES], inputs: &Inputs) -> R
 
     let (spsi, cpsi) = (sin(psi), cos(psi));
     let derivative = [u * cpsi - v * spsi, u * spsi + v * cpsi, r, u_dot, v_dot, r_dot, p_roll, z[3], q, z[4]];
+    let Some(outputs) = want else { return Ok(derivative) };
 
     let speed = hypot(u, v);
     let radius_m = if r != 0.0 { speed / r } else { f64::INFINITY };
-    let mut outputs = Outputs {
+    *outputs = Outputs {
         ax_m_s2: u_dot - r * v,
         ay_m_s2: v_dot + r * u,
         sideslip_rad: atan2(v, u),
@@ -202,13 +224,10 @@ pub fn evaluate(p: &Params, t_s: f64, s: &[f64; N_STATES], inputs: &Inputs) -> R
         radius_m,
         dynamic_weight: w_dyn,
         accelerations: [u_dot, v_dot, r_dot, z[3], z[4]],
-        ..Outputs::default()
+        normal_force_n: fz,
+        tangential_force_n: ft,
     };
-    for i in 0..4 {
-        outputs.normal_force_n[i] = fz[i].eval(&z);
-        outputs.tangential_force_n[i] = ft[i].eval(&z);
-    }
-    Ok(Evaluation { derivative, outputs })
+    Ok(derivative)
 }
 
 /// How rolling resistance and brake torque act on a wheel (MODEL.md §9 standstill regime).
@@ -244,13 +263,14 @@ struct Balances<'a> {
     brake_nm: f64,
 }
 
-/// The solved accelerations with the affine forms they came from.
+/// The solved accelerations with the affine forms of u̇ and the drive torque they came from, and
+/// the normal loads and tangential forces at them (values, not forms: a smaller struct to return).
 struct Solved {
     z: [f64; 5],
     udot: Aff,
     drive: Aff,
-    fz: [Aff; 4],
-    ft: [Aff; 4],
+    fz: [f64; 4],
+    ft: [f64; 4],
 }
 
 impl Balances<'_> {
@@ -355,13 +375,9 @@ impl Balances<'_> {
         let g5 = p.iy_sprung_kgm2 * qdot + (ms * h * sth * cphi) * ak - (ms * h * cth * cphi) * ai
             + (-ms * g * h * sth * cphi + p.k_pitch_nm_per_rad * theta + p.c_pitch_nms_per_rad * q);
 
-        let rows = [g1, g2, g3, g4, g5];
-        let mut a = [[0.0; 5]; 5];
-        let mut z = [0.0; 5];
-        for k in 0..5 {
-            a[k] = rows[k].c;
-            z[k] = -rows[k].k;
-        }
+        // Row by row rather than through an array of the five forms, which was copied whole.
+        let mut a = [g1.c, g2.c, g3.c, g4.c, g5.c];
+        let mut z = [-g1.k, -g2.k, -g3.k, -g4.k, -g5.k];
         if !solve5(&mut a, &mut z) {
             // A stage of a step that is blowing up arrives here with a non-finite state (its
             // sines are NaN, so is the matrix): that is a non-finite state, not a singular system.
@@ -370,6 +386,6 @@ impl Balances<'_> {
             }
             return Err(Error::Singular { t_s });
         }
-        Ok(Solved { z, udot, drive, fz, ft })
+        Ok(Solved { z, udot, drive, fz: fz.map(|f| f.eval(&z)), ft: ft.map(|f| f.eval(&z)) })
     }
 }

@@ -6,7 +6,7 @@
 //! below the tyre peak; reports how many and the final residual.
 
 use crate::bicycle;
-use crate::dynamics::evaluate;
+use crate::dynamics::{derivative, evaluate};
 use crate::error::{check_input, Error};
 use crate::inputs::{Inputs, Longitudinal, RearSteer};
 use crate::linsolve::solve5;
@@ -68,7 +68,7 @@ pub fn steady_state(p: &Params, u_m_s: f64, steer_front_rad: f64, kl: f64) -> Re
     let mut x = [v0, r0, phi0, 0.0];
     let residual = |x: &[f64; 4]| -> Result<[f64; 4], Error> {
         let s = [0.0, 0.0, 0.0, u_m_s, x[0], x[1], x[2], 0.0, x[3], 0.0];
-        let d = evaluate(p, 0.0, &s, &inputs)?.derivative;
+        let d = derivative(p, 0.0, &s, &inputs)?;
         Ok([d[4], d[5], d[7], d[9]])
     };
     let mut res = residual(&x)?;
