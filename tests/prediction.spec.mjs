@@ -1,5 +1,6 @@
 // The live prediction on the main page (web/js/prediction.js): where each car goes over the next
-// 5 s if the inputs stay as they are, drawn ahead of it. Against the release build (dist/).
+// 5 s (or the address's horizon=) if the inputs stay as they are, drawn ahead of it. Against the
+// release build (dist/).
 // The path is read through window.fourws.prediction() (the very buffer the page draws from) and the
 // top view's data-prediction-paths (paths drawn in its last frame); one test compares pixels.
 import { test, expect } from '@playwright/test';
@@ -18,17 +19,17 @@ function pose(page, v = 0) {
   }, v);
 }
 
-/** Car `v`'s path as the page's own Simulator predicts it now, [[x, y], …]. */
-function pagePredicts(page, v, dt) {
-  return page.evaluate(([veh, step]) => {
+/** Car `v`'s path as the page's own Simulator predicts it now over `horizon` s, [[x, y], …]. */
+function pagePredicts(page, v, dt, horizon = 5) {
+  return page.evaluate(([veh, step, h]) => {
     const b = window.fourws.bridge;
-    const n = b.sim.predict(5, step);
+    const n = b.sim.predict(h, step);
     const at = (b.sim.predictionPtr() >>> 3) + veh * b.sim.predictionStride * 2;
     const m = b.mem;
     const out = [];
     for (let k = 0; k < n; k++) out.push([m[at + 2 * k], m[at + 2 * k + 1]]);
     return out;
-  }, [v, dt]);
+  }, [v, dt, horizon]);
 }
 
 /** Offset of point p to the right of the car's heading, m (ground frame: Y right, ψ clockwise). */
@@ -216,4 +217,39 @@ test('the prediction sends its seed as a copy: one buffer transferred per reques
   const now = await snapshot(page);
   expect(now.cars.length).toBe(4);
   watch.expectClean();
+});
+
+test('the address keeps the prediction\'s mode and horizon: horizon=10 draws 10 s ahead, and a bad value is named', async ({ page, baseURL }) => {
+  const watch = await watchPage(page, baseURL);
+  await openPage(page, '?steer=3&predict=always&horizon=10');
+  await expect(page.getByTestId('predict-always'), 'predict=always').toHaveAttribute('aria-pressed', 'true');
+  await expect(page.getByTestId('predict')).toHaveAttribute('title', /next 10 s/);
+  await page.waitForTimeout(1000);
+  await pauseAndSettle(page);
+  await expect.poll(async () => (await snapshot(page)).points, { message: '10 s of points' }).toBe(101);
+  const snap = await snapshot(page);
+  expect(snap.horizonS).toBe(10);
+  expect(snap.mode).toBe('always');
+  expect(await pagePredicts(page, 0, snap.dtS, 10), 'the worker\'s 10 s path against the page\'s own').toEqual(snap.cars[0]);
+  const five = await pagePredicts(page, 0, snap.dtS, 5);
+  expect(snap.cars[0].slice(0, five.length), 'the first 5 s are the 5 s path').toEqual(five);
+  const car = await pose(page);
+  const end = snap.cars[0].at(-1);
+  expect(Math.hypot(end[0] - car.x, end[1] - car.y), 'about 200 m ahead at 20 m/s (less the turn)').toBeGreaterThan(120);
+
+  // Changing the mode writes it to the address; the horizon stays there.
+  await page.getByTestId('predict-always').click();
+  await expect.poll(() => new URL(page.url()).search, { message: 'Always off: the default mode, left out' }).toBe('?steer=3&horizon=10');
+  await page.getByTestId('predict').click();
+  await expect.poll(() => new URL(page.url()).search, { message: 'Predict off' }).toBe('?steer=3&predict=off&horizon=10');
+  watch.expectClean();
+
+  // Values the page cannot use are named, with what it uses instead.
+  await openPage(page, '?horizon=50&predict=sometimes');
+  const messages = page.getByTestId('url-messages');
+  await expect(messages).toBeVisible();
+  await expect(messages).toContainText('horizon=50 is outside [1, 20] s; using 5');
+  await expect(messages).toContainText('predict=sometimes is not one of off, drag, always; using drag');
+  const fallback = await snapshot(page);
+  expect([fallback.horizonS, fallback.mode]).toEqual([5, 'drag']);
 });

@@ -30,7 +30,7 @@ import { WideRange } from './wide-range.js';
 import { makeFastForward } from './fast-forward.js';
 import { FrameStats } from './frame-stats.js';
 import { setLiveText } from './live-text.js';
-import { Prediction } from './prediction.js';
+import { Prediction, DT_S, HORIZON_S, HORIZON_MIN_S, HORIZON_MAX_S } from './prediction.js';
 import { compactLayout } from './compact-layout.js';
 import { parseQuery, buildQuery, AddressWriter, beforeAddressRead, errorText } from './url-state.js';
 import { download, composePng, scenarioConfig, fileNum } from './export.js';
@@ -454,13 +454,18 @@ function start(bridge) {
       amp: Number(controls.amplitude.defaultValue) || 2,
       timeScale: 1,
       kls: DEFAULT_KLS,
+      predict: 'drag',
+      horizon: HORIZON_S,
     },
     ranges: {
       steer: { min: sliders.steer.cfg.min, max: sliders.steer.cfg.max, step: sliders.steer.cfg.step, unit: '°' },
       kl: { min: sliders.kl.cfg.min, max: sliders.kl.cfg.max, step: sliders.kl.cfg.step, unit: '' },
       speed: { min: sliders.speed.cfg.min, max: sliders.speed.cfg.max, step: sliders.speed.cfg.step, unit: 'm/s' },
       amp: { min: Number(controls.amplitude.min), max: Number(controls.amplitude.max), step: 0, unit: '°' },
+      // The prediction's points are DT_S apart: a horizon on that grid.
+      horizon: { min: HORIZON_MIN_S, max: HORIZON_MAX_S, step: DT_S, unit: 's' },
     },
+    predictModes: ['off', 'drag', 'always'],
     // With wide=1 in the address (wide-range.js): the model's hard limits.
     wideRanges: {
       steer: { ...wide.wideRangeOf(sliders.steer), step: sliders.steer.cfg.step, unit: '°' },
@@ -489,6 +494,8 @@ function start(bridge) {
       visible: state.shown.slice(0, state.n),
       params: bridge.params,
       wide: wide.wide,
+      predict: prediction.mode,
+      horizon: prediction.horizon,
     };
   }
   const address = new AddressWriter(() => buildQuery(settings(), urlCtx));
@@ -558,6 +565,8 @@ function start(bridge) {
       state.shown[v] = x;
     });
     if (s.compare !== undefined) state.compare = s.compare;
+    if (s.predict !== undefined) prediction.setMode(s.predict);
+    if (s.horizon !== undefined) prediction.setHorizon(s.horizon);
     guard(() => bridge.setSpeedTarget(sliders.speed.value));
     if (s.preset !== undefined && s.preset !== 'manual') setPreset(s.preset);
     showNotices(messages);
@@ -724,7 +733,7 @@ function start(bridge) {
 
   let last = -1;
   // The predicted paths (prediction.js) and the frame loop's own timing (frame-stats.js).
-  const prediction = new Prediction(bridge, view, document.querySelector('.view-tools'), $('sliders'));
+  const prediction = new Prediction(bridge, view, document.querySelector('.view-tools'), $('sliders'), { onChange: () => changed() });
   view.overlay = prediction;
   const frameStats = new FrameStats();
 

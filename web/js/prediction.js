@@ -23,6 +23,9 @@ import { dashPolyline } from './dashes.js';
 import { MAX_CARS } from './top-view-frame.js';
 
 export const HORIZON_S = 5;
+// The horizons the address may ask for (horizon=, url-state.js), s: the adapter predicts up to 20 s.
+export const HORIZON_MIN_S = 1;
+export const HORIZON_MAX_S = 20;
 // 51 points over 5 s: 200 evaluations a car, within 1 mm of the 1 ms path from 5 m/s up (the
 // adapter sub-steps slower cars); a polyline of 2 m chords at 20 m/s.
 export const DT_S = 0.1;
@@ -75,14 +78,16 @@ export class Prediction {
    * @param tools the top view's camera tool group: the two toggle buttons go in a group of their own after it
    * @param inputs the element whose range inputs count as "being moved" (the sliders)
    * @param options.useWorker compute the paths in a worker (default: where workers exist)
+   * @param options.onChange called when the mode or the horizon changes (the address keeps them)
    */
-  constructor(bridge, view, tools, inputs, { useWorker = typeof Worker === 'function' } = {}) {
+  constructor(bridge, view, tools, inputs, { useWorker = typeof Worker === 'function', onChange = null } = {}) {
     this.bridge = bridge;
     this.view = view;
     this.enabled = true;
     this.always = false;
     this.horizon = HORIZON_S;
     this.dt = DT_S;
+    this.onChange = onChange;
     this.points = 0; // per vehicle, from the last predict()
     this.drawn = 0; // paths drawn by the last draw()
     this.dragging = false;
@@ -102,7 +107,8 @@ export class Prediction {
     this._since = 0; // answers to requests before this one are stale (the path was switched off)
     this._seed = null; // Float64Array, sized on the first request; posted as a copy, kept here
     this._cars = 0; // vehicles in the worker's last answer
-    const pts = MAX_CARS * 2 * (Math.floor(this.horizon / this.dt + 1e-9) + 1);
+    // Sized for the longest horizon: setHorizon() needs no new buffers (one is in the worker's hands).
+    const pts = MAX_CARS * 2 * (Math.floor(HORIZON_MAX_S / this.dt + 1e-9) + 1);
     this._shown = new Float64Array(pts); // the points drawn now, [vehicle][point][x, y] packed
     this._spare = new Float64Array(pts); // the other buffer, sent to be filled
     this._sentParams = null;
@@ -204,8 +210,7 @@ export class Prediction {
       tools.append(b);
       return b;
     };
-    const on = make('predict', 'Predict',
-      'Draw where each car goes over the next ' + this.horizon + ' s if the inputs stay as they are (while a slider moves)');
+    const on = make('predict', 'Predict', this._predictTitle());
     const always = make('predict-always', 'Always', 'Keep the predicted path on, not only while a slider moves');
     on.addEventListener('click', () => this.setMode(this.enabled ? 'off' : this.always ? 'always' : 'drag'));
     always.addEventListener('click', () => this.setMode(this.always ? 'drag' : 'always'));
@@ -214,8 +219,13 @@ export class Prediction {
     return b;
   }
 
+  _predictTitle() {
+    return 'Draw where each car goes over the next ' + this.horizon + ' s if the inputs stay as they are (while a slider moves)';
+  }
+
   _showButtons(b = this.buttons) {
     if (!b) return;
+    b.on.title = this._predictTitle();
     b.on.setAttribute('aria-pressed', String(this.enabled));
     b.always.setAttribute('aria-pressed', String(this.enabled && this.always));
     b.always.disabled = !this.enabled;
@@ -223,11 +233,25 @@ export class Prediction {
 
   /** 'off', 'drag' (while a slider moves: the default) or 'always'. */
   setMode(mode) {
+    const before = this.mode;
     this.enabled = mode !== 'off';
     if (mode === 'always') this.always = true;
     else if (mode === 'drag') this.always = false;
     this._showButtons();
     this.view.dirty = true;
+    if (this.mode !== before && this.onChange) this.onChange();
+  }
+
+  /** How far ahead the paths go, s, in [HORIZON_MIN_S, HORIZON_MAX_S] (a value outside is clamped). */
+  setHorizon(seconds) {
+    const h = Math.min(HORIZON_MAX_S, Math.max(HORIZON_MIN_S, Number(seconds) || HORIZON_S));
+    if (h === this.horizon) return;
+    this.horizon = h;
+    this._showButtons();
+    // Paths of the old length are not shown again: the next answer is of the new one.
+    if (!this._local) this._awaitFresh();
+    this.view.dirty = true;
+    if (this.onChange) this.onChange();
   }
 
   get mode() {

@@ -1,6 +1,6 @@
 // The shareable address: every setting that differs from its default, as query parameters, e.g.
 //   ?steer=2&kl=-0.3&speed=25&preset=saw&amp=3&timescale=2&compare=1&kls=-0.3,0,0.3,0.19&vis=1,0,1,1
-//    &p.mass_sprung_kg=1300&p.tyre_model=saturate
+//    &predict=always&horizon=10&p.mass_sprung_kg=1300&p.tyre_model=saturate
 // (parameters and the three model options by their schema names). The page rewrites the address
 // with history.replaceState once a changed setting has been still for a moment (AddressWriter);
 // opening such an address restores the settings.
@@ -46,8 +46,8 @@ export function errorText(e) {
 /**
  * Reads the settings from a query string.
  * @param search location.search
- * @param ctx {defaults, ranges: {steer, kl, speed, amp} as {min, max, step, unit}, presets: [..],
- *             timeScales: [..], paramSchema, optionSchema, paper (params), validateParams}
+ * @param ctx {defaults, ranges: {steer, kl, speed, amp, horizon} as {min, max, step, unit}, presets: [..],
+ *             timeScales: [..], predictModes: [..], paramSchema, optionSchema, paper (params), validateParams}
  * @returns {settings, messages} — `settings` holds only the keys the address set validly.
  */
 export function parseQuery(search, ctx) {
@@ -104,6 +104,14 @@ export function parseQuery(search, ctx) {
     if (ctx.presets.includes(raw)) settings.preset = raw;
     else say('preset=' + quote(raw) + ' is not one of ' + ctx.presets.join(', ') + '; using ' + d.preset);
   }
+  // The predicted path: its mode (off, drag = while a slider moves, always) and horizon.
+  if (q.has('predict')) {
+    const raw = q.get('predict');
+    if (ctx.predictModes.includes(raw)) settings.predict = raw;
+    else say('predict=' + quote(raw) + ' is not one of ' + ctx.predictModes.join(', ') + '; using ' + d.predict);
+  }
+  const horizon = number('horizon', ctx.ranges.horizon, d.horizon);
+  if (horizon !== undefined) settings.horizon = horizon;
   if (q.has('timescale')) {
     const raw = q.get('timescale');
     const x = Number(raw);
@@ -199,7 +207,7 @@ export function parseQuery(search, ctx) {
   }
   if (Object.keys(params).length) settings.params = params;
 
-  const known = new Set(['steer', 'kl', 'speed', 'amp', 'preset', 'timescale', 'compare', 'kls', 'vis', 'wide']);
+  const known = new Set(['steer', 'kl', 'speed', 'amp', 'preset', 'timescale', 'compare', 'kls', 'vis', 'wide', 'predict', 'horizon']);
   for (const key of new Set(q.keys())) {
     if (!known.has(key) && !key.startsWith('p.')) say(quote(key) + ' is not a setting of this page; ignored');
   }
@@ -226,6 +234,8 @@ export function buildQuery(s, ctx) {
   if (!klsDefault) put('kls', s.kls.map(numText).join(','));
   const vis = s.visible.slice(0, s.kls.length);
   if (vis.some((x) => !x)) put('vis', vis.map((x) => (x ? '1' : '0')).join(','));
+  if (s.predict !== d.predict) put('predict', s.predict);
+  if (s.horizon !== d.horizon) put('horizon', numText(s.horizon));
   for (const spec of ctx.paramSchema) {
     const v = s.params[spec.name];
     if (typeof v === 'number' && v !== ctx.paper[spec.name]) put('p.' + spec.name, numText(v));
