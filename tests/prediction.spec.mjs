@@ -224,6 +224,7 @@ test('the address keeps the prediction\'s mode and horizon: horizon=10 draws 10 
   await openPage(page, '?steer=3&predict=always&horizon=10');
   await expect(page.getByTestId('predict-always'), 'predict=always').toHaveAttribute('aria-pressed', 'true');
   await expect(page.getByTestId('predict')).toHaveAttribute('title', /next 10 s/);
+  await expect(page.getByTestId('explain-horizon'), 'the help says how far ahead').toHaveText('10 s');
   await page.waitForTimeout(1000);
   await pauseAndSettle(page);
   await expect.poll(async () => (await snapshot(page)).points, { message: '10 s of points' }).toBe(101);
@@ -252,4 +253,5 @@ test('the address keeps the prediction\'s mode and horizon: horizon=10 draws 10 
   await expect(messages).toContainText('predict=sometimes is not one of off, drag, always; using drag');
   const fallback = await snapshot(page);
   expect([fallback.horizonS, fallback.mode]).toEqual([5, 'drag']);
+  await expect(page.getByTestId('explain-horizon')).toHaveText('5 s');
 });

@@ -733,7 +733,13 @@ function start(bridge) {
 
   let last = -1;
   // The predicted paths (prediction.js) and the frame loop's own timing (frame-stats.js).
-  const prediction = new Prediction(bridge, view, document.querySelector('.view-tools'), $('sliders'), { onChange: () => changed() });
+  const explainHorizon = $('explain-horizon');
+  const prediction = new Prediction(bridge, view, document.querySelector('.view-tools'), $('sliders'), {
+    onChange: () => {
+      explainHorizon.textContent = numText(prediction.horizon) + ' s'; // the help says how far ahead it looks
+      changed();
+    },
+  });
   view.overlay = prediction;
   const frameStats = new FrameStats();
 
