@@ -733,13 +733,15 @@ function start(bridge) {
 
   let last = -1;
   // The predicted paths (prediction.js) and the frame loop's own timing (frame-stats.js).
-  const explainHorizon = $('explain-horizon');
+  // The help says how far ahead the path looks, from the prediction itself (not the page's text).
+  const showHorizon = () => setLiveText($('explain-horizon'), numText(prediction.horizon) + ' s');
   const prediction = new Prediction(bridge, view, document.querySelector('.view-tools'), $('sliders'), {
     onChange: () => {
-      explainHorizon.textContent = numText(prediction.horizon) + ' s'; // the help says how far ahead it looks
+      showHorizon();
       changed();
     },
   });
+  showHorizon();
   view.overlay = prediction;
   const frameStats = new FrameStats();
 
