@@ -255,3 +255,47 @@ test('the address keeps the prediction\'s mode and horizon: horizon=10 draws 10 
   expect([fallback.horizonS, fallback.mode]).toEqual([5, 'drag']);
   await expect(page.getByTestId('explain-horizon')).toHaveText('5 s');
 });
+
+test('the page sets the horizon: its select draws that far ahead, keeps it in the address, and the legend names the path', async ({ page, baseURL }) => {
+  const watch = await watchPage(page, baseURL);
+  await openPage(page, '?steer=3&predict=always');
+  const select = page.getByTestId('predict-horizon');
+  const legend = page.getByTestId('legend-ahead');
+  await expect(select, 'the default horizon').toHaveValue('5');
+  await expect(select).toBeEnabled();
+  expect(await select.locator('option').allTextContents(), 'the choices').toEqual(['2 s', '3 s', '5 s', '8 s', '10 s', '15 s', '20 s']);
+  await expect(legend, 'Always: the path is named in the legend').toBeVisible();
+  await expect(legend).toHaveText('path ahead (next 5 s)');
+
+  await select.selectOption('15');
+  await expect.poll(() => new URL(page.url()).search, { message: 'the horizon goes to the address' }).toBe('?steer=3&predict=always&horizon=15');
+  await expect(page.getByTestId('explain-horizon'), 'the help follows').toHaveText('15 s');
+  await expect(legend).toHaveText('path ahead (next 15 s)');
+  await expect(page.getByTestId('predict')).toHaveAttribute('title', /next 15 s/);
+  await pauseAndSettle(page);
+  await expect.poll(async () => (await snapshot(page)).points, { message: '15 s of points' }).toBe(151);
+  const snap = await snapshot(page);
+  expect(snap.horizonS).toBe(15);
+  expect(await pagePredicts(page, 0, snap.dtS, 15), 'the drawn path is the 15 s prediction').toEqual(snap.cars[0]);
+
+  // While a slider moves (the default), the legend says so; with Predict off, the select and the
+  // legend's line go: there is no path to name.
+  await page.getByTestId('predict-always').click();
+  await expect(legend).toHaveText('path ahead (15 s, while a slider moves)');
+  await page.getByTestId('predict').click();
+  await expect(legend).toBeHidden();
+  await expect(select).toBeDisabled();
+  await page.getByTestId('predict').click();
+  await expect(legend).toBeVisible();
+  await expect(select).toBeEnabled();
+  watch.expectClean();
+
+  // A horizon from the address that is not one of the choices is shown among them, in order.
+  await openPage(page, '?horizon=7.5');
+  await expect(select).toHaveValue('7.5');
+  expect(await select.locator('option').allTextContents()).toEqual(['2 s', '3 s', '5 s', '7.5 s', '8 s', '10 s', '15 s', '20 s']);
+  await expect(legend).toHaveText('path ahead (7.5 s, while a slider moves)');
+  await select.selectOption('3');
+  await expect.poll(() => new URL(page.url()).search).toBe('?horizon=3');
+  expect((await snapshot(page)).horizonS).toBe(3);
+});

@@ -734,7 +734,13 @@ function start(bridge) {
   let last = -1;
   // The predicted paths (prediction.js) and the frame loop's own timing (frame-stats.js).
   // The help says how far ahead the path looks, from the prediction itself (not the page's text).
-  const showHorizon = () => setLiveText($('explain-horizon'), numText(prediction.horizon) + ' s');
+  const showHorizon = () => {
+    const h = numText(prediction.horizon) + ' s';
+    setLiveText($('explain-horizon'), h);
+    // The legend names the dashed path while there is one to see.
+    $('legend-ahead').hidden = prediction.mode === 'off';
+    $('legend-ahead-text').textContent = prediction.mode === 'always' ? '(next ' + h + ')' : '(' + h + ', while a slider moves)';
+  };
   const prediction = new Prediction(bridge, view, document.querySelector('.view-tools'), $('sliders'), {
     onChange: () => {
       showHorizon();

@@ -5,9 +5,11 @@
 // (crates/fourws-wasm/src/live.rs; it sub-steps slow cars for stability) and writes the points to a
 // buffer read through the same Float64Array view of wasm memory as the samples (no allocation).
 //
-// The toolbar buttons (built here, in the top view's tool group): "Predict" (data-testid="predict",
+// The toolbar controls (built here, in the top view's tool group): "Predict" (data-testid="predict",
 // aria-pressed; on by default) switches the prediction on and off; "Always" (data-testid=
-// "predict-always", aria-pressed; off by default) keeps it on while nothing is being moved.
+// "predict-always", aria-pressed; off by default) keeps it on while nothing is being moved; the
+// horizon (data-testid="predict-horizon", a select of HORIZON_CHOICES_S, with the address's own
+// value added when it is not one of them) sets how far ahead the path looks.
 // For tests and the benchmark: snapshot() (window.fourws.prediction()) and setMode().
 //
 // Off the main thread: the paths are computed in a module worker (prediction-worker.js) with its
@@ -26,6 +28,8 @@ export const HORIZON_S = 5;
 // The horizons the address may ask for (horizon=, url-state.js), s: the adapter predicts up to 20 s.
 export const HORIZON_MIN_S = 1;
 export const HORIZON_MAX_S = 20;
+// The horizons the page offers, s (the address may ask for any other in range).
+export const HORIZON_CHOICES_S = [2, 3, 5, 8, 10, 15, 20];
 // 51 points over 5 s: 200 evaluations a car, within 1 mm of the 1 ms path from 5 m/s up (the
 // adapter sub-steps slower cars); a polyline of 2 m chords at 20 m/s.
 export const DT_S = 0.1;
@@ -212,9 +216,15 @@ export class Prediction {
     };
     const on = make('predict', 'Predict', this._predictTitle());
     const always = make('predict-always', 'Always', 'Keep the predicted path on, not only while a slider moves');
+    const horizon = document.createElement('select');
+    horizon.dataset.testid = 'predict-horizon';
+    horizon.setAttribute('aria-label', "Predicted path's horizon, s");
+    horizon.title = 'How far ahead the predicted path looks';
+    tools.append(horizon);
     on.addEventListener('click', () => this.setMode(this.enabled ? 'off' : this.always ? 'always' : 'drag'));
     always.addEventListener('click', () => this.setMode(this.always ? 'drag' : 'always'));
-    const b = { on, always };
+    horizon.addEventListener('change', () => this.setHorizon(Number(horizon.value)));
+    const b = { on, always, horizon };
     this._showButtons(b);
     return b;
   }
@@ -229,6 +239,14 @@ export class Prediction {
     b.on.setAttribute('aria-pressed', String(this.enabled));
     b.always.setAttribute('aria-pressed', String(this.enabled && this.always));
     b.always.disabled = !this.enabled;
+    b.horizon.disabled = !this.enabled;
+    // The choices, and the horizon in force among them where it is not one (from the address).
+    const choices = HORIZON_CHOICES_S.includes(this.horizon) ? HORIZON_CHOICES_S
+      : [...HORIZON_CHOICES_S, this.horizon].sort((x, y) => x - y);
+    if (b.horizon.options.length !== choices.length || choices.some((h, i) => Number(b.horizon.options[i].value) !== h)) {
+      b.horizon.replaceChildren(...choices.map((h) => new Option(+h.toFixed(3) + ' s', String(h))));
+    }
+    b.horizon.value = String(this.horizon);
   }
 
   /** 'off', 'drag' (while a slider moves: the default) or 'always'. */
