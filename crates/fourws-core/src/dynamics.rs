@@ -67,27 +67,47 @@ pub struct Evaluation {
 
 /// Evaluates the model at time `t_s` (used only to label errors), state vector `s` and inputs.
 pub fn evaluate(p: &Params, t_s: f64, s: &[f64; N_STATES], inputs: &Inputs) -> Result<Evaluation, Error> {
-    let mut outputs = Outputs::default();
-    let derivative = evaluate_into(p, t_s, s, inputs, Some(&mut outputs))?;
-    Ok(Evaluation { derivative, outputs })
+    let mut e = Evaluation { derivative: [0.0; N_STATES], outputs: Outputs::default() };
+    evaluate_into(p, t_s, s, inputs.steer_front_rad, inputs, &mut e.derivative, Some(&mut e.outputs))?;
+    Ok(e)
 }
 
 /// The state derivative alone, as [`evaluate`] computes it (the same value to the bit), without
 /// the outputs: what the integrators' stages need.
 pub fn derivative(p: &Params, t_s: f64, s: &[f64; N_STATES], inputs: &Inputs) -> Result<[f64; N_STATES], Error> {
-    evaluate_into(p, t_s, s, inputs, None)
+    let mut dy = [0.0; N_STATES];
+    evaluate_into(p, t_s, s, inputs.steer_front_rad, inputs, &mut dy, None)?;
+    Ok(dy)
+}
+
+/// [`derivative`] written into `dy`, with the front steer `steer_front_rad` in place of
+/// `rest.steer_front_rad` (which is not read): an integrator's stage passes a drive's own inputs
+/// and its own buffer, and nothing is copied (in wasm a copy of the ~460-byte inputs or of the
+/// result is a `memory.copy`, a call out of the compiled code, several per stage).
+pub(crate) fn derivative_into(
+    p: &Params,
+    t_s: f64,
+    s: &[f64; N_STATES],
+    steer_front_rad: f64,
+    rest: &Inputs,
+    dy: &mut [f64; N_STATES],
+) -> Result<(), Error> {
+    evaluate_into(p, t_s, s, steer_front_rad, rest, dy, None)
 }
 
 /// [`evaluate`], writing the outputs only where asked: the integrators' stages skip their
 /// sideslip, radius, loads and forces, and no ~400-byte [`Evaluation`] is copied per stage. One
-/// body for both, not two inlined copies: the wasm stays small.
+/// body for both, not two inlined copies: the wasm stays small. `inputs.steer_front_rad` is not
+/// read: `steer_front_rad` is the front steer.
 fn evaluate_into(
     p: &Params,
     t_s: f64,
     s: &[f64; N_STATES],
+    steer_front_rad: f64,
     inputs: &Inputs,
+    dy: &mut [f64; N_STATES],
     want: Option<&mut Outputs>,
-) -> Result<[f64; N_STATES], Error> {
+) -> Result<(), Error> {
     let [_, _, psi, u, v, r, phi, p_roll, theta, q] = *s;
     let d = p.track_m;
     let rw = p.wheel_radius_m;
@@ -96,7 +116,7 @@ fn evaluate_into(
     let (sth, cth) = sin_cos(theta);
 
     let kl = inputs.rear_steer.kl(p, u);
-    let delta_f = inputs.steer_front_rad;
+    let delta_f = steer_front_rad;
     let delta_r = kl * delta_f;
     let (sdf, cdf) = sin_cos(delta_f);
     let (sdr, cdr) = sin_cos(delta_r);
@@ -205,8 +225,8 @@ fn evaluate_into(
     }
 
     let (spsi, cpsi) = (sin(psi), cos(psi));
-    let derivative = [u * cpsi - v * spsi, u * spsi + v * cpsi, r, u_dot, v_dot, r_dot, p_roll, z[3], q, z[4]];
-    let Some(outputs) = want else { return Ok(derivative) };
+    *dy = [u * cpsi - v * spsi, u * spsi + v * cpsi, r, u_dot, v_dot, r_dot, p_roll, z[3], q, z[4]];
+    let Some(outputs) = want else { return Ok(()) };
 
     let speed = hypot(u, v);
     let radius_m = if r != 0.0 { speed / r } else { f64::INFINITY };
@@ -227,7 +247,7 @@ fn evaluate_into(
         normal_force_n: fz,
         tangential_force_n: ft,
     };
-    Ok(derivative)
+    Ok(())
 }
 
 /// How rolling resistance and brake torque act on a wheel (MODEL.md §9 standstill regime).

@@ -274,6 +274,17 @@ fn triangle(s: f64) -> f64 {
 pub trait Drive {
     /// The inputs at time `t_s`.
     fn inputs_at(&self, t_s: f64) -> Inputs;
+    /// Calls `f` with the front steer at `t_s` and the other inputs then (whose own
+    /// `steer_front_rad` `f` ignores): what [`Drive::inputs_at`] gives, split so that a drive
+    /// that holds the other inputs can lend them rather than copy them. The integrators' stages
+    /// call this.
+    fn with_inputs_at<R>(&self, t_s: f64, f: impl FnOnce(f64, &Inputs) -> R) -> R
+    where
+        Self: Sized,
+    {
+        let inputs = self.inputs_at(t_s);
+        f(inputs.steer_front_rad, &inputs)
+    }
     /// The first kink of the inputs strictly after `t_s`.
     fn next_kink_after(&self, _t_s: f64) -> Option<f64> {
         None
@@ -283,6 +294,9 @@ pub trait Drive {
 impl Drive for Inputs {
     fn inputs_at(&self, _t_s: f64) -> Inputs {
         *self
+    }
+    fn with_inputs_at<R>(&self, _t_s: f64, f: impl FnOnce(f64, &Inputs) -> R) -> R {
+        f(self.steer_front_rad, self)
     }
 }
 
@@ -298,6 +312,9 @@ pub struct ScenarioDrive {
 impl Drive for ScenarioDrive {
     fn inputs_at(&self, t_s: f64) -> Inputs {
         Inputs { steer_front_rad: self.scenario.steer_rad(t_s), ..self.base }
+    }
+    fn with_inputs_at<R>(&self, t_s: f64, f: impl FnOnce(f64, &Inputs) -> R) -> R {
+        f(self.scenario.steer_rad(t_s), &self.base)
     }
     fn next_kink_after(&self, t_s: f64) -> Option<f64> {
         self.scenario.next_kink_after(t_s)
