@@ -108,7 +108,8 @@ const targets = [
       ? 'whole main-frame task, thread CPU time: ' + (traced.length ? traced.map(([m, f]) => `${m} p99 ${fmt(f.trace.frameTask.p99Ms, 2)} ms`).join(', ') : 'not traced') +
         '; the frame callback alone, wall clock: ' + Object.entries(frameModes).map(([m, f]) => `${m} p99 ${fmt(f.p99Ms, 2)} ms`).join(', ') +
         (frames.floor && frames.floor.frameTask ? `. For scale, the floor (a frame that only posts one message to a drawing worker), traced alike: p99 ${fmt(frames.floor.frameTask.p99Ms, 2)} ms` : '') +
-        (frames.floorNumbers ? `; the floor with the numbers (the same and 32 numbers changed at 20 Hz, nothing else): p99 ${fmt(frames.floorNumbers.idle.frameTask.p99Ms, 2)} ms, ${fmt(frames.floorNumbers.drag.frameTask.p99Ms, 2)} ms while a range input is dragged` : '')
+        (frames.floorNumbers ? `; the floor with the numbers (the same and 32 numbers changed at 20 Hz, nothing else): p99 ${fmt(frames.floorNumbers.idle.frameTask.p99Ms, 2)} ms, ${fmt(frames.floorNumbers.drag.frameTask.p99Ms, 2)} ms while a range input is dragged` : '') +
+        (frames.floorWork && frames.floorWork.callback ? `; the same fixed 1 ms of work every frame: callback median ${fmt(frames.floorWork.callback.medianMs, 2)} ms, p99 ${fmt(frames.floorWork.callback.p99Ms, 2)} ms` : '')
       : 'not measured',
     met: frames ? traced.length === Object.keys(frameModes).length && worstTask.p99 < 2 && worstFrame.p99 < 2 : false,
   },
@@ -201,11 +202,17 @@ if (frames) {
       L.push(row('*floor*', fl));
       const fn = frames.floorNumbers;
       if (fn) L.push(row('*floor with the numbers*', fn.idle), row('*the same, a slider dragged*', fn.drag));
+      const fw = frames.floorWork;
+      if (fw && fw.frameTask) L.push(row('*floor with 1 ms of fixed work*', fw));
       L.push('');
       L.push('*floor*: not the page, but the least a frame costs here, for scale: a page whose frame callback only posts a copy of a 16 KB Float64Array to a worker that draws four cars and their trails on an OffscreenCanvas (bench/wasm-bench.mjs, FLOOR_HTML): no DOM change, no wasm, traced alike. A page that moved all of its work off the main thread would still measure about this.');
       if (fn) {
         L.push('');
         L.push('*floor with the numbers*: the same page with only what any page showing four cars\' values live as text must add: 32 numbers and a time, each in a fixed-size box laid out alone, in a region painted apart on its own layer (as the page\'s readouts), changed every third frame (20 Hz, as the readouts while the cars turn); then the same while a range input on it is dragged, its value shown as text. No wasm, no physics, no plots.');
+      }
+      if (fw && fw.frameTask) {
+        L.push('');
+        L.push(`*floor with 1 ms of fixed work*: the plain floor, its frame callback also doing the same arithmetic every frame (a loop sized at load to take about 1 ms). The work never changes, so its callback\'s p99 over its median (${fmt(fw.callback.p99Ms / fw.callback.medianMs, 2)}×) is this machine\'s own spread at that length of work, in thread CPU time: the part of any p99 that no page\'s code removes.`);
       }
     }
     L.push('');

@@ -380,6 +380,10 @@ onmessage = (e) => {
 // fixed-size box the browser lays out alone, in a region painted apart on a layer of its own (as
 // the page's readouts), changed every third frame (20 Hz, as the readouts while the cars turn),
 // and a range input whose value is shown as text while it is dragged (this page's 'drag' run).
+// With ?work=1 (the floor with fixed work): the plain floor, and in each frame callback the same
+// fixed amount of arithmetic, sized at load to take about 1 ms: identical work every frame, so
+// that its p99 over its median is this machine's own spread, the part of any p99 that no page's
+// code can remove.
 const FLOOR_HTML = `<!doctype html><meta charset="utf-8"><title>fourws bench: frame floor</title>
 <style>body { margin: 16px; font: 14px sans-serif; } #numbers { contain: paint; transform: translateZ(0); } .n { display: block; contain: strict; width: 64px; height: 18px; }
 input { display: block; contain: strict; width: 400px; height: 20px; }</style>
@@ -400,9 +404,22 @@ if (new URLSearchParams(location.search).has('numbers')) {
   const slider = document.getElementById('slider'), value = document.getElementById('value').firstChild;
   slider.addEventListener('input', () => { value.data = Number(slider.value).toFixed(2); });
 }
+// Fixed work: a loop of \`spins\` multiply-adds, sized once (the median of 9 timings) to ~1 ms.
+let spins = 0, sink = 0;
+const spin = (n) => { let a = 1.000001; for (let i = 0; i < n; i++) a = a * 0.9999999 + 1e-7; return a; };
+if (new URLSearchParams(location.search).has('work')) {
+  spins = 200000;
+  for (let k = 0; k < 3; k++) {
+    const t = [];
+    for (let j = 0; j < 9; j++) { const t0 = performance.now(); sink += spin(spins); t.push(performance.now() - t0); }
+    t.sort((a, b) => a - b);
+    spins = Math.max(1000, Math.round(spins * 1 / Math.max(0.05, t[4])));
+  }
+}
 let frames = 0;
 function frame(now) {
   requestAnimationFrame(frame);
+  if (spins) sink += spin(spins);
   for (let i = 0; i < 64; i++) buf[i] = now / 1000 + i;
   worker.postMessage({ buf });
   if (texts.length && frames++ % 3 === 0) texts.forEach((t, i) => { t.data = (Math.sin(now / 700 + i) * 50).toFixed(2); });
@@ -410,13 +427,16 @@ function frame(now) {
 requestAnimationFrame(frame);
 </script>`;
 
-// The floor page traced: idle, or with ?numbers=1 idle and while its range input is dragged.
+// The floor page traced: idle, or with ?numbers=1 idle and while its range input is dragged,
+// or with ?work=1 (`numbers` = 'work') idle.
 async function floorTimings(browser, url, numbers) {
   const context = await isolated(browser, { viewport: { width: 1280, height: 900 } });
   const page = await context.newPage();
   await page.route('**/__fourws-floor.html*', (r) =>
     r.fulfill({ contentType: 'text/html; charset=utf-8', headers: ISOLATION, body: FLOOR_HTML }));
-  await page.goto(url + '__fourws-floor.html' + (numbers ? '?numbers=1' : ''));
+  const work = numbers === 'work';
+  if (work) numbers = false;
+  await page.goto(url + '__fourws-floor.html' + (numbers ? '?numbers=1' : work ? '?work=1' : ''));
   await page.waitForTimeout(3000);
   const trace = await traceMainThread(context, page, () => page.waitForTimeout(frameSeconds * 1000));
   const dragged = numbers ? await traceMainThread(context, page, () => dragSlider(page, page.locator('#slider'))) : undefined;
@@ -434,6 +454,7 @@ try {
     report.frames = await frameTimings(browser, server.url);
     report.frames.floor = await floorTimings(browser, server.url, false);
     report.frames.floorNumbers = await floorTimings(browser, server.url, true);
+    report.frames.floorWork = await floorTimings(browser, server.url, 'work');
   }
 } finally {
   await browser.close();
