@@ -73,33 +73,20 @@ pub fn evaluate(p: &Params, t_s: f64, s: &[f64; N_STATES], inputs: &Inputs) -> R
 }
 
 /// The state derivative alone, as [`evaluate`] computes it (the same value to the bit), without
-/// the outputs: what the integrators' stages need.
+/// the outputs (the integrators' stages run the same body into their own buffers).
 pub fn derivative(p: &Params, t_s: f64, s: &[f64; N_STATES], inputs: &Inputs) -> Result<[f64; N_STATES], Error> {
     let mut dy = [0.0; N_STATES];
     evaluate_into(p, t_s, s, inputs.steer_front_rad, inputs, &mut dy, None)?;
     Ok(dy)
 }
 
-/// [`derivative`] written into `dy`, with the front steer `steer_front_rad` in place of
-/// `rest.steer_front_rad` (which is not read): an integrator's stage passes a drive's own inputs
-/// and its own buffer, and nothing is copied (in wasm a copy of the ~460-byte inputs or of the
-/// result is a `memory.copy`, a call out of the compiled code, several per stage).
-pub(crate) fn derivative_into(
-    p: &Params,
-    t_s: f64,
-    s: &[f64; N_STATES],
-    steer_front_rad: f64,
-    rest: &Inputs,
-    dy: &mut [f64; N_STATES],
-) -> Result<(), Error> {
-    evaluate_into(p, t_s, s, steer_front_rad, rest, dy, None)
-}
-
-/// [`evaluate`], writing the outputs only where asked: the integrators' stages skip their
-/// sideslip, radius, loads and forces, and no ~400-byte [`Evaluation`] is copied per stage. One
-/// body for both, not two inlined copies: the wasm stays small. `inputs.steer_front_rad` is not
-/// read: `steer_front_rad` is the front steer.
-fn evaluate_into(
+/// [`evaluate`], writing the derivative into `dy` and the outputs only where asked: the
+/// integrators' stages skip their sideslip, radius, loads and forces, and no ~400-byte
+/// [`Evaluation`] is copied per stage. One body for both, not two inlined copies: the wasm stays
+/// small. The front steer is `steer_front_rad`; `inputs.steer_front_rad` is not read, so a stage
+/// passes a drive's own inputs and its own buffer and nothing is copied (in wasm a copy of the
+/// ~460-byte inputs or of the result is a `memory.copy`, a call out of the compiled code).
+pub(crate) fn evaluate_into(
     p: &Params,
     t_s: f64,
     s: &[f64; N_STATES],

@@ -8,7 +8,7 @@
 //! step checks the state: a non-finite value ends the run with [`Error::NonFinite`] naming the time.
 
 use crate::channels::{self, Sample};
-use crate::dynamics::{derivative_into, evaluate, Outputs};
+use crate::dynamics::{evaluate, evaluate_into, Outputs};
 use crate::error::{check_input, Error};
 use crate::integrate::{Dopri5, Method, Rk4, System};
 use crate::params::Params;
@@ -36,7 +36,7 @@ impl<D: Drive> System<N_STATES> for VehicleSystem<'_, D> {
     #[inline(never)]
     fn derivative(&mut self, t: f64, y: &[f64; N_STATES], dy: &mut [f64; N_STATES]) -> Result<(), Error> {
         let params = self.params;
-        self.drive.with_inputs_at(t, |steer_front_rad, rest| derivative_into(params, t, y, steer_front_rad, rest, dy))
+        self.drive.with_inputs_at(t, |steer_front_rad, rest| evaluate_into(params, t, y, steer_front_rad, rest, dy, None))
     }
     fn next_kink_after(&self, t: f64) -> Option<f64> {
         self.drive.next_kink_after(t)
