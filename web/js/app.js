@@ -733,8 +733,9 @@ function start(bridge) {
 
   let last = -1;
   // The predicted paths (prediction.js) and the frame loop's own timing (frame-stats.js).
-  // The help says how far ahead the path looks, from the prediction itself (not the page's text).
-  const showHorizon = () => {
+  // The help and the legend say how far ahead the path looks and when it shows, from the prediction
+  // itself (not the page's text).
+  const showPathAhead = () => {
     const h = numText(prediction.horizon) + ' s';
     setLiveText($('explain-horizon'), h);
     // The legend names the dashed path while there is one to see.
@@ -743,11 +744,11 @@ function start(bridge) {
   };
   const prediction = new Prediction(bridge, view, document.querySelector('.view-tools'), $('sliders'), {
     onChange: () => {
-      showHorizon();
+      showPathAhead();
       changed();
     },
   });
-  showHorizon();
+  showPathAhead();
   view.overlay = prediction;
   const frameStats = new FrameStats();
 

@@ -23,6 +23,7 @@
 
 import { dashPolyline } from './dashes.js';
 import { MAX_CARS } from './top-view-frame.js';
+import { numText } from './vehicles.js';
 
 export const HORIZON_S = 5;
 // The horizons the address may ask for (horizon=, url-state.js), s: the adapter predicts up to 20 s.
@@ -79,7 +80,7 @@ export class Prediction {
   /**
    * @param bridge the SimBridge (sim-bridge.js)
    * @param view the top view (TopViewHost, top-view-host.js): its redraw flag
-   * @param tools the top view's camera tool group: the two toggle buttons go in a group of their own after it
+   * @param tools the top view's camera tool group: the two toggle buttons and the horizon's select go in a group of their own after it
    * @param inputs the element whose range inputs count as "being moved" (the sliders)
    * @param options.useWorker compute the paths in a worker (default: where workers exist)
    * @param options.onChange called when the mode or the horizon changes (the address keeps them)
@@ -244,7 +245,7 @@ export class Prediction {
     const choices = HORIZON_CHOICES_S.includes(this.horizon) ? HORIZON_CHOICES_S
       : [...HORIZON_CHOICES_S, this.horizon].sort((x, y) => x - y);
     if (b.horizon.options.length !== choices.length || choices.some((h, i) => Number(b.horizon.options[i].value) !== h)) {
-      b.horizon.replaceChildren(...choices.map((h) => new Option(+h.toFixed(3) + ' s', String(h))));
+      b.horizon.replaceChildren(...choices.map((h) => new Option(numText(h) + ' s', String(h))));
     }
     b.horizon.value = String(this.horizon);
   }
