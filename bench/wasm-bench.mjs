@@ -18,7 +18,7 @@
 //    tracing (thread CPU time), and, for scale, the floor: a frame that only posts one message to a
 //    drawing worker (FLOOR_HTML), traced the same way; then the floor with the numbers: the same
 //    page with 32 numbers and the time changed at 20 Hz, as the readouts, idle and while a range
-//    input on it is dragged.
+//    input on it is dragged; and the floor with 1 ms of fixed work a frame (the machine's spread).
 // 3. paired (with --paired, the path of examples/bench_native built --release): each shared row
 //    timed as pairs (about 1.5 s of them a row: short rows get more, up to 10 N, N = 31 by
 //    default; at least 11) of one native call (bench_native --serve, a process kept
@@ -394,8 +394,9 @@ const worker = new Worker(URL.createObjectURL(new Blob([${JSON.stringify(FLOOR_W
 const off = document.getElementById('c').transferControlToOffscreen();
 worker.postMessage({ canvas: off }, [off]);
 const buf = new Float64Array(2048);
+const query = new URLSearchParams(location.search);
 const texts = [];
-if (new URLSearchParams(location.search).has('numbers')) {
+if (query.has('numbers')) {
   const root = document.getElementById('numbers');
   root.innerHTML = '<span class="n">0.00</span><input type="range" id="slider" min="-10" max="10" step="0.01" value="0">' +
     '<span class="n" id="value">0.00</span><table>' +
@@ -407,7 +408,7 @@ if (new URLSearchParams(location.search).has('numbers')) {
 // Fixed work: a loop of \`spins\` multiply-adds, sized once (the median of 9 timings) to ~1 ms.
 let spins = 0, sink = 0;
 const spin = (n) => { let a = 1.000001; for (let i = 0; i < n; i++) a = a * 0.9999999 + 1e-7; return a; };
-if (new URLSearchParams(location.search).has('work')) {
+if (query.has('work')) {
   spins = 200000;
   for (let k = 0; k < 3; k++) {
     const t = [];
@@ -427,21 +428,23 @@ function frame(now) {
 requestAnimationFrame(frame);
 </script>`;
 
-// The floor page traced: idle, or with ?numbers=1 idle and while its range input is dragged,
-// or with ?work=1 (`numbers` = 'work') idle.
-async function floorTimings(browser, url, numbers) {
+// The floor page traced idle; `variant` '' (the plain floor), 'numbers' (then also while its
+// range input is dragged) or 'work' (see FLOOR_HTML).
+async function floorTimings(browser, url, variant) {
   const context = await isolated(browser, { viewport: { width: 1280, height: 900 } });
   const page = await context.newPage();
   await page.route('**/__fourws-floor.html*', (r) =>
     r.fulfill({ contentType: 'text/html; charset=utf-8', headers: ISOLATION, body: FLOOR_HTML }));
-  const work = numbers === 'work';
-  if (work) numbers = false;
-  await page.goto(url + '__fourws-floor.html' + (numbers ? '?numbers=1' : work ? '?work=1' : ''));
+  await page.goto(url + '__fourws-floor.html' + (variant ? '?' + variant + '=1' : ''));
   await page.waitForTimeout(3000);
   const trace = await traceMainThread(context, page, () => page.waitForTimeout(frameSeconds * 1000));
-  const dragged = numbers ? await traceMainThread(context, page, () => dragSlider(page, page.locator('#slider'))) : undefined;
+  if (variant !== 'numbers') {
+    await context.close();
+    return trace;
+  }
+  const dragged = await traceMainThread(context, page, () => dragSlider(page, page.locator('#slider')));
   await context.close();
-  return numbers ? { idle: trace, drag: dragged } : trace;
+  return { idle: trace, drag: dragged };
 }
 
 const server = await serve(siteDir);
@@ -452,8 +455,8 @@ try {
   if (pairedBin) report.paired = await pairedTimings(browser, server.url, resolve(pairedBin), pairs);
   if (doFrames) {
     report.frames = await frameTimings(browser, server.url);
-    report.frames.floor = await floorTimings(browser, server.url, false);
-    report.frames.floorNumbers = await floorTimings(browser, server.url, true);
+    report.frames.floor = await floorTimings(browser, server.url, '');
+    report.frames.floorNumbers = await floorTimings(browser, server.url, 'numbers');
     report.frames.floorWork = await floorTimings(browser, server.url, 'work');
   }
 } finally {
