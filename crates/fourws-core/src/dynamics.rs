@@ -12,7 +12,7 @@ use crate::engine;
 use crate::error::Error;
 use crate::inputs::{Inputs, Longitudinal};
 use crate::linsolve::solve5;
-use crate::math::{atan2, cos, hypot, limit, sin, sin_cos};
+use crate::math::{atan2, hypot, limit, sin_cos};
 use crate::params::Params;
 use crate::standstill;
 use crate::state::N_STATES;
@@ -211,7 +211,7 @@ pub(crate) fn evaluate_into(
         r_dot = w_dyn * r_dot + (1.0 - w_dyn) * (r_kin - r) * relax;
     }
 
-    let (spsi, cpsi) = (sin(psi), cos(psi));
+    let (spsi, cpsi) = sin_cos(psi);
     *dy = [u * cpsi - v * spsi, u * spsi + v * cpsi, r, u_dot, v_dot, r_dot, p_roll, z[3], q, z[4]];
     let Some(outputs) = want else { return Ok(()) };
 

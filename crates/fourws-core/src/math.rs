@@ -5,10 +5,6 @@
 pub(crate) fn sin(x: f64) -> f64 {
     libm::sin(x)
 }
-#[inline]
-pub(crate) fn cos(x: f64) -> f64 {
-    libm::cos(x)
-}
 /// `(sin x, cos x)` with one argument reduction: libm's `sincos`, bit for bit the same as its
 /// `sin` and `cos` (the same kernels after the same reduction).
 #[inline]
@@ -151,8 +147,11 @@ mod tests {
             };
             assert_eq!(super::hypot(a, b).to_bits(), libm::hypot(a, b).to_bits(), "hypot({a:e}, {b:e})");
             assert_eq!(super::sqrt(a.abs()).to_bits(), libm::sqrt(a.abs()).to_bits(), "sqrt({a:e})");
-            let (s, c) = super::sin_cos(b);
-            assert_eq!((s.to_bits(), c.to_bits()), (libm::sin(b).to_bits(), libm::cos(b).to_bits()), "sin_cos({b:e})");
+            // b: roll, pitch and steer angles; 1000·a: a heading after many turns (±60 000 rad).
+            for x in [b, 1000.0 * a] {
+                let (s, c) = super::sin_cos(x);
+                assert_eq!((s.to_bits(), c.to_bits()), (libm::sin(x).to_bits(), libm::cos(x).to_bits()), "sin_cos({x:e})");
+            }
         }
     }
 }

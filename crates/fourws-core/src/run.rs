@@ -48,6 +48,20 @@ pub fn outputs_at<D: Drive>(params: &Params, state: &State, drive: &D) -> Result
     Ok(evaluate(params, state.t_s, &state.vector(), &drive.inputs_at(state.t_s))?.outputs)
 }
 
+/// [`outputs_at`] into `out`, the same values to the bit, for the runs' samples: the drive lends
+/// its inputs and the caller's `out` and `dy` are reused, so a sample neither copies the inputs
+/// nor zeroes a fresh evaluation (in wasm each copy or zeroing is a call out of the compiled code).
+fn outputs_into<D: Drive>(
+    params: &Params,
+    state: &State,
+    drive: &D,
+    dy: &mut [f64; N_STATES],
+    out: &mut Outputs,
+) -> Result<(), Error> {
+    let (t, y) = (state.t_s, state.vector());
+    drive.with_inputs_at(t, |steer_front_rad, rest| evaluate_into(params, t, &y, steer_front_rad, rest, dy, Some(out)))
+}
+
 /// One RK4 step of `dt_s` with inputs held constant; returns the outputs at the starting state.
 pub fn step(params: &Params, state: &mut State, inputs: &crate::Inputs, dt_s: f64) -> Result<Outputs, Error> {
     step_with(params, state, inputs, dt_s)
@@ -58,15 +72,16 @@ pub fn step(params: &Params, state: &mut State, inputs: &crate::Inputs, dt_s: f6
 pub fn step_with<D: Drive>(params: &Params, state: &mut State, drive: &D, dt_s: f64) -> Result<Outputs, Error> {
     let t = state.t_s;
     let mut y = state.vector();
-    let first = evaluate(params, t, &y, &drive.inputs_at(t))?;
+    let (mut first, mut out) = ([0.0; N_STATES], Outputs::default());
+    outputs_into(params, state, drive, &mut first, &mut out)?;
     let mut sys = VehicleSystem { params, drive };
-    Rk4::default().step_from(&mut sys, t, &mut y, dt_s, &first.derivative)?;
+    Rk4::default().step_from(&mut sys, t, &mut y, dt_s, &first)?;
     let next = State::from_vector(t + dt_s, &y);
     if let Some(name) = next.first_non_finite() {
         return Err(Error::NonFinite { t_s: t + dt_s, state: name });
     }
     *state = next;
-    Ok(first.outputs)
+    Ok(out)
 }
 
 /// How to run a scenario.
@@ -195,6 +210,7 @@ pub fn run<D: Drive, F: FnMut(&Sample)>(
             let mut sys = VehicleSystem { params, drive };
             let mut y = state.vector();
             let mut t = t_start;
+            let (mut dy, mut out) = ([0.0; N_STATES], Outputs::default());
             for i in 0..=n {
                 if i > 0 {
                     let target = t_start + i as f64 * cfg.dt_s;
@@ -207,7 +223,7 @@ pub fn run<D: Drive, F: FnMut(&Sample)>(
                 }
                 if i % cfg.every as u64 == 0 {
                     let s = State::from_vector(t, &y);
-                    let out = outputs_at(params, &s, drive)?;
+                    outputs_into(params, &s, drive, &mut dy, &mut out)?;
                     evaluations += 1;
                     emit(&channels::sample(&s, &out))?;
                 }
@@ -257,6 +273,7 @@ pub fn run_dense<D: Drive, F: FnMut(&Sample)>(
     let mut t = t_start;
     let mut evaluations = 0u64;
     let mut at = [0.0; N_STATES];
+    let (mut dy, mut out) = ([0.0; N_STATES], Outputs::default());
     let mut i = 0u64;
     while i <= n {
         // Fixed output grid: t = t0 + i·dt exactly, as in `run`.
@@ -276,7 +293,7 @@ pub fn run_dense<D: Drive, F: FnMut(&Sample)>(
         if let Some(name) = s.first_non_finite() {
             return Err(Error::NonFinite { t_s: ts, state: name });
         }
-        let out = outputs_at(params, &s, drive)?;
+        outputs_into(params, &s, drive, &mut dy, &mut out)?;
         evaluations += 1;
         emit(&channels::sample(&s, &out))?;
         i += every;

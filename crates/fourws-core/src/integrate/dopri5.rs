@@ -78,6 +78,9 @@ pub struct Dopri5<const N: usize> {
     h: f64,
     k1: [f64; N],
     k1_valid: bool,
+    /// Stages k2..k7 of the step being tried: kept here rather than zeroed on the stack at every
+    /// try (in wasm each zeroing is a `memory.fill`, a call out of the compiled code).
+    stages: [[f64; N]; 6],
     stats: Dopri5Stats,
     /// Continuous extension of the last accepted step, `dopri5.f`'s `RCONT1..5`.
     dense: [[f64; N]; 5],
@@ -98,6 +101,7 @@ impl<const N: usize> Dopri5<N> {
             h: 0.0,
             k1: [0.0; N],
             k1_valid: false,
+            stages: [[0.0; N]; 6],
             stats: Dopri5Stats::default(),
             dense: [[0.0; N]; 5],
             dense_t0: 0.0,
@@ -209,12 +213,8 @@ impl<const N: usize> Dopri5<N> {
                 }
             }
             let k1 = self.k1;
-            let mut k2 = [0.0; N];
-            let mut k3 = [0.0; N];
-            let mut k4 = [0.0; N];
-            let mut k5 = [0.0; N];
-            let mut k6 = [0.0; N];
-            let mut k7 = [0.0; N];
+            // Every stage is written by its evaluation before it is read.
+            let [k2, k3, k4, k5, k6, k7] = &mut self.stages;
             let mut yt = [0.0; N];
             let mut y_new = [0.0; N];
             // A stage that fails at a trial state (non-finite, or a singular 5×5 system) says the
@@ -224,25 +224,25 @@ impl<const N: usize> Dopri5<N> {
                 for i in 0..N {
                     yt[i] = y[i] + h * A21 * k1[i];
                 }
-                if let Err(e) = sys.derivative(t + C2 * h, &yt, &mut k2) {
+                if let Err(e) = sys.derivative(t + C2 * h, &yt, k2) {
                     break 'trial Err(e);
                 }
                 for i in 0..N {
                     yt[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
                 }
-                if let Err(e) = sys.derivative(t + C3 * h, &yt, &mut k3) {
+                if let Err(e) = sys.derivative(t + C3 * h, &yt, k3) {
                     break 'trial Err(e);
                 }
                 for i in 0..N {
                     yt[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
                 }
-                if let Err(e) = sys.derivative(t + C4 * h, &yt, &mut k4) {
+                if let Err(e) = sys.derivative(t + C4 * h, &yt, k4) {
                     break 'trial Err(e);
                 }
                 for i in 0..N {
                     yt[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
                 }
-                if let Err(e) = sys.derivative(t + C5 * h, &yt, &mut k5) {
+                if let Err(e) = sys.derivative(t + C5 * h, &yt, k5) {
                     break 'trial Err(e);
                 }
                 for i in 0..N {
@@ -252,13 +252,13 @@ impl<const N: usize> Dopri5<N> {
                 // before it, so this step sees only its own smooth piece of a piecewise input.
                 let t_new = if last { limit } else { t + h };
                 let t_eval = if last && at_kink { t_new.next_down() } else { t_new };
-                if let Err(e) = sys.derivative(t_eval, &yt, &mut k6) {
+                if let Err(e) = sys.derivative(t_eval, &yt, k6) {
                     break 'trial Err(e);
                 }
                 for i in 0..N {
                     y_new[i] = y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
                 }
-                if let Err(e) = sys.derivative(t_eval, &y_new, &mut k7) {
+                if let Err(e) = sys.derivative(t_eval, &y_new, k7) {
                     break 'trial Err(e);
                 }
                 Ok(t_new)
@@ -307,7 +307,7 @@ impl<const N: usize> Dopri5<N> {
                 self.dense_t0 = t;
                 self.dense_h = t_new - t;
                 *y = y_new;
-                self.k1 = k7;
+                self.k1 = *k7;
                 // At a kink the right-hand side changes: the FSAL stage belongs to the old piece.
                 if last && at_kink {
                     self.k1_valid = false;
@@ -328,5 +328,38 @@ impl<const N: usize> Dopri5<N> {
             *t = self.step(sys, *t, y, t_end)?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A damped oscillator driven at 3 rad/s.
+    struct Forced;
+
+    impl System<2> for Forced {
+        fn derivative(&mut self, t: f64, y: &[f64; 2], dy: &mut [f64; 2]) -> Result<(), Error> {
+            *dy = [y[1], -4.0 * y[0] - 0.3 * y[1] + libm::sin(3.0 * t)];
+            Ok(())
+        }
+    }
+
+    /// The stage buffers are reused from try to try without clearing: a stage must be written
+    /// before it is read. With NaN left in them, the steps must be those of a fresh integrator.
+    #[test]
+    fn a_step_never_reads_a_stage_left_from_an_earlier_try() {
+        let mut fresh = Dopri5::<2>::new(1e-8, 1e-10);
+        let mut stale = fresh;
+        stale.stages = [[f64::NAN; 2]; 6];
+        let (mut ya, mut yb) = ([1.0, 0.0], [1.0, 0.0]);
+        let (mut ta, mut tb) = (0.0, 0.0);
+        while ta < 5.0 {
+            ta = fresh.step(&mut Forced, ta, &mut ya, 5.0).unwrap();
+            tb = stale.step(&mut Forced, tb, &mut yb, 5.0).unwrap();
+            assert_eq!((ta.to_bits(), ya.map(f64::to_bits)), (tb.to_bits(), yb.map(f64::to_bits)), "at t = {ta}");
+            stale.stages = [[f64::NAN; 2]; 6];
+        }
+        assert!(fresh.stats().accepted > 20, "a real run, not a single step");
     }
 }

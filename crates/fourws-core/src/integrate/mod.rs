@@ -13,7 +13,8 @@ use crate::error::Error;
 
 /// A first-order ODE system `dy/dt = f(t, y)`.
 pub trait System<const N: usize> {
-    /// Writes `f(t, y)` into `dy`.
+    /// Writes `f(t, y)` into `dy`, every element of it: `dy` may hold an earlier stage's values
+    /// (the integrators reuse their stage buffers without clearing them).
     fn derivative(&mut self, t: f64, y: &[f64; N], dy: &mut [f64; N]) -> Result<(), Error>;
 
     /// The first time after `t` at which the right-hand side has a kink (a corner of a
