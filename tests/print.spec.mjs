@@ -1,10 +1,17 @@
-// The experiments page on paper (a teacher's handout). Regression: it printed the screen's dark
+// Both pages on paper (a teacher's handout).
+//
+// The experiments page. Regression: it printed the screen's dark
 // theme (light text that Chromium darkens on a white sheet, or on black with backgrounds on), its
 // form controls and buttons, figures cut by page breaks, "How to read these figures" closed, and a
 // plot at the width it was drawn on screen, cut at the sheet's edge when the sheet was narrower;
 // and, as printing drops backgrounds, without its title (gradient text) or the colour dots that
 // tell the cars apart in the chips and legends.
+//
+// The simulator page. Regression: it printed the screen's dark theme too, with its title gone
+// (gradient text), its buttons, menus and hints that only work on screen, the colour of its
+// slider tracks, legend swatches and phase tags dropped, and the plots' panel cut by a page break.
 import { test, expect } from '@playwright/test';
+import { openPage } from './helpers/sim-page.mjs';
 
 /** Contrast ratio (WCAG) of two CSS rgb()/rgba() colours, the second opaque. */
 function contrast(fg, bg) {
@@ -17,29 +24,10 @@ function contrast(fg, bg) {
   return (Math.max(a, b) + 0.05) / (Math.min(a, b) + 0.05);
 }
 
-test.beforeEach(async ({ page }) => {
-  await page.setViewportSize({ width: 1400, height: 900 }); // two columns of figures on screen
-  await page.goto('./experiments.html');
-  await expect(page.getByTestId('exp-status')).toHaveText('ready', { timeout: 30_000 });
-  await expect(page.getByTestId('exp-print-settings')).toBeHidden(); // a line for paper only
-});
-
-test('printed, the experiments page is dark on white, with its settings as text and no controls', async ({ page }) => {
-  await page.emulateMedia({ media: 'print' });
-  const body = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
-  expect(body).toBe('rgb(255, 255, 255)');
-  await expect(page.getByTestId('exp-print-settings'))
-    .toHaveText('Settings: ramp steer, 20 m/s, amplitude A = 2°, car: paper (undamped).');
-  for (const id of ['exp-input', 'exp-speed', 'exp-amplitude', 'exp-preset', 'exp-kl-add', 'exp-status']) {
-    await expect(page.getByTestId(id)).toBeHidden();
-  }
-  expect(await page.locator('.exp-png').count()).toBe(10);
-  for (const b of await page.locator('.exp-png').all()) await expect(b).toBeHidden();
-  await expect(page.getByTestId('exp-kl-list')).toContainText('Kl = +0.3 (positive phase)');
-
-  // Every text on the sheet, against what is behind it (the page, a panel, a chip or a plot's
-  // sheet): WCAG AA, 4.5:1 (3:1 for large text).
-  const texts = await page.evaluate(() => {
+/** Every visible text on the sheet with its colour and what is behind it (the page, a panel, a chip
+ * or a plot's sheet). */
+function sheetTexts(page) {
+  return page.evaluate(() => {
     const out = [];
     const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
     for (let n = walker.nextNode(); n; n = walker.nextNode()) {
@@ -59,53 +47,138 @@ test('printed, the experiments page is dark on white, with its settings as text 
     }
     return out;
   });
-  expect(texts.length).toBeGreaterThan(40);
-  // Transparent text (the title's gradient, clipped to the text) vanishes with the background.
+}
+
+/** The texts below WCAG AA, 4.5:1 (3:1 for large text); transparent text (a gradient clipped to
+ * the text) vanishes with the background. */
+function poorContrast(texts) {
   const alpha = (c) => { const v = c.match(/[\d.]+/g).map(Number); return v.length > 3 ? v[3] : 1; };
-  const poor = texts.filter((t) => alpha(t.fg) < 0.9 || contrast(t.fg, t.bg) < (t.large ? 3 : 4.5)).map((t) => `${t.text}: ${t.fg} on ${t.bg}`);
-  expect(poor).toEqual([]);
-  await expect(page.locator('.brand h1')).toHaveText('fourws');
-  // The colour dots that say which car a chip or a legend entry is are backgrounds, which a
-  // printer drops unless told not to.
-  const dots = await page.locator('.exp-kl-swatch, .exp-swatch-dot').evaluateAll((els) =>
-    els.map((el) => { const cs = getComputedStyle(el); return cs.printColorAdjust || cs.webkitPrintColorAdjust; }));
-  expect(dots.length).toBeGreaterThan(3);
-  expect(dots.every((d) => d === 'exact'), dots.join()).toBe(true);
+  return texts.filter((t) => alpha(t.fg) < 0.9 || contrast(t.fg, t.bg) < (t.large ? 3 : 4.5)).map((t) => `${t.text}: ${t.fg} on ${t.bg}`);
+}
+
+test.describe('the experiments page', () => {
+  test.beforeEach(async ({ page }) => {
+    await page.setViewportSize({ width: 1400, height: 900 }); // two columns of figures on screen
+    await page.goto('./experiments.html');
+    await expect(page.getByTestId('exp-status')).toHaveText('ready', { timeout: 30_000 });
+    await expect(page.getByTestId('exp-print-settings')).toBeHidden(); // a line for paper only
+  });
+
+  test('printed, the experiments page is dark on white, with its settings as text and no controls', async ({ page }) => {
+    await page.emulateMedia({ media: 'print' });
+    const body = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
+    expect(body).toBe('rgb(255, 255, 255)');
+    await expect(page.getByTestId('exp-print-settings'))
+      .toHaveText('Settings: ramp steer, 20 m/s, amplitude A = 2°, car: paper (undamped).');
+    for (const id of ['exp-input', 'exp-speed', 'exp-amplitude', 'exp-preset', 'exp-kl-add', 'exp-status']) {
+      await expect(page.getByTestId(id)).toBeHidden();
+    }
+    expect(await page.locator('.exp-png').count()).toBe(10);
+    for (const b of await page.locator('.exp-png').all()) await expect(b).toBeHidden();
+    await expect(page.getByTestId('exp-kl-list')).toContainText('Kl = +0.3 (positive phase)');
+
+    // Every text on the sheet, against what is behind it (the page, a panel, a chip or a plot's
+    // sheet): WCAG AA, 4.5:1 (3:1 for large text).
+    const texts = await sheetTexts(page);
+    expect(texts.length).toBeGreaterThan(40);
+    expect(poorContrast(texts)).toEqual([]);
+    await expect(page.locator('.brand h1')).toHaveText('fourws');
+    // The colour dots that say which car a chip or a legend entry is are backgrounds, which a
+    // printer drops unless told not to.
+    const dots = await page.locator('.exp-kl-swatch, .exp-swatch-dot').evaluateAll((els) =>
+      els.map((el) => { const cs = getComputedStyle(el); return cs.printColorAdjust || cs.webkitPrintColorAdjust; }));
+    expect(dots.length).toBeGreaterThan(3);
+    expect(dots.every((d) => d === 'exact'), dots.join()).toBe(true);
+  });
+
+  test('printed, each figure is one block a page break does not cut, its plot scaled to the sheet', async ({ page }) => {
+    const onScreen = await page.locator('.exp-sheet canvas').first().evaluate((c) => c.getBoundingClientRect().width);
+    await page.emulateMedia({ media: 'print' });
+    const figs = await page.locator('.exp-fig').evaluateAll((els) => els.map((el) => getComputedStyle(el).breakInside));
+    expect(figs).toEqual(Array(10).fill('avoid'));
+    // One column: a plot as wide as the sheet, whatever size its canvas was drawn at (printing does
+    // not redraw it: here its bitmap is made a third of that and half as tall to show that).
+    const sizes = await page.locator('.exp-sheet').evaluateAll((sheets) => sheets.map((s) => {
+      const c = s.querySelector('canvas');
+      c.width = 300;
+      c.height = 50;
+      const box = s.getBoundingClientRect(), cr = c.getBoundingClientRect();
+      const pad = parseFloat(getComputedStyle(s).paddingLeft) + parseFloat(getComputedStyle(s).paddingRight);
+      return { sheet: box.width - pad - 2, left: cr.left - box.left, right: box.right - cr.right, w: cr.width, h: cr.height };
+    }));
+    for (const s of sizes) {
+      expect(s.w).toBeGreaterThan(onScreen * 1.5);
+      expect(Math.abs(s.w - s.sheet)).toBeLessThan(2);
+      expect(s.left).toBeGreaterThanOrEqual(0);
+      expect(s.right).toBeGreaterThanOrEqual(0);
+      expect(Math.abs(s.h - (s.w * 50) / 300)).toBeLessThan(1.5);
+    }
+  });
+
+  test('printing opens "How to read these figures" for the sheet, and closes it again after', async ({ page }) => {
+    const details = page.locator('details.exp-explain');
+    await expect(details).not.toHaveAttribute('open');
+    await page.evaluate(() => dispatchEvent(new Event('beforeprint')));
+    await expect(details).toHaveAttribute('open');
+    await page.evaluate(() => dispatchEvent(new Event('afterprint')));
+    await expect(details).not.toHaveAttribute('open');
+    // One the reader opened stays open.
+    await details.locator('summary').click();
+    await page.evaluate(() => { dispatchEvent(new Event('beforeprint')); dispatchEvent(new Event('afterprint')); });
+    await expect(details).toHaveAttribute('open');
+  });
 });
 
-test('printed, each figure is one block a page break does not cut, its plot scaled to the sheet', async ({ page }) => {
-  const onScreen = await page.locator('.exp-sheet canvas').first().evaluate((c) => c.getBoundingClientRect().width);
-  await page.emulateMedia({ media: 'print' });
-  const figs = await page.locator('.exp-fig').evaluateAll((els) => els.map((el) => getComputedStyle(el).breakInside));
-  expect(figs).toEqual(Array(10).fill('avoid'));
-  // One column: a plot as wide as the sheet, whatever size its canvas was drawn at (printing does
-  // not redraw it: here its bitmap is made a third of that and half as tall to show that).
-  const sizes = await page.locator('.exp-sheet').evaluateAll((sheets) => sheets.map((s) => {
-    const c = s.querySelector('canvas');
-    c.width = 300;
-    c.height = 50;
-    const box = s.getBoundingClientRect(), cr = c.getBoundingClientRect();
-    const pad = parseFloat(getComputedStyle(s).paddingLeft) + parseFloat(getComputedStyle(s).paddingRight);
-    return { sheet: box.width - pad - 2, left: cr.left - box.left, right: box.right - cr.right, w: cr.width, h: cr.height };
-  }));
-  for (const s of sizes) {
-    expect(s.w).toBeGreaterThan(onScreen * 1.5);
-    expect(Math.abs(s.w - s.sheet)).toBeLessThan(2);
-    expect(s.left).toBeGreaterThanOrEqual(0);
-    expect(s.right).toBeGreaterThanOrEqual(0);
-    expect(Math.abs(s.h - (s.w * 50) / 300)).toBeLessThan(1.5);
-  }
-});
+test.describe('the simulator page', () => {
+  test('printed, the simulator is dark on white, its settings as they read and no buttons', async ({ page }) => {
+    await page.setViewportSize({ width: 1280, height: 800 });
+    await openPage(page, '?steer=3&kl=-0.3');
+    await page.waitForTimeout(1500);
+    await page.emulateMedia({ media: 'print' });
+    expect(await page.evaluate(() => getComputedStyle(document.body).backgroundColor)).toBe('rgb(255, 255, 255)');
+    const texts = await sheetTexts(page);
+    expect(texts.length).toBeGreaterThan(60);
+    expect(poorContrast(texts)).toEqual([]);
+    await expect(page.locator('.brand h1')).toHaveText('fourws');
 
-test('printing opens "How to read these figures" for the sheet, and closes it again after', async ({ page }) => {
-  const details = page.locator('details.exp-explain');
-  await expect(details).not.toHaveAttribute('open');
-  await page.evaluate(() => dispatchEvent(new Event('beforeprint')));
-  await expect(details).toHaveAttribute('open');
-  await page.evaluate(() => dispatchEvent(new Event('afterprint')));
-  await expect(details).not.toHaveAttribute('open');
-  // One the reader opened stays open.
-  await details.locator('summary').click();
-  await page.evaluate(() => { dispatchEvent(new Event('beforeprint')); dispatchEvent(new Event('afterprint')); });
-  await expect(details).toHaveAttribute('open');
+    // What only works on screen is left out...
+    for (const id of ['play', 'step', 'reset', 'compare', 'params-open', 'export-menu', 'copy-link', 'camera-follow',
+      'camera-fit', 'zoom-in', 'zoom-out', 'predict-always', 'predict-horizon']) {
+      await expect(page.getByTestId(id), id).toBeHidden();
+    }
+    await expect(page.locator('#toolbar')).toBeHidden(); // with one car, nothing of it is left
+    await expect(page.locator('.view-hint')).toBeHidden();
+    await expect(page.locator('.footer span', { hasText: 'Keys:' })).toBeHidden();
+    // ...and the run's settings and state are on the sheet as they read on screen.
+    for (const id of ['steer', 'kl', 'speed-target', 'time-scale', 'preset', 'sim-time', 'top-view', 'plot-yaw-rate', 'plot-lat-accel']) {
+      await expect(page.getByTestId(id), id).toBeVisible();
+    }
+    await expect(page.locator('.sliders')).toContainText('+3.00');
+    await expect(page.locator('.sliders')).toContainText('−0.30');
+    await expect(page.locator('.readouts-pane')).toContainText('Yaw rate');
+    // The colours that say what a mark is are backgrounds, which a printer drops unless told not to:
+    // the legend's swatches (on its dark plate over the dark top view), the phase tags, the tracks.
+    const adjust = await page.locator('.view-legend, .view-legend .swatch, .tag, .slider-track input').evaluateAll((els) =>
+      els.map((el) => { const cs = getComputedStyle(el); return cs.printColorAdjust || cs.webkitPrintColorAdjust; }));
+    expect(adjust.length).toBeGreaterThan(10);
+    expect(adjust.every((a) => a === 'exact'), adjust.join()).toBe(true);
+  });
+
+  test('printed in compare mode, the cars and their Kl stay, and no panel is cut by a page break', async ({ page }) => {
+    await page.setViewportSize({ width: 1280, height: 800 });
+    await openPage(page, '?compare=1&kls=-0.3,0,0.3,0.19&steer=2');
+    await page.emulateMedia({ media: 'print' });
+    await expect(page.locator('#vehicles')).toBeVisible();
+    for (const v of [0, 1, 2, 3]) await expect(page.getByTestId('kl-' + v)).toBeVisible();
+    await expect(page.getByTestId('vehicle-remove').first()).toBeHidden();
+    await expect(page.getByTestId('compare')).toBeHidden();
+    const breaks = await page.locator('.sliders, .view-pane, .readouts-pane, .plots-pane, .explain:not([hidden])')
+      .evaluateAll((els) => els.filter((el) => el.checkVisibility()).map((el) => getComputedStyle(el).breakInside));
+    expect(breaks.length).toBeGreaterThanOrEqual(5);
+    expect(breaks.every((b) => b === 'avoid'), breaks.join()).toBe(true);
+    expect(poorContrast(await sheetTexts(page))).toEqual([]);
+    // The page prints (two A4 sheets here).
+    const pdf = await page.pdf({ format: 'A4' });
+    expect(pdf.length).toBeGreaterThan(10_000);
+  });
 });
