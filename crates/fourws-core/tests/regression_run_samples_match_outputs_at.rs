@@ -13,18 +13,8 @@ use fourws_core::run::outputs_at;
 use fourws_core::scenario::{Drive, ScenarioDrive};
 use fourws_core::{run, run_dense, Inputs, Longitudinal, Method, Params, RearSteer, RunConfig, Sample, Scenario, ScenarioKind, State};
 
-/// A drive that is neither of the crate's: steers with the time, brakes after 2 s.
-struct Weave;
-
-impl Drive for Weave {
-    fn inputs_at(&self, t_s: f64) -> Inputs {
-        Inputs {
-            steer_front_rad: 0.05 * (3.0 * t_s).sin(),
-            rear_steer: RearSteer::ZeroSideslip,
-            longitudinal: if t_s < 2.0 { Longitudinal::Hold } else { Longitudinal::Brake { torque_nm: 800.0 } },
-        }
-    }
-}
+mod common;
+use common::Weave;
 
 /// The state a sample was taken at (its first twelve channels).
 fn state_of(s: &Sample) -> State {

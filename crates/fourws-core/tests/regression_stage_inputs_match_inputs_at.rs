@@ -12,18 +12,8 @@ use fourws_core::run::VehicleSystem;
 use fourws_core::scenario::{Drive, ScenarioDrive};
 use fourws_core::{evaluate, Inputs, KlTable, Longitudinal, Preset, RearSteer, Scenario, ScenarioKind};
 
-/// A drive that is neither of the crate's: steers with the time, brakes after 2 s.
-struct Weave;
-
-impl Drive for Weave {
-    fn inputs_at(&self, t_s: f64) -> Inputs {
-        Inputs {
-            steer_front_rad: 0.05 * (3.0 * t_s).sin(),
-            rear_steer: RearSteer::ZeroSideslip,
-            longitudinal: if t_s < 2.0 { Longitudinal::Hold } else { Longitudinal::Brake { torque_nm: 800.0 } },
-        }
-    }
-}
+mod common;
+use common::Weave;
 
 /// The stage's derivative against `evaluate` at `drive.inputs_at(t)`, over times and states.
 fn check<D: Drive>(what: &str, drive: &D) -> usize {

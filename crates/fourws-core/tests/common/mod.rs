@@ -55,3 +55,17 @@ pub fn window(samples: &[Sample], t0: f64, t1: f64) -> impl Iterator<Item = &Sam
 pub fn max_abs(samples: &[Sample], c: usize) -> f64 {
     samples.iter().fold(0.0f64, |m, s| m.max(s[c].abs()))
 }
+
+/// A drive that is neither of the crate's (so the `Drive` trait's provided methods run): steers
+/// with the time, brakes after 2 s.
+pub struct Weave;
+
+impl Drive for Weave {
+    fn inputs_at(&self, t_s: f64) -> Inputs {
+        Inputs {
+            steer_front_rad: 0.05 * (3.0 * t_s).sin(),
+            rear_steer: RearSteer::ZeroSideslip,
+            longitudinal: if t_s < 2.0 { Longitudinal::Hold } else { Longitudinal::Brake { torque_nm: 800.0 } },
+        }
+    }
+}
