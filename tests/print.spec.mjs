@@ -49,6 +49,14 @@ function sheetTexts(page) {
   });
 }
 
+/** How many A4 sheets the page prints on (the PDF's page count). */
+async function sheets(page) {
+  const pdf = (await page.pdf({ format: 'A4' })).toString('latin1');
+  const counts = [...pdf.matchAll(/\/Type \/Pages\b[^>]*?\/Count (\d+)|\/Count (\d+)[^>]*?\/Type \/Pages\b/g)].map((m) => Number(m[1] ?? m[2]));
+  expect(counts.length, 'one page tree in the PDF').toBe(1);
+  return counts[0];
+}
+
 /** The texts below WCAG AA, 4.5:1 (3:1 for large text); transparent text (a gradient clipped to
  * the text) vanishes with the background. */
 function poorContrast(texts) {
@@ -177,8 +185,27 @@ test.describe('the simulator page', () => {
     expect(breaks.length).toBeGreaterThanOrEqual(5);
     expect(breaks.every((b) => b === 'avoid'), breaks.join()).toBe(true);
     expect(poorContrast(await sheetTexts(page))).toEqual([]);
-    // The page prints (two A4 sheets here).
-    const pdf = await page.pdf({ format: 'A4' });
-    expect(pdf.length).toBeGreaterThan(10_000);
+    // The page prints: two A4 sheets here.
+    expect(await sheets(page)).toBe(2);
+  });
+
+  test('printed from a short window, the sheet keeps its arrangement, the top view its proportions, and no sheet is blank', async ({ page }) => {
+    // A phone on its side: the compact layout, whose controls sit beside a window-tall top view.
+    await page.setViewportSize({ width: 844, height: 390 });
+    await openPage(page, '?compare=1&kls=-0.3,0,0.3,0.19&steer=2');
+    await expect(page.locator('body')).toHaveClass(/is-compact/);
+    // Printing lays the page out on the sheet, where the compact layout's queries do not match:
+    // the elements moved back while the sheets were laid out left a third, blank one.
+    expect(await sheets(page)).toBe(2);
+    await expect(page.locator('body')).toHaveClass(/is-compact/);
+    await page.emulateMedia({ media: 'print' });
+    // The top view's bitmap is drawn for the window: on the sheet it is scaled, not stretched.
+    const view = await page.getByTestId('top-view').evaluate((c) => {
+      const cs = getComputedStyle(c);
+      return { fit: cs.objectFit, h: c.getBoundingClientRect().height, wrapH: c.parentElement.getBoundingClientRect().height };
+    });
+    expect(view.fit).toBe('contain');
+    expect(view.h).toBeCloseTo(360, 0);
+    expect(view.wrapH).toBeCloseTo(360, 0);
   });
 });

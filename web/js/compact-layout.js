@@ -39,7 +39,11 @@ export function compactLayout({ elements, column, layout, layouts = LAYOUTS }) {
   // Each element's place in the stacked layout: its parent and the node after it there.
   const homes = new Map(Object.values(elements).map((el) => [el, [el.parentNode, el.nextSibling]]));
   let current = null;
+  const printing = window.matchMedia('print');
   const apply = () => {
+    // Printing evaluates the queries against the sheet: the paper keeps the window's arrangement
+    // (moved while the sheets were being laid out, the elements left a blank sheet at the end).
+    if (printing.matches) return;
     const i = queries.findIndex((q) => q.matches);
     const next = i < 0 ? null : layouts[i];
     if (next === current) return;
