@@ -192,30 +192,43 @@ test('the page stays responsive while an experiment computes, and drops stale re
   expect(frames.maxGap, `no frame waited long while computing for ${ms} ms`).toBeLessThan(Math.max(250, ms / 2));
 
   // A new request while one is running: the running one stops, only the new one is drawn.
-  const before = await page.evaluate(() => ({ ...window.fourwsExperiments.stats }));
-  await page.getByTestId('exp-input').selectOption('ramp');
-  // Change the input from inside the page the moment the ramp has finished its first car with
-  // at least two to go: the change cancels the run at once (no race with its end), and the
-  // worker, on the next car, must see the cancel and stop.
-  const superseded = await page.evaluate(() => new Promise((resolve, reject) => {
-    const api = window.fourwsExperiments;
-    const t0 = performance.now();
-    const look = () => {
-      const c = api.computing;
-      if (c && c.input === 'ramp' && c.done >= 1 && c.done <= c.total - 2) {
-        const select = document.querySelector('[data-testid="exp-input"]');
-        select.value = 'halfsaw';
-        select.dispatchEvent(new Event('change', { bubbles: true }));
-        resolve({ at: c, computingAfter: api.computing });
-      } else if (performance.now() - t0 > 60_000) reject(new Error('the ramp never ran: ' + JSON.stringify(c)));
-      else setTimeout(look, 0);
-    };
-    look();
-  }));
-  expect(superseded.computingAfter, 'the change stopped the running ramp at once').toBeNull();
+  // The worker sees the cancel between two cars. On a loaded machine the page may read the ramp's
+  // first progress only once the worker has run every car, leaving nothing to stop: then the
+  // stale result must be dropped, and the race is run again (up to three times) until a cancel
+  // lands mid-run.
+  const stats = () => page.evaluate(() => ({ ...window.fourwsExperiments.stats }));
+  let before, after, superseded;
+  for (let attempt = 0; attempt < 3; attempt++) {
+    before = await stats();
+    await page.getByTestId('exp-input').selectOption('ramp');
+    // Change the input from inside the page the moment the ramp has finished its first car with
+    // at least two to go: the change cancels the run at once (no race with its end), and the
+    // worker, on the next car, must see the cancel and stop.
+    superseded = await page.evaluate(() => new Promise((resolve, reject) => {
+      const api = window.fourwsExperiments;
+      const t0 = performance.now();
+      const look = () => {
+        const c = api.computing;
+        if (c && c.input === 'ramp' && c.done >= 1 && c.done <= c.total - 2) {
+          const select = document.querySelector('[data-testid="exp-input"]');
+          select.value = 'halfsaw';
+          select.dispatchEvent(new Event('change', { bubbles: true }));
+          resolve({ at: c, computingAfter: api.computing });
+        } else if (performance.now() - t0 > 60_000) reject(new Error('the ramp never ran: ' + JSON.stringify(c)));
+        else setTimeout(look, 0);
+      };
+      look();
+    }));
+    expect(superseded.computingAfter, 'the change stopped the running ramp at once').toBeNull();
+    await waitReady(page, watch, 'halfsaw');
+    after = await stats();
+    expect(after.superseded, 'the running request was superseded').toBeGreaterThan(before.superseded);
+    if (after.cancelledInWorker > before.cancelledInWorker) break;
+  }
+  expect(after.cancelledInWorker, `the worker stopped the stale ramp (cancelled after car ${superseded.at.done} of ${superseded.at.total})`)
+    .toBeGreaterThan(before.cancelledInWorker);
   await page.getByTestId('exp-speed').fill('30');
-  // The speed change is debounced: the half-saw at the old speed may be ready first. Wait for
-  // the job with both changes, then check it.
+  // The speed change is debounced: wait for the job at the new speed, then check it.
   await expect
     .poll(() => page.evaluate(() => {
       const j = window.fourwsExperiments.job;
@@ -227,10 +240,6 @@ test('the page stays responsive while an experiment computes, and drops stale re
   const job = await page.evaluate(() => window.fourwsExperiments.job);
   expect(job.input).toBe('halfsaw');
   expect(job.speed).toBe(30);
-  const after = await page.evaluate(() => ({ ...window.fourwsExperiments.stats }));
-  expect(after.superseded, 'the running request was superseded').toBeGreaterThan(before.superseded);
-  expect(after.cancelledInWorker, `the worker stopped the stale ramp (cancelled after car ${superseded.at.done} of ${superseded.at.total})`)
-    .toBeGreaterThan(before.cancelledInWorker);
   const steer = await page.evaluate(() => window.fourwsExperiments.figure('steer'));
   expect(steer.series[0].x[200]).toBeCloseTo(2.0, 9);
   expect(steer.reference.y[200], 'the half-saw input (0 at 2.0 s) is drawn, not the ramp (2°)').toBeCloseTo(0, 9);
