@@ -49,6 +49,12 @@ function sheetTexts(page) {
   });
 }
 
+/** Each element's print-color-adjust ('exact': its backgrounds print). */
+function printColorAdjust(locator) {
+  return locator.evaluateAll((els) =>
+    els.map((el) => { const cs = getComputedStyle(el); return cs.printColorAdjust || cs.webkitPrintColorAdjust; }));
+}
+
 /** How many A4 sheets the page prints on (the PDF's page count). */
 async function sheets(page) {
   const pdf = (await page.pdf({ format: 'A4' })).toString('latin1');
@@ -93,8 +99,7 @@ test.describe('the experiments page', () => {
     await expect(page.locator('.brand h1')).toHaveText('fourws');
     // The colour dots that say which car a chip or a legend entry is are backgrounds, which a
     // printer drops unless told not to.
-    const dots = await page.locator('.exp-kl-swatch, .exp-swatch-dot').evaluateAll((els) =>
-      els.map((el) => { const cs = getComputedStyle(el); return cs.printColorAdjust || cs.webkitPrintColorAdjust; }));
+    const dots = await printColorAdjust(page.locator('.exp-kl-swatch, .exp-swatch-dot'));
     expect(dots.length).toBeGreaterThan(3);
     expect(dots.every((d) => d === 'exact'), dots.join()).toBe(true);
   });
@@ -166,8 +171,7 @@ test.describe('the simulator page', () => {
     await expect(page.locator('.readouts-pane')).toContainText('Yaw rate');
     // The colours that say what a mark is are backgrounds, which a printer drops unless told not to:
     // the legend's swatches (on its dark plate over the dark top view), the phase tags, the tracks.
-    const adjust = await page.locator('.view-legend, .view-legend .swatch, .tag, .slider-track input').evaluateAll((els) =>
-      els.map((el) => { const cs = getComputedStyle(el); return cs.printColorAdjust || cs.webkitPrintColorAdjust; }));
+    const adjust = await printColorAdjust(page.locator('.view-legend, .view-legend .swatch, .tag, .slider-track input'));
     expect(adjust.length).toBeGreaterThan(10);
     expect(adjust.every((a) => a === 'exact'), adjust.join()).toBe(true);
   });
