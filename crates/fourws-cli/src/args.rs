@@ -237,8 +237,11 @@ impl Parsed {
         let Some(text) = self.text(name) else {
             return Ok(None);
         };
-        match text.trim().parse::<usize>() {
+        let digits = text.trim();
+        match digits.parse::<usize>() {
             Ok(n) if n >= 1 => Ok(Some(n)),
+            // More than any run has samples: keep only the first, as any count past the last would.
+            Err(e) if *e.kind() == std::num::IntErrorKind::PosOverflow => Ok(Some(usize::MAX)),
             _ => Err(usage(format!("{name} {text} is not a whole number ≥ 1"))),
         }
     }

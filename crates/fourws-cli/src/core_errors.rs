@@ -40,8 +40,14 @@ pub fn input_error(args: &Parsed, e: Error) -> Failure {
             }
         }
         Error::NonFinite { t_s, state } => Failure::Run(format!(
-            "the state became non-finite ({state}) at t = {} s: the run was stopped; reduce --dt or bring the inputs back into the model's range",
-            time(t_s)
+            "the state became non-finite ({state}) at t = {} s: the run was stopped; {}",
+            time(t_s),
+            // The adaptive method chooses its own steps: there, the model itself diverged.
+            if adaptive(args) {
+                "bring the inputs back into the model's range"
+            } else {
+                "reduce --dt or bring the inputs back into the model's range"
+            }
         )),
         Error::Singular { t_s } => Failure::Run(format!(
             "the acceleration system became singular at t = {} s: the run was stopped; check the masses and inertias, or reduce --dt if the run diverged",
@@ -51,8 +57,15 @@ pub fn input_error(args: &Parsed, e: Error) -> Failure {
             "the adaptive step fell below its floor at t = {} s: the run was stopped; loosen --rtol / --atol",
             time(t_s)
         )),
+        // The inputs were valid; the solver found no turn: a failed computation, not a usage error.
+        Error::NoSteadyState { .. } => Failure::Run(e.to_string()),
         _ => usage(e.to_string()),
     }
+}
+
+/// Whether the run is adaptive (`--method dopri5`, or implied by a tolerance).
+fn adaptive(args: &Parsed) -> bool {
+    args.text("--method") == Some("dopri5") || args.has("--rtol") || args.has("--atol")
 }
 
 /// A simulated time for messages: the sample grid's value without float noise (0.35, not 0.35000000000000003).

@@ -62,11 +62,23 @@ pub fn exit_on_write_error(e: io::Error) -> ! {
     std::process::exit(Failure::from(e).report() as i32)
 }
 
-/// Messages are promised to be one line: fold any newline a library put in.
+/// Longest word of a message shown whole: a longer one is a value echoed from the input (a
+/// table cell, an option's value) and is cut, so that a bad 100 kB line is not printed back.
+const WORD_MAX: usize = 240;
+
+/// Messages are promised to be one line: fold any newline a library put in; cut echoed words
+/// longer than [`WORD_MAX`] characters.
 fn one_line(m: &str) -> String {
     m.split(['\n', '\r'])
         .map(str::trim)
         .filter(|s| !s.is_empty())
+        .collect::<Vec<_>>()
+        .join(" ")
+        .split(' ')
+        .map(|w| match w.char_indices().nth(WORD_MAX) {
+            Some((cut, _)) => format!("{}… ({} characters)", &w[..cut], w.chars().count()),
+            None => w.to_string(),
+        })
         .collect::<Vec<_>>()
         .join(" ")
 }

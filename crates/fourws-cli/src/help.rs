@@ -40,8 +40,10 @@ Examples:
 
 Conventions: SI units; angles in degrees on the command line, radians in the output; body axes
 x forward, y right, z down (SAE); positive steer, yaw rate r and ay mean a right turn.
-Exit status: 0 success; 1 the run failed (state became non-finite, no steady turn found,
-output not writable); 2 bad command line or input file. Errors are one line on stderr.
+Exit status: 0 success; 1 the run failed (state became non-finite, RK4's step became unstable
+at a speed the run reached, no steady turn found, output not writable); 2 bad command line or
+input file (including an RK4 --dt past its stability limit for the car). Errors are one line
+on stderr; a run that leaves a car's range adds a warning line for each thing it did.
 ",
         version = env!("CARGO_PKG_VERSION")
     )

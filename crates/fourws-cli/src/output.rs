@@ -5,9 +5,10 @@
 //! byte. JSON is one object, a sample per line:
 //! `{"channels":[{"name","unit","doc"},...],"samples":[[...],...],"summary":{...}}`, each value
 //! printed exactly as in the CSV (shortest round-trip form) except that non-finite values
-//! (the radius `inf` of straight running) are `null`, which JSON can hold.
+//! (the radius `inf` of straight running) are `null`, which JSON can hold. A failed run's object
+//! ends with `"error"` instead of `"summary"`.
 
-use crate::failure::{usage, Failure};
+use crate::failure::Failure;
 use fourws_core::{csv, Sample, CHANNELS};
 use std::fmt::Write as _;
 use std::io::{self, BufWriter, Write};
@@ -25,14 +26,24 @@ pub enum Format {
 pub fn open(path: Option<&str>) -> Result<BufWriter<Box<dyn Write>>, Failure> {
     let inner: Box<dyn Write> = match path {
         None | Some("-") => Box::new(io::stdout().lock()),
+        // Exit status 1, as for any output that cannot be written (the README's list).
         Some(p) => Box::new(std::fs::File::create(p).map_err(|e| {
-            usage(format!(
+            Failure::Run(format!(
                 "--out {p}: cannot create the file: {}",
                 crate::tables::io_reason(&e)
             ))
         })?),
     };
     Ok(BufWriter::with_capacity(1 << 16, inner))
+}
+
+/// Whether `out` (the `--out` path) names the same existing file as `input`: writing would
+/// destroy an input of the run.
+pub fn same_file(out: &str, input: &str) -> bool {
+    match (std::fs::canonicalize(out), std::fs::canonicalize(input)) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    }
 }
 
 /// Writes `text` to stdout (help, listings, reports); a closed pipe ends quietly.
@@ -114,8 +125,13 @@ impl Sink {
         self.out.flush()
     }
 
-    /// Flushes what was written before a failed run stopped (incomplete JSON stays incomplete).
-    pub fn abandon(mut self) -> io::Result<()> {
+    /// Ends the stream of a failed run: the CSV rows up to the failure stay as they are; the
+    /// JSON object is closed with an `"error"` in place of the `summary`, so that it still parses.
+    pub fn abandon(&mut self, error: &str) -> io::Result<()> {
+        if self.format == Format::Json {
+            let error = serde_json::to_string(error).map_err(io::Error::other)?;
+            write!(self.out, "\n],\n\"error\":{error}}}\n")?;
+        }
         self.out.flush()
     }
 }

@@ -57,6 +57,7 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
         return output::print(&help::command_help("steady", args.flags()));
     }
     let vehicle = vehicle::build(&args)?;
+    args.only_with("--engine", false, "fourws simulate --mode throttle or track: a steady turn holds its speed, so no engine torque law acts")?;
     let p = &vehicle.params;
     let speed = args.number("--speed")?.unwrap_or(DEFAULT_SPEED_M_S);
     if !(p.standstill_blend_m_s..=SPEED_MAX_M_S).contains(&speed) {
@@ -156,8 +157,15 @@ impl Report<'_> {
         self.vehicle.params.gravity_m_s2
     }
 
+    /// (r − r_linear)/r_linear; NaN (null in JSON, no comparison in the text) when the linear
+    /// model does not turn: straight ahead, or Kl = 1, where its r is zero to rounding.
     fn linear_difference(&self) -> f64 {
-        (self.st.r_rad_s - self.st.linear_r_rad_s) / self.st.linear_r_rad_s
+        let st = &self.st;
+        let scale = st.u_m_s * self.amplitude.to_radians().abs() / self.vehicle.params.wheelbase_m();
+        if st.linear_r_rad_s.abs() <= 1e-9 * scale {
+            return f64::NAN;
+        }
+        (st.r_rad_s - st.linear_r_rad_s) / st.linear_r_rad_s
     }
 
     fn text(&self) -> String {
@@ -179,14 +187,13 @@ impl Report<'_> {
         };
         let mut s = String::new();
         s.push_str(&help::wrap(&format!(
-            "Steady turn at {} m/s, front steer {}° ({} rad), Kl {}, rear steer {}°; hold mode; preset {}{}, tyre {}, aero {}",
+            "Steady turn at {} m/s, front steer {}° ({} rad), Kl {}, rear steer {}°; hold mode; preset {}, tyre {}, aero {}",
             sig(st.u_m_s, 6),
             sig(self.amplitude, 6),
             sig(self.amplitude.to_radians(), 6),
             kl_text,
             sig(self.kl * self.amplitude, 6),
-            self.vehicle.preset.name(),
-            self.vehicle.params_file.as_ref().map(|f| format!(" + {f}")).unwrap_or_default(),
+            self.vehicle.origin(),
             p.tyre_model.name(),
             p.aero_model.name(),
         ), 0, 2));
@@ -276,13 +283,15 @@ impl Report<'_> {
                 sig(d.abs() * 100.0, 3),
                 if d < 0.0 { "below" } else { "above" }
             )
+        } else if self.amplitude != 0.0 {
+            " (it does not turn: with Kl = 1 the rear wheels steer as far as the front, so the linear car slides sideways without yawing)".to_string()
         } else {
             String::new()
         };
         s.push_str(&help::wrap(
             &format!(
                 "Linear bicycle model (MODEL.md §8 c1) at the same inputs: r = {} rad/s{}.",
-                sig(st.linear_r_rad_s, 6),
+                sig(if self.linear_difference().is_finite() { st.linear_r_rad_s } else { 0.0 }, 6),
                 cmp
             ),
             0,

@@ -1,5 +1,7 @@
 //! The vehicle a command runs: `--preset` as the base, then `--params FILE.json`, then each
-//! `--set NAME=VALUE`, then `--tyre`, `--aero`, `--engine`; checked by `Params::validate`.
+//! `--set NAME=VALUE`, then `--tyre`, `--aero`, `--engine`. Each value is range-checked where it
+//! is read; the rules between parameters (`Params::validate`) are checked once, on the result,
+//! so the order of the settings never matters.
 //!
 //! A parameter file is a JSON object of `Params` fields, exactly what `fourws params` prints;
 //! keys it leaves out keep the preset's values, unknown keys are rejected with their line.
@@ -22,6 +24,8 @@ pub struct Vehicle {
     pub preset: Preset,
     /// The `--params` file, if any.
     pub params_file: Option<String>,
+    /// The `--set NAME=VALUE` assignments, as given.
+    pub sets: Vec<String>,
 }
 
 /// Where a run's vehicle came from, as the JSON summaries (`simulate --summary`, `steady --json`)
@@ -30,18 +34,34 @@ pub struct Vehicle {
 pub struct VehicleSummary<'a> {
     preset: &'static str,
     params_file: Option<&'a str>,
+    /// The `--set` assignments, in order (empty: none).
+    set: &'a [String],
     tyre_model: &'static str,
     aero_model: &'static str,
     engine_model: &'static str,
 }
 
 impl Vehicle {
+    /// Where the vehicle came from, for a one-line report: `paper`, `paper + car.json`,
+    /// `damped + --set h_m=0.3`.
+    pub fn origin(&self) -> String {
+        let mut o = self.preset.name().to_string();
+        if let Some(f) = &self.params_file {
+            o += &format!(" + {f}");
+        }
+        for s in &self.sets {
+            o += &format!(" + --set {s}");
+        }
+        o
+    }
+
     /// The vehicle as the JSON summaries name it.
     pub fn summary(&self) -> VehicleSummary<'_> {
         let p = &self.params;
         VehicleSummary {
             preset: self.preset.name(),
             params_file: self.params_file.as_deref(),
+            set: &self.sets,
             tyre_model: p.tyre_model.name(),
             aero_model: p.aero_model.name(),
             engine_model: p.engine_model.name(),
@@ -71,7 +91,7 @@ pub fn flags() -> Vec<Flag> {
         Flag::new(GROUP, "--aero", "LAW", "drag law: quadratic = ½ρ·Cx·Ax·u|u|; paper_linear = ½ρ·Cx·Ax·u as eq. (23) prints it")
             .allowed(choices(&AEROS))
             .default("the preset's (quadratic)"),
-        Flag::new(GROUP, "--engine", "LAW", "engine torque law for --mode throttle: constant = throttle × engine_torque_nm; curve = the power curve of eqs. (30)–(31)")
+        Flag::new(GROUP, "--engine", "LAW", "engine torque law of simulate's --mode throttle and track: constant = throttle × engine_torque_nm; curve = the power curve of eqs. (30)–(31)")
             .allowed(choices(&ENGINES))
             .default("the preset's (constant)"),
     ]
@@ -110,8 +130,20 @@ pub fn build(args: &Parsed) -> Result<Vehicle, Failure> {
     if let Some(path) = &params_file {
         params = read_params_file(path, params)?;
     }
-    for assignment in args.all("--set") {
+    let sets: Vec<String> = args.all("--set").map(str::to_string).collect();
+    for assignment in &sets {
         apply_set(&mut params, assignment)?;
+    }
+    let laws = [("--tyre", "tyre_model"), ("--aero", "aero_model"), ("--engine", "engine_model")];
+    for (flag, field) in laws {
+        if let Some(s) = sets.iter().find(|s| s.split_once('=').is_some_and(|(n, _)| n.trim() == field)) {
+            if args.has(flag) {
+                return Err(usage(format!(
+                    "{flag} and --set {s} cannot be combined: both choose the {}",
+                    field.replace('_', " ")
+                )));
+            }
+        }
     }
     if let Some(t) = args.choice("--tyre", &TYRES)? {
         params.tyre_model = t;
@@ -122,11 +154,23 @@ pub fn build(args: &Parsed) -> Result<Vehicle, Failure> {
     if let Some(e) = args.choice("--engine", &ENGINES)? {
         params.engine_model = e;
     }
-    params.validate().map_err(|e| usage(e.to_string()))?;
+    params.validate().map_err(|e| {
+        // Say where the values came from when more than the file could have set them.
+        match (&params_file, sets.is_empty()) {
+            (Some(path), true) => usage(format!("--params {path}: {e}")),
+            (None, true) => usage(e.to_string()),
+            _ => {
+                let mut from: Vec<String> = params_file.iter().map(|f| format!("--params {f}")).collect();
+                from.extend(sets.iter().map(|s| format!("--set {s}")));
+                usage(format!("{e} (with {})", from.join(", ")))
+            }
+        }
+    })?;
     Ok(Vehicle {
         params,
         preset,
         params_file,
+        sets,
     })
 }
 
@@ -161,7 +205,7 @@ fn apply_set(params: &mut Params, assignment: &str) -> Result<(), Failure> {
             suggest(name)
         )));
     }
-    params.validate().map_err(|e| err(e.to_string()))
+    Ok(())
 }
 
 /// `; did you mean "x"?` for a near miss of a parameter name.
@@ -189,6 +233,8 @@ fn suggest(name: &str) -> String {
 }
 
 /// Reads a parameter file over `base`. Every problem names the file, the field and its line.
+/// The rules between parameters are left to the caller, which checks them once everything
+/// else on the command line is applied.
 pub fn read_params_file(path: &str, base: Params) -> Result<Params, Failure> {
     let err = |m: String| usage(format!("--params {path}: {m}"));
     let text = std::fs::read_to_string(path).map_err(|e| err(crate::tables::io_reason(&e)))?;
@@ -231,10 +277,7 @@ pub fn read_params_file(path: &str, base: Params) -> Result<Params, Failure> {
         check_field(key, value).map_err(|m| err(format!("{m}{at}")))?;
         merged.insert(key.clone(), value.clone());
     }
-    let params: Params =
-        serde_json::from_value(Value::Object(merged)).map_err(|e| err(json_reason(&e)))?;
-    params.validate().map_err(|e| err(e.to_string()))?;
-    Ok(params)
+    serde_json::from_value(Value::Object(merged)).map_err(|e| err(json_reason(&e)))
 }
 
 /// Type and range of one field, with a message naming it.

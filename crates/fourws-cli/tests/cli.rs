@@ -445,10 +445,6 @@ fn bad_command_lines_are_one_line_naming_the_option() {
             "--kl-schedule /nonexistent/kl.csv",
         ),
         (
-            &["simulate", "--out", "/nonexistent/dir/out.csv"],
-            "--out /nonexistent/dir/out.csv",
-        ),
-        (
             &["steady", "--speed", "0"],
             "--speed 0 is outside the allowed range [2, 60]",
         ),
@@ -543,17 +539,10 @@ fn bad_files_are_one_line_naming_the_file_and_line() {
 
 #[test]
 fn a_diverging_run_fails_with_status_1_naming_the_time() {
-    // The standstill relaxation (τ = 5 ms) is far too stiff for 50 ms RK4 steps.
+    // Full opposite-phase rear steer at 40° and 30 m/s: the car spins up until the state
+    // overflows (a stable step: the linearised check passes, the non-linear run diverges).
     let o = fourws(&[
-        "simulate",
-        "--speed",
-        "1",
-        "--input",
-        "constant",
-        "--set",
-        "kinematic_relax_s=0.005",
-        "--dt",
-        "0.05",
+        "simulate", "--input", "step", "--amplitude-deg", "40", "--speed", "30", "--kl", "-1", "--tyre", "saturate",
     ]);
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{err}");
@@ -561,7 +550,7 @@ fn a_diverging_run_fails_with_status_1_naming_the_time() {
         err.starts_with("error: ") && err.matches('\n').count() == 1,
         "{err}"
     );
-    assert!(err.contains("at t = 0.35 s"), "{err}");
+    assert!(err.contains("non-finite (u_m_s) at t = 0.687 s"), "{err}");
     assert!(err.contains("--dt"), "{err}");
     // The samples before the failure were written.
     let rows = stdout(&o).lines().count();

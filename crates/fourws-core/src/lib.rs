@@ -35,6 +35,7 @@ mod math;
 pub mod params;
 pub mod run;
 pub mod scenario;
+pub mod stability;
 pub mod standstill;
 pub mod state;
 pub mod steady;

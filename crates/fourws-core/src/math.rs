@@ -90,6 +90,14 @@ pub(crate) fn hypot(x: f64, y: f64) -> f64 {
     let (hy, ly) = sq(y);
     z * sqrt(ly + lx + hy + hx)
 }
+pub(crate) fn ln(x: f64) -> f64 {
+    libm::log(x)
+}
+
+pub(crate) fn exp(x: f64) -> f64 {
+    libm::exp(x)
+}
+
 #[inline]
 pub(crate) fn pow(x: f64, y: f64) -> f64 {
     libm::pow(x, y)

@@ -5,7 +5,9 @@
 
 mod flags;
 mod setup;
+mod step_check;
 mod summary;
+mod warnings;
 
 pub use flags::flags;
 
@@ -15,6 +17,7 @@ use crate::output::{self, Sink};
 use crate::{args, help};
 use fourws_core::{run, Inputs, State};
 use setup::Setup;
+use std::io::Write as _;
 
 /// Initial forward speed when `--speed` is not given, m/s (MODEL.md §6).
 pub const DEFAULT_SPEED_M_S: f64 = 20.0;
@@ -28,6 +31,19 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
         return output::print(&help::command_help("simulate", args.flags()));
     }
     let setup = Setup::from_args(&args)?;
+    if let Some(out) = &setup.out {
+        let inputs = [("--params", setup.vehicle.params_file.as_deref()), ("--table", setup.table_file.as_deref()), ("--kl-schedule", setup.rear_file.as_deref())];
+        for (flag, path) in inputs {
+            if path.is_some_and(|p| output::same_file(out, p)) {
+                return Err(crate::failure::usage(format!(
+                    "--out {out} is the {flag} file: writing the output would overwrite the run's input; choose another --out"
+                )));
+            }
+        }
+    }
+    let mut step_check = step_check::StepCheck::before_run(&setup)?;
+    let (t_col, u_col) = (column("t"), column("u"));
+    let mut watch = warnings::Watch::new(&setup.vehicle.params);
     let writer = output::open(setup.out.as_deref())?;
     let mut sink = Sink::start(writer, setup.format)?;
     let base = Inputs {
@@ -46,23 +62,58 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
                 // The callback cannot return an error; stop the run here (quietly on a closed pipe).
                 exit_on_write_error(e)
             }
+            watch.sample(s);
+            if let Some(check) = &mut step_check {
+                if let Err(f) = check.during_run(s[t_col], s[u_col]) {
+                    // As above: the run stops here, with what it wrote so far.
+                    stop_run(&mut sink, f, setup.out.as_deref())
+                }
+            }
         },
     );
     match result {
         Ok(summary) => {
-            let summary = setup.summary(&summary, sink.rows());
+            let warnings = watch.warnings();
+            let summary = setup.summary(&summary, sink.rows(), &warnings);
             sink.finish(&summary)?;
+            // After the output, so that a reader of both streams sees them last.
+            let mut err = std::io::stderr().lock();
+            for w in &warnings {
+                let _ = writeln!(err, "warning: {w}");
+            }
             Ok(())
         }
         Err(e) => {
-            let rows = sink.rows();
-            sink.abandon()?;
-            Err(match (input_error(&args, e), &setup.out) {
-                (Failure::Run(m), Some(path)) => {
-                    Failure::Run(format!("{m} ({rows} samples up to then are in {path})"))
-                }
-                (f, _) => f,
-            })
+            let failure = input_error(&args, e);
+            Err(close_failed(&mut sink, failure, setup.out.as_deref()))
         }
     }
+}
+
+/// Sample column of a channel.
+fn column(name: &str) -> usize {
+    fourws_core::CHANNELS.iter().position(|c| c.name == name).unwrap_or(0)
+}
+
+/// Ends the output of a failed run (the JSON closed with its error) and says where the samples
+/// up to the failure are.
+fn close_failed(sink: &mut Sink, failure: Failure, out: Option<&str>) -> Failure {
+    let message = match &failure {
+        Failure::Usage(m) | Failure::Run(m) => m.clone(),
+        Failure::Quiet => String::new(),
+    };
+    let rows = sink.rows();
+    if let Err(e) = sink.abandon(&message) {
+        return Failure::from(e);
+    }
+    match (failure, out) {
+        (Failure::Run(m), Some(path)) => Failure::Run(format!("{m} ({rows} samples up to then are in {path})")),
+        (f, _) => f,
+    }
+}
+
+/// Stops a run from inside its sample callback, which cannot return: closes the output, reports
+/// the failure and exits with its status.
+fn stop_run(sink: &mut Sink, failure: Failure, out: Option<&str>) -> ! {
+    std::process::exit(close_failed(sink, failure, out).report() as i32)
 }

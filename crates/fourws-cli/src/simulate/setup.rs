@@ -52,6 +52,15 @@ impl Setup {
         };
         inputs.validate().map_err(|e| input_error(args, e))?;
         let config = config(args)?;
+        // A setting that has no effect is an error (the help's rule), as for the scenario settings.
+        let engine_acts = matches!(longitudinal, Longitudinal::Throttle { .. } | Longitudinal::Track { .. });
+        args.only_with("--engine", engine_acts, "--mode throttle or track (in hold and brake modes no engine torque acts)")?;
+        if scenario.kind == ScenarioKind::None {
+            for flag in ["--kl", "--kl-schedule"] {
+                args.only_with(flag, false, "a run that steers: with --input none, δf = 0, so δr = Kl·δf is 0 too")?;
+            }
+        }
+        check_steps_per_period(&scenario, &config)?;
         let out = args.text("--out").map(str::to_string);
         let inferred = match &out {
             Some(p) if p.to_ascii_lowercase().ends_with(".json") => Format::Json,
@@ -102,6 +111,30 @@ fn scenario(args: &Parsed) -> Result<(Scenario, Option<String>), Failure> {
     }
     sc.validate().map_err(|e| input_error(args, e))?;
     Ok((sc, table_file))
+}
+
+/// Fewest RK4 steps per period of a sine input: below this its stages sample the steering too
+/// sparsely to follow it (at a whole number of periods per step every stage sees the same phase,
+/// and the car drives straight).
+const STEPS_PER_PERIOD_MIN: f64 = 4.0;
+
+/// Rejects a sine input that the fixed RK4 step cannot resolve.
+fn check_steps_per_period(sc: &Scenario, config: &RunConfig) -> Result<(), Failure> {
+    if sc.kind != ScenarioKind::Sine || config.method != Method::Rk4 {
+        return Ok(());
+    }
+    let steps = 1.0 / (sc.frequency_hz * config.dt_s);
+    if steps >= STEPS_PER_PERIOD_MIN {
+        return Ok(());
+    }
+    Err(usage(format!(
+        "--frequency {} with --dt {} is {} RK4 steps per period of the steering, fewer than the {} it needs to follow a sine; use --dt {} or less, or --method dopri5",
+        crate::numfmt::sig(sc.frequency_hz, 6),
+        crate::numfmt::sig(config.dt_s, 6),
+        crate::numfmt::sig(steps, 3),
+        STEPS_PER_PERIOD_MIN,
+        crate::numfmt::sig(1.0 / (STEPS_PER_PERIOD_MIN * sc.frequency_hz), 3),
+    )))
 }
 
 /// `--kl` or `--kl-schedule`.

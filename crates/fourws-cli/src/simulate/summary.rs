@@ -7,8 +7,8 @@ use fourws_core::{Longitudinal, Method, RearSteer, RunSummary, State};
 use serde::Serialize;
 
 impl Setup {
-    /// The summary of a finished run that wrote `rows` samples.
-    pub fn summary(&self, s: &RunSummary, rows: u64) -> Summary<'_> {
+    /// The summary of a finished run that wrote `rows` samples, with its warnings.
+    pub fn summary<'a>(&'a self, s: &RunSummary, rows: u64, warnings: &'a [String]) -> Summary<'a> {
         let sc = &self.scenario;
         let used = |flag: &str| scenario_settings::used_by(sc.kind).contains(&flag);
         let setting = |flag: &str| {
@@ -87,6 +87,7 @@ impl Setup {
             accepted_steps: s.accepted,
             rejected_steps: s.rejected,
             final_state: s.final_state,
+            warnings,
         }
     }
 }
@@ -106,6 +107,8 @@ pub struct Summary<'a> {
     accepted_steps: u64,
     rejected_steps: u64,
     final_state: State,
+    /// What the run did that no car does (empty: nothing); also printed on stderr.
+    warnings: &'a [String],
 }
 
 #[derive(Serialize)]

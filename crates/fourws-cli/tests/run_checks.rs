@@ -1,0 +1,207 @@
+//! What `fourws simulate` and `fourws steady` check beyond each option's range: an RK4 step past
+//! its stability limit, a sine the step cannot follow, settings without effect, rules between
+//! parameters (whatever the order they are set in), runs that leave a car's range; and how
+//! their results are recorded (exit statuses, the JSON of a failed run, the `--set` overrides).
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn fourws(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_fourws")).args(args).output().expect("the binary runs")
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8(bytes.to_vec()).expect("UTF-8")
+}
+
+/// Runs a command that must fail with `status`, one line on stderr naming every needle.
+fn fails(args: &[&str], status: i32, needles: &[&str]) -> Output {
+    let o = fourws(args);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(status), "fourws {args:?}: {err}");
+    assert!(err.starts_with("error: ") && err.matches('\n').count() == 1, "fourws {args:?}: {err}");
+    for n in needles {
+        assert!(err.contains(n), "fourws {args:?}: {err:?} does not say {n:?}");
+    }
+    o
+}
+
+/// Runs a command that must succeed without a word on stderr; returns stdout.
+fn ok(args: &[&str]) -> String {
+    let o = fourws(args);
+    assert!(o.status.success() && o.stderr.is_empty(), "fourws {args:?}: {}", text(&o.stderr));
+    text(&o.stdout)
+}
+
+/// The last value of a CSV column.
+fn last(csv: &str, name: &str) -> f64 {
+    let mut lines = csv.lines();
+    let col = lines.next().unwrap().split(',').position(|c| c == name).expect("column");
+    let row = lines.last().expect("a row");
+    row.split(',').nth(col).unwrap().parse().unwrap()
+}
+
+fn scratch(name: &str, contents: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("fourws-run-checks");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, contents).unwrap();
+    path
+}
+
+#[test]
+fn rk4_step_past_its_stability_limit_is_refused_with_a_step_that_works() {
+    // At 2 m/s the tyres' sway and yaw damping is the fastest: 50 ms RK4 steps there turned a
+    // right steer into a left turn (r = −0.080 rad/s for +0.026), with exit status 0.
+    let base = ["simulate", "--speed", "2", "--input", "step"];
+    let o = fails(&[&base[..], &["--dt", "0.05"]].concat(), 2, &["--dt 0.05 is too long a step for RK4", "at 2 m/s", "use --dt 0.03 or less"]);
+    assert!(o.stdout.is_empty());
+    let fine = last(&ok(&[&base[..], &["--dt", "0.001"]].concat()), "r");
+    let offered = last(&ok(&[&base[..], &["--dt", "0.03"]].concat()), "r");
+    assert!(fine > 0.0 && (offered - fine).abs() < 1e-3 * fine, "r at the offered step {offered}, at 1 ms {fine}");
+
+    // Stiff tyres at 20 m/s: the car spun (r = −29 rad/s) at 50 ms.
+    let stiff = ["simulate", "--set", "c1_front_n_per_rad=1000000", "--set", "c1_rear_n_per_rad=1000000"];
+    fails(&[&stiff[..], &["--dt", "0.05"]].concat(), 2, &["at 20 m/s", "grow without bound", "use --dt 0.015 or less"]);
+    let fine = last(&ok(&[&stiff[..], &["--dt", "0.001"]].concat()), "r");
+    let offered = last(&ok(&[&stiff[..], &["--dt", "0.015"]].concat()), "r");
+    assert!((offered - fine).abs() < 1e-3 * fine.abs(), "r at the offered step {offered}, at 1 ms {fine}");
+
+    // The adaptive method picks its own steps: not checked.
+    ok(&[&base[..], &["--dt", "0.05", "--method", "dopri5"]].concat());
+}
+
+#[test]
+fn stable_steps_pass_the_step_check() {
+    for (speed, dt) in [("3", "0.05"), ("20", "0.05"), ("40", "0.05"), ("2", "0.02"), ("0", "0.05"), ("60", "0.001")] {
+        ok(&["simulate", "--speed", speed, "--dt", dt, "--input", "step"]);
+    }
+    // Speeding up through the blend at a step stable everywhere.
+    ok(&["simulate", "--speed", "0", "--mode", "track", "--target-speed", "20", "--dt", "0.02", "--duration", "20"]);
+}
+
+#[test]
+fn rk4_step_unstable_at_a_speed_the_run_reaches_stops_the_run_there() {
+    // Braking from 20 m/s, where 50 ms is stable, down through 2 m/s, where it is not.
+    let run = ["simulate", "--speed", "20", "--mode", "brake", "--brake-torque", "2000", "--input", "constant", "--format", "json"];
+    let o = fails(&[&run[..], &["--dt", "0.05"]].concat(), 1, &["RK4's step --dt 0.05 is unstable at u = ", "reached at t = ", "the run was stopped there", "use --dt 0.03 or less"]);
+    // The samples up to there are kept, in JSON that still parses, with the error in it.
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).expect("the JSON of a stopped run parses");
+    let samples = doc["samples"].as_array().unwrap();
+    assert!(samples.len() > 10 && doc["error"].as_str().unwrap().contains("unstable at u = "));
+    assert!(doc.get("summary").is_none());
+    let u_last = samples.last().unwrap()[4].as_f64().unwrap();
+    assert!(u_last > 1.0 && u_last < 3.0, "stopped at u = {u_last}");
+    // At the step offered the car brakes to rest.
+    let doc: serde_json::Value = serde_json::from_str(&ok(&[&run[..], &["--dt", "0.03"]].concat())).unwrap();
+    let u: Vec<f64> = doc["samples"].as_array().unwrap().iter().map(|s| s[4].as_f64().unwrap()).collect();
+    assert!(u.windows(2).all(|w| w[1] <= w[0] + 1e-12) && *u.last().unwrap() < 0.01, "u ends at {:?}", u.last());
+}
+
+#[test]
+fn a_sine_the_step_cannot_follow_is_refused() {
+    // 20 Hz at 50 ms: every stage sat on a zero crossing and the car drove straight.
+    fails(&["simulate", "--input", "sine", "--frequency", "20", "--dt", "0.05", "--t0", "0"], 2, &["--frequency 20 with --dt 0.05 is 1 RK4 steps per period", "use --dt 0.0125 or less"]);
+    ok(&["simulate", "--input", "sine", "--frequency", "20", "--dt", "0.0125", "--t0", "0", "--duration", "1"]);
+    ok(&["simulate", "--input", "sine", "--frequency", "20", "--dt", "0.05", "--t0", "0", "--duration", "1", "--method", "dopri5"]);
+}
+
+#[test]
+fn settings_without_effect_are_errors() {
+    fails(&["simulate", "--engine", "curve"], 2, &["--engine applies only to --mode throttle or track"]);
+    fails(&["simulate", "--mode", "brake", "--brake-torque", "10", "--engine", "curve"], 2, &["--engine applies only to"]);
+    fails(&["steady", "--engine", "curve"], 2, &["--engine applies only to fourws simulate"]);
+    let dir = std::env::temp_dir().join("fourws-run-checks-figures");
+    fails(&["figures", "--engine", "curve", "--out", dir.to_str().unwrap()], 2, &["--engine applies only to"]);
+    assert!(!dir.exists(), "nothing was written");
+    fails(&["simulate", "--input", "none", "--kl", "0.5"], 2, &["--kl applies only to a run that steers"]);
+    fails(&["simulate", "--input", "none", "--kl-schedule", "zero_sideslip"], 2, &["--kl-schedule applies only to"]);
+    ok(&["simulate", "--throttle", "0.5", "--engine", "curve", "--duration", "1"]);
+    ok(&["simulate", "--target-speed", "25", "--engine", "curve", "--duration", "1"]);
+}
+
+#[test]
+fn parameter_rules_are_checked_on_the_final_set_whatever_the_order() {
+    // h_m may not exceed hsg_m: raising both used to fail when h_m came first.
+    for sets in [["h_m=0.7", "hsg_m=0.8"], ["hsg_m=0.8", "h_m=0.7"]] {
+        let json = ok(&["params", "--format", "json", "--set", sets[0], "--set", sets[1]]);
+        let p: serde_json::Value = serde_json::from_str(&json).unwrap();
+        assert_eq!((p["h_m"].as_f64(), p["hsg_m"].as_f64()), (Some(0.7), Some(0.8)), "{sets:?}");
+    }
+    let file = scratch("h.json", r#"{"h_m": 0.7}"#);
+    ok(&["params", "--params", file.to_str().unwrap(), "--set", "hsg_m=0.8"]);
+    // Alone, the file's value still breaks the rule, and the message says where it came from.
+    fails(&["params", "--params", file.to_str().unwrap()], 2, &["--params", "h_m", "hsg_m"]);
+    fails(&["params", "--set", "h_m=0.7"], 2, &["hsg_m", "(with --set h_m=0.7)"]);
+    fails(&["params", "--tyre", "saturate", "--set", "tyre_model=paper"], 2, &["--tyre and --set tyre_model=paper cannot be combined"]);
+}
+
+#[test]
+fn run_records_name_the_set_overrides() {
+    let o = fourws(&["simulate", "--duration", "0.01", "--set", "mass_sprung_kg=1300", "--format", "json"]);
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(doc["summary"]["vehicle"]["set"], serde_json::json!(["mass_sprung_kg=1300"]));
+    assert_eq!(doc["summary"]["warnings"], serde_json::json!([]));
+    let report = ok(&["steady", "--set", "mass_sprung_kg=1300"]);
+    let words = report.split_whitespace().collect::<Vec<_>>().join(" "); // the report is wrapped
+    assert!(words.contains("preset paper + --set mass_sprung_kg=1300,"), "{report}");
+    let doc: serde_json::Value = serde_json::from_str(&ok(&["steady", "--set", "mass_sprung_kg=1300", "--format", "json"])).unwrap();
+    assert_eq!(doc["inputs"]["set"], serde_json::json!(["mass_sprung_kg=1300"])); // the vehicle is flattened into the inputs
+}
+
+#[test]
+fn steady_exit_statuses_and_the_comparison_at_kl_1() {
+    // No turn found is a failed computation (1), as the README and the help say; it was 2.
+    fails(&["steady", "--amplitude-deg", "68", "--speed", "60", "--kl", "-1"], 1, &["no steady turn found"]);
+    // At Kl = 1 the linear car does not yaw: no percentage against a rounding error.
+    let report = ok(&["steady", "--kl", "1"]);
+    assert!(!report.contains('%') && report.contains("it does not turn"), "{report}");
+    let doc: serde_json::Value = serde_json::from_str(&ok(&["steady", "--kl", "1", "--format", "json"])).unwrap();
+    assert!(doc["linear_bicycle"]["relative_difference"].is_null());
+    let doc: serde_json::Value = serde_json::from_str(&ok(&["steady", "--kl", "0.3", "--format", "json"])).unwrap();
+    assert!(doc["linear_bicycle"]["relative_difference"].as_f64().unwrap().abs() < 0.05);
+}
+
+#[test]
+fn a_failed_json_run_still_parses_with_its_error() {
+    let o = fails(&["simulate", "--input", "step", "--amplitude-deg", "40", "--speed", "30", "--kl", "-1", "--tyre", "saturate", "--format", "json"], 1, &["non-finite"]);
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).expect("parses");
+    assert!(!doc["samples"].as_array().unwrap().is_empty());
+    assert!(doc["error"].as_str().unwrap().contains("non-finite"));
+}
+
+#[test]
+fn output_files_that_cannot_be_written_or_would_overwrite_an_input() {
+    fails(&["simulate", "--out", "/nonexistent/dir/out.csv"], 1, &["--out /nonexistent/dir/out.csv: cannot create the file"]);
+    let contents = r#"{"mass_sprung_kg": 1200}"#;
+    let file = scratch("car.json", contents);
+    let path = file.to_str().unwrap();
+    fails(&["simulate", "--params", path, "--out", path], 2, &["is the --params file"]);
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), contents, "the input is intact");
+}
+
+#[test]
+fn runs_beyond_a_car_warn_on_stderr_and_in_the_summary() {
+    // Full same-phase rear steer at the wide range's limits: the body flips, exit status 0.
+    let o = fourws(&["simulate", "--input", "step", "--amplitude-deg", "68.7549", "--speed", "60", "--kl", "1", "--format", "json"]);
+    assert!(o.status.success());
+    let err = text(&o.stderr);
+    for n in ["warning: a tyre's slip passed its peak slip angle", "warning: the car spun", "warning: the body rolled to"] {
+        assert!(err.contains(n), "{err}");
+    }
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(doc["summary"]["warnings"].as_array().unwrap().len(), 3);
+    // The paper's ramp stays in range: nothing to say.
+    ok(&["simulate"]);
+}
+
+#[test]
+fn odd_values_get_plain_answers() {
+    // A count past any run's length keeps the first sample, as any count past the last would.
+    let csv = ok(&["simulate", "--duration", "1", "--every", "99999999999999999999999"]);
+    assert_eq!(csv.lines().count(), 2);
+    // A 10 000-character value is not printed back whole.
+    let long = "9".repeat(10_000) + "x";
+    let o = fails(&["simulate", "--kl", &long], 2, &["--kl", "(10001 characters)"]);
+    assert!(o.stderr.len() < 600, "{} bytes", o.stderr.len());
+}
