@@ -241,6 +241,20 @@ test.describe('compare 2WS and 4WS', () => {
     watch.expectClean('the page opened with a bad address');
   });
 
+  test('a key given twice: the first counts, for every key alike, and the notice says so', async ({ page }) => {
+    // Regression: for steer the first value counted and for p.* the last, both silently, and
+    // p.mass_sprung_kg=1300&p.mass_sprung_kg=abc said "using the paper's 1160" while 1300 was used.
+    await open(page, '?steer=2&steer=abc&p.mass_sprung_kg=1300&p.mass_sprung_kg=abc&p.h_m=0.25&p.h_m=0.3');
+    const box = page.getByTestId('url-messages');
+    await expect(box).toBeVisible();
+    await expect(box).toContainText('steer is given 2 times; using the first (2)');
+    await expect(box).toContainText('p.mass_sprung_kg is given 2 times; using the first (1300)');
+    await expect(box).toContainText('p.h_m is given 2 times; using the first (0.25)');
+    await expect(box).not.toContainText('paper\'s 1160');
+    await expect(page.getByTestId('steer')).toHaveValue('2');
+    expect(await page.evaluate(() => [window.fourws.bridge.params.mass_sprung_kg, window.fourws.bridge.params.h_m])).toEqual([1300, 0.25]);
+  });
+
   test('the scenario CSV equals `fourws simulate` byte for byte', async ({ page }) => {
     test.setTimeout(600_000); // the CLI may need building
     const args = ['simulate', '--input', 'saw', '--kl', '0.3', '--speed', '20', '--duration', '2', '--dt', '0.001', '--amplitude-deg', '2', '--every', '10'];
@@ -296,8 +310,11 @@ test.describe('compare 2WS and 4WS', () => {
     await open(page);
     await page.getByTestId('compare').click();
     await page.waitForTimeout(500);
+    // One opening of the menu for the three: a download no longer closes it (its link's own
+    // synthetic click, outside the menu, did, so each image took an opening of its own).
+    await page.getByTestId('export-menu').click();
     for (const id of ['export-png-view', 'export-png-yaw', 'export-png-ay']) {
-      await page.getByTestId('export-menu').click();
+      await expect(page.locator('#export-menu'), `the menu is still open for ${id}`).toHaveAttribute('open', '');
       const { name, bytes } = await downloadOf(page, id);
       expect(name).toMatch(/\.png$/);
       expect([...bytes.subarray(0, 8)], `${id} starts with the PNG signature`).toEqual(PNG_MAGIC);
@@ -320,6 +337,41 @@ test.describe('compare 2WS and 4WS', () => {
         }, viewH);
         expect(share, 'share of the exported view that is the ground colour').toBeGreaterThan(0.5);
       }
+    }
+    // A click outside it still closes it.
+    await page.locator('.footer').click();
+    await expect(page.locator('#export-menu')).not.toHaveAttribute('open', '');
+  });
+
+  test('the top view\'s PNG carries the legend the page shows over the view, with one car as with several', async ({ page }) => {
+    // Regression: with one car the image had no legend at all (only the cars' colours were drawn,
+    // in compare mode), so its path, wheels, velocity and turn centre were unexplained.
+    // (In compare mode each car's path has its car's colour: no "path driven" entry.)
+    for (const [query, colours] of [['?steer=2&kl=-0.3', ['--trail', '--accent', '--vel', '--centre']],
+      ['?steer=2&compare=1&kls=-0.3,0,0.3', ['--accent', '--vel', '--centre', '--veh-0', '--veh-1', '--veh-2']]]) {
+      await open(page, query);
+      await page.waitForTimeout(500);
+      await page.getByTestId('export-menu').click();
+      const { bytes } = await downloadOf(page, 'export-png-view');
+      const { height: viewH } = await grabTopView(page);
+      await grabPng(page, bytes);
+      // The header above the view: its pixels of each legend colour (a swatch is 14 × 6 px or more).
+      const found = await page.evaluate(([viewH, colours]) => {
+        const { width, height, data } = window.pngPixels;
+        const root = getComputedStyle(document.documentElement);
+        const out = {};
+        for (const name of colours) {
+          const hex = root.getPropertyValue(name).trim();
+          const [r0, g0, b0] = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+          let n = 0;
+          for (let i = 0; i < (height - viewH) * width * 4; i += 4) {
+            if (Math.abs(data[i] - r0) < 3 && Math.abs(data[i + 1] - g0) < 3 && Math.abs(data[i + 2] - b0) < 3) n++;
+          }
+          out[name] = n;
+        }
+        return out;
+      }, [viewH, colours]);
+      for (const [name, n] of Object.entries(found)) expect(n, `${name} swatch in the header of ${query}`).toBeGreaterThanOrEqual(30);
     }
   });
 

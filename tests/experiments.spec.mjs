@@ -320,6 +320,32 @@ test('controls: speed, amplitude, car preset and an added Kl, by keyboard too; s
   watch.expectClean();
 });
 
+test('the address: each value it could not use is named, and the input note follows the amplitude', async ({ page, baseURL }) => {
+  // Regression: bad values and a ninth Kl were dropped without a word (the simulator names
+  // them), and the saw's note said "0 → +2° → −2° → 0" whatever the amplitude.
+  const watch = await watchPage(page, baseURL);
+  await page.goto('./experiments.html?input=xx&speed=abc&amp=1e9&preset=sporty&kl=0.1,0.2,0.4,0.5,0.6,0.7,abc');
+  await waitReady(page, watch, 'ramp');
+  const box = page.getByTestId('exp-url-messages');
+  await expect(box).toBeVisible();
+  for (const said of ['input="xx" is not one of ramp, saw, halfsaw; using ramp', 'speed="abc" is not a number from 5 to 40 m/s; using 20',
+    'amp="1e9" is not a number from 0.1 to 5°; using 2', 'preset="sporty" is not one of paper, damped; using paper',
+    'kl: at most 8 ratios are compared; "0.7" and any after it left out']) await expect(box).toContainText(said);
+  expect(await page.evaluate(() => window.fourwsExperiments.job)).toMatchObject({ input: 'ramp', speed: 20, amplitudeDeg: 2, kls: [-0.3, 0, 0.3, 0.1, 0.2, 0.4, 0.5, 0.6] });
+  await page.getByTestId('exp-url-messages-close').click();
+  await expect(box).toBeHidden();
+  // A clean address has nothing to say; the saw's note gives the amplitude in force.
+  await page.goto('./experiments.html?input=saw&amp=4');
+  await waitReady(page, watch, 'saw');
+  await expect(box).toBeHidden();
+  await expect(page.getByTestId('exp-input-note')).toContainText('one triangle 0 → +4° → −4° → 0 over 2 s');
+  await page.getByTestId('exp-amplitude').fill('2');
+  await page.getByTestId('exp-amplitude').press('Tab');
+  await waitReady(page, watch, 'saw');
+  await expect(page.getByTestId('exp-input-note')).toContainText('one triangle 0 → +2° → −2° → 0 over 2 s');
+  watch.expectClean();
+});
+
 test('moving the speed slider writes the address once the settings settle, not at every step', async ({ page, baseURL }) => {
   const watch = await watchPage(page, baseURL);
   await page.goto('./experiments.html?input=ramp&speed=20');

@@ -19,6 +19,7 @@ const TITLES = {
   2: /Vehicle spun/,
   3: /Stopped: the state became non-finite.*press Reset/,
   4: /no longer physical/,
+  5: /More grip than a road tyre has/,
 };
 
 async function setWide(page, on) {
@@ -59,6 +60,7 @@ async function expectBannerMatches(page, what) {
   expect(TITLES[code], `${what}: banner status ${b.status} (${b.title})`).toBeDefined();
   expect(b.title, `${what}: banner title for status ${code}`).toMatch(TITLES[code]);
   if (code === 4) expect(s.status, `${what}: the page's "no longer physical" only while the model says 0 or 1`).toBeLessThan(2);
+  else if (code === 5) expect(s.status, `${what}: the page's "more grip than a road tyre" only while the model says 0`).toBe(0);
   else expect(code, `${what}: banner status = the model's`).toBe(s.status);
   expect(b.detail.length, `${what}: the banner explains`).toBeGreaterThan(20);
   return code;
@@ -255,6 +257,25 @@ test.describe('the extremes', () => {
     expect(await simTime(page)).toBeGreaterThan(t0);
     await expectResetRecovers(page, 'spun in real frames', inputs);
     watch.expectClean('a spin-out in real frames');
+  });
+
+  test('a turn harder than a road tyre could hold is named, and the run goes on', async ({ page }) => {
+    // Regression: a 10° step at 40 m/s turned at 1.8 g, in the normal range, with no word: the
+    // paper's tyre has no friction limit (about 3.7 g for this car), and a student took the number.
+    await openPage(page, '?preset=step&amp=10&speed=40');
+    await page.evaluate(() => window.fourws.fastForward(3));
+    const ay = await page.evaluate(() => window.fourws.bridge.latest(window.fourws.bridge.ch.ay));
+    expect(ay, 'the model turns past 1 g here').toBeGreaterThan(1.2 * 9.81);
+    await expect(page.locator('#status-banner')).toBeVisible();
+    await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '5');
+    await expect(page.locator('#status-title')).toHaveText(TITLES[5]);
+    await expect(page.locator('#status-banner')).not.toHaveClass(/is-error/);
+    await expect(page.getByTestId('play'), 'a note: the run goes on').toHaveAttribute('aria-pressed', 'true');
+    // Below 0.95 g the note goes: the same step at 2°.
+    await page.getByTestId('preset-amplitude').fill('2');
+    await page.getByTestId('preset-amplitude').press('Enter');
+    await page.evaluate(() => window.fourws.fastForward(4));
+    await expect(page.locator('#status-banner')).toBeHidden();
   });
 
   test('compare mode at the extremes: the banner names the car, the table stays sane', async ({ page, baseURL }, testInfo) => {

@@ -44,3 +44,33 @@ for (const [what, query, n] of [
     }
   });
 }
+
+test('a narrow view folds its legend behind a button; open, the view keeps clear of it; wide, it is over the corner', async ({ page }) => {
+  // Regression: on a phone the legend over the picture covered the axis key, and at 320 px most of
+  // the car the camera keeps in the middle.
+  await openPage(page, '?steer=2&compare=1&kls=-0.3,0,0.3,0.19');
+  const legend = page.locator('.view-legend');
+  const toggle = page.getByTestId('legend-toggle');
+  const overlays = () => page.evaluate(() => window.fourws.topView().overlays);
+  for (const [width, height, narrow] of [[320, 480, true], [390, 844, true], [844, 390, true], [861, 700, true], [1024, 768, false], [1280, 800, false]]) {
+    await page.setViewportSize({ width, height });
+    const at = `at ${width} × ${height}`;
+    if (!narrow) {
+      await expect(toggle, at).toBeHidden();
+      await expect(legend, at).toBeVisible();
+      await expect.poll(async () => (await overlays()).legendBottom, at).toBeGreaterThan(30);
+      continue;
+    }
+    await expect(legend, `folded ${at}`).toBeHidden();
+    await expect(toggle, at).toHaveAttribute('aria-expanded', 'false');
+    await expect.poll(async () => (await overlays()).legendBottom, `nothing to keep clear ${at}`).toBe(0);
+    await toggle.click();
+    await expect(legend, `open ${at}`).toBeVisible();
+    await expect(toggle, at).toHaveAttribute('aria-expanded', 'true');
+    const [t, l] = await Promise.all([toggle.boundingBox(), legend.boundingBox()]);
+    expect(l.y, `the open legend is below its button ${at}`).toBeGreaterThanOrEqual(t.y + t.height);
+    await expect.poll(async () => (await overlays()).legendBottom, `the view keeps clear of the open legend ${at}`).toBeGreaterThan(30);
+    await toggle.click();
+    await expect(legend, `folded again ${at}`).toBeHidden();
+  }
+});

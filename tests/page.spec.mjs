@@ -298,6 +298,32 @@ test.describe('the simulator page', () => {
     expect(steer).toBeGreaterThan(1.8);
   });
 
+  test('the amplitude field shows the amplitude in force and says what it corrected', async ({ page }) => {
+    // Regression: 100 stayed in the field while the model used 10°, and an emptied field meant 0.1°.
+    await open(page);
+    await page.getByTestId('preset').selectOption('saw');
+    const amp = page.getByTestId('preset-amplitude');
+    const notice = page.getByTestId('url-messages');
+    const inForce = () => page.evaluate(() => window.fourws.settings().amp);
+    for (const [typed, shown, says] of [['100', '10', 'Amplitude 100° is outside 0.1 to 10°: set to 10°.'],
+      ['', '10', 'Amplitude: not a number from 0.1 to 10°; kept 10°.'], ['-3', '0.1', 'set to 0.1°'], ['1e3', '10', 'set to 10°']]) {
+      await amp.fill(typed);
+      await amp.press('Enter');
+      await expect(amp, typed).toHaveValue(shown);
+      expect(await inForce(), typed).toBe(Number(shown));
+      await expect(notice, typed).toBeVisible();
+      await expect(notice, typed).toContainText('A setting was corrected:');
+      await expect(notice, typed).toContainText(says);
+      await page.getByTestId('url-messages-close').click();
+    }
+    // A value in range is taken as typed, with nothing to say.
+    await amp.fill('3.5');
+    await amp.press('Enter');
+    expect(await inForce()).toBe(3.5);
+    await expect(notice).toBeHidden();
+    await expect.poll(() => page.evaluate(() => new URLSearchParams(location.search).get('amp'))).toBe('3.5');
+  });
+
   test('without WebAssembly the page explains what happened (never blank)', async ({ page }) => {
     await page.addInitScript(() => {
       delete globalThis.WebAssembly;

@@ -56,8 +56,8 @@ function printColorAdjust(locator) {
 }
 
 /** How many A4 sheets the page prints on (the PDF's page count). */
-async function sheets(page) {
-  const pdf = (await page.pdf({ format: 'A4' })).toString('latin1');
+async function sheets(page, landscape = false) {
+  const pdf = (await page.pdf({ format: 'A4', landscape })).toString('latin1');
   const counts = [...pdf.matchAll(/\/Type \/Pages\b[^>]*?\/Count (\d+)|\/Count (\d+)[^>]*?\/Type \/Pages\b/g)].map((m) => Number(m[1] ?? m[2]));
   expect(counts.length, 'one page tree in the PDF').toBe(1);
   return counts[0];
@@ -211,5 +211,31 @@ test.describe('the simulator page', () => {
     expect(view.fit).toBe('contain');
     expect(view.h).toBeCloseTo(360, 0);
     expect(view.wrapH).toBeCloseTo(360, 0);
+  });
+
+  test('printed on a landscape sheet, the readouts, the plots and the explanation are on it', async ({ page }) => {
+    // Regression: a landscape sheet (1123 × 794 px, A4) matched the desktop layout's query, whose
+    // size containment of the right column gave it no height on paper: the readouts, the plots
+    // and the explanation sat under the footer, and the sheets had the top view alone.
+    await page.setViewportSize({ width: 1280, height: 800 });
+    await openPage(page, '?compare=1&kls=-0.3,0,0.3,0.19&steer=2');
+    await page.setViewportSize({ width: 1123, height: 794 });
+    await page.emulateMedia({ media: 'print' });
+    const box = (sel) => page.locator(sel).first().evaluate((el) => { const r = el.getBoundingClientRect(); return { top: r.top, bottom: r.bottom, h: r.height }; });
+    const side = await box('.side-pane');
+    const plots = await box('.plots-pane');
+    const footer = await box('.footer');
+    expect(side.h).toBeGreaterThan(500);
+    expect(plots.h).toBeGreaterThan(200);
+    expect(footer.top).toBeGreaterThanOrEqual(plots.bottom);
+    // The plots keep the proportions they were drawn in: a fixed height stretched their text to
+    // twice its width on this sheet.
+    const plotFits = await page.locator('.plot-canvas').evaluateAll((cs) => cs.map((c) => {
+      const r = c.getBoundingClientRect();
+      const stretch = (r.width / r.height) / (c.width / c.height);
+      return getComputedStyle(c).objectFit === 'contain' || Math.abs(stretch - 1) < 0.01 ? 'kept' : `stretched ${stretch.toFixed(2)}×`;
+    }));
+    expect(plotFits).toEqual(['kept', 'kept']);
+    expect(await sheets(page, true)).toBeGreaterThanOrEqual(2);
   });
 });

@@ -22,11 +22,8 @@ export function installTopViewCopy(page) {
       const l = document.querySelector('.view-legend').getBoundingClientRect();
       const hint = { left: h.left - c.left, top: h.top - c.top, right: h.right - c.left, bottom: h.bottom - c.top };
       const legend = { left: l.left - c.left, top: l.top - c.top, right: l.right - c.left, bottom: l.bottom - c.top };
-      // As the page's host measures them (TopViewHost._measureOverlays):
-      const le = document.querySelector('.view-legend'), he = document.querySelector('.view-hint');
-      view.setOverlays({
-        legendBottom: le.offsetTop + le.offsetHeight, legendLeft: le.offsetLeft, hint: { left: he.offsetLeft, top: he.offsetTop },
-      });
+      // Where the page's host measured them (TopViewHost._measureOverlays).
+      view.setOverlays(window.fourws.topView().overlays);
       view.configure(n > 1, n, [true, true, true, true]);
       view.camera.setMode('free');
       return { TopView, view, canvas, W, H, hint, legend };

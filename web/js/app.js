@@ -20,7 +20,7 @@ import { PlotsHost } from './plots-host.js';
 import { cssVar } from './offscreen.js';
 import { Readouts } from './readouts.js';
 import { Controls } from './controls.js';
-import { StatusBanner, BEYOND } from './status-banner.js';
+import { StatusBanner, BEYOND, GRIP } from './status-banner.js';
 import { DEG_PER_RAD, fixed, signed } from './format.js';
 import { CompareReadouts, beyondRange, PLAUSIBLE } from './readouts.js';
 import { CompareBar } from './compare.js';
@@ -43,6 +43,7 @@ const MAX_WALL_DT_S = 0.1; // a stalled frame or a background tab does not jump 
 const STEP_DT_S = 1 / 60; // one frame's worth, for the Step button
 const STATUS_EVERY_FRAMES = 6;
 const READOUT_EVERY_FRAMES = 3; // 20 Hz: legible numbers
+const GRIP_G = 1; // |ay| in g past which the page says a road tyre could not hold the turn
 
 function $(id) {
   return document.getElementById(id);
@@ -142,6 +143,7 @@ function start(bridge) {
       changed();
     },
     preset: (name) => setPreset(name),
+    notice: (text) => showNotices([text], 'A setting was corrected:'),
     cameraMode: (mode) => view.camera.setMode(mode),
     zoom: (f) => view.camera.zoomBy(f),
   });
@@ -372,6 +374,19 @@ function start(bridge) {
         }
       }
     }
+    if (code === 0 && bridge.latest(ch.t) > 0) {
+      // A turn past a road tyre's grip (the paper's tyre has no friction limit): said from 1 g,
+      // and until below 0.95 g, so that a turn at the edge does not flicker the banner; not at
+      // t = 0 (after Reset nothing has happened yet).
+      const limit = (banner.code === GRIP ? 0.95 : 1) * GRIP_G * bridge.params.gravity_m_s2;
+      for (let v = 0; v < n; v++) {
+        if (Math.abs(bridge.latest(ch.ay, v)) > limit && (!state.compare || state.shown[v])) {
+          code = GRIP;
+          who = v;
+          break;
+        }
+      }
+    }
     const same = code === banner.code && who === state.statusVehicle;
     if (same) return; // nothing new (and nothing to allocate)
     let msg = '';
@@ -384,7 +399,7 @@ function start(bridge) {
     state.statusVehicle = who;
     banner.show(code, msg, state.compare && code ? 'Car ' + (who + 1) + ' (' + klLabel(state.kls[who]) + ')' : '');
     // Spun, stopped or beyond a car's numbers: the model is past its range, so freeze the moment once (Play goes on).
-    if (code >= 2 && state.autoPausedFor !== code) {
+    if (code >= 2 && code !== GRIP && state.autoPausedFor !== code) {
       state.autoPausedFor = code;
       if (state.running) setRunning(false);
     }
@@ -505,7 +520,8 @@ function start(bridge) {
     if (started) address.schedule();
   }
 
-  function showNotices(messages) {
+  function showNotices(messages, title = 'Some settings in the address could not be used:') {
+    $('notice-title').textContent = title;
     const box = $('notices');
     const list = $('notice-list');
     list.textContent = '';
@@ -553,7 +569,7 @@ function start(bridge) {
       state.timeScale = s.timeScale;
       controls.timeScale.value = String(s.timeScale);
     }
-    if (s.amp !== undefined) controls.amplitude.value = String(s.amp);
+    if (s.amp !== undefined) controls.setAmplitude(s.amp);
     if (s.kls) {
       state.n = s.kls.length;
       s.kls.forEach((k, v) => {
@@ -572,10 +588,19 @@ function start(bridge) {
     showNotices(messages);
   }
 
+  // A narrow view folds its legend behind a button (style.css); wider, the button is not shown.
+  const legendToggle = $('legend-toggle');
+  legendToggle.addEventListener('click', () => {
+    const open = $('canvas-wrap').classList.toggle('legend-open');
+    legendToggle.setAttribute('aria-expanded', String(open));
+    legendToggle.textContent = open ? 'Hide legend' : 'Legend';
+  });
+
   // ---------- exports ----------
   const menu = $('export-menu');
   document.addEventListener('click', (e) => {
-    if (menu.open && !menu.contains(e.target)) menu.open = false;
+    // Trusted clicks only: a download's own synthetic click on its link (outside the menu) must not close it.
+    if (menu.open && e.isTrusted && !menu.contains(e.target)) menu.open = false;
   });
   menu.addEventListener('keydown', (e) => {
     if (e.key === 'Escape' && menu.open) {
@@ -668,10 +693,31 @@ function start(bridge) {
       'fourws-' + c.input + '-kl' + fileNum(c.kl) + '-u' + fileNum(c.speed) + '-a' + fileNum(c.amplitudeDeg) + '.csv');
   });
 
-  async function exportPng(source, title, name, dpr) {
+  /** The top view's legend as the page shows it over the view (its visible entries, the cars'
+   * in compare mode among them), for the image, which has only the canvas: each swatch with the
+   * text up to the next one, drawn as a bar, a dash (the path ahead) or a dot (the turn centre). */
+  const viewLegendItems = () => {
+    const out = [];
+    for (const sw of document.querySelectorAll('.view-legend .swatch')) {
+      const li = sw.closest('li');
+      if (li.hidden || getComputedStyle(li).display === 'none') continue;
+      let text = '';
+      for (let n = sw.nextSibling; n && !(n.classList && n.classList.contains('swatch')); n = n.nextSibling) text += n.textContent;
+      const cs = getComputedStyle(sw);
+      const dash = cs.backgroundImage.includes('gradient');
+      out.push({
+        colour: dash ? view.colours.textDim : cs.backgroundColor,
+        text: text.replace(/\s+/g, ' ').trim(),
+        shape: dash ? 'dash' : cs.borderRadius === '50%' ? 'dot' : 'bar',
+      });
+    }
+    return out;
+  };
+
+  async function exportPng(source, title, name, dpr, legend) {
     try {
       const blob = await composePng(source, {
-        title, detail: settingsLine(), legend: legendItems(), dpr,
+        title, detail: settingsLine(), legend, dpr,
         background: view.colours.panel, text: view.colours.text, dim: view.colours.textDim,
       });
       download(blob, name + '-' + stamp() + '.png');
@@ -680,7 +726,7 @@ function start(bridge) {
     }
   }
   /** A click that exports `snapshot()`'s image (from a worker or the page's canvas) drawn at `source.dpr`. */
-  const exportImage = (snapshot, source, title, name) => async () => {
+  const exportImage = (snapshot, source, title, name, legend = legendItems) => async () => {
     let image;
     try {
       image = await snapshot();
@@ -688,10 +734,10 @@ function start(bridge) {
       banner.error('The image could not be made.', errorText(e));
       return;
     }
-    exportPng(image, title, name, source.dpr);
+    exportPng(image, title, name, source.dpr, legend());
   };
   $('export-png-view').addEventListener('click', exportImage(() => view.snapshot(), view, // the view as drawn now
-    'fourws · top view (to scale, seen from above; X = start heading, Y to its right)', 'fourws-top-view'));
+    'fourws · top view (to scale, seen from above; X = start heading, Y to its right)', 'fourws-top-view', viewLegendItems));
   $('export-png-yaw').addEventListener('click', exportImage(() => plots.snapshot(0), plots, // with every sample so far
     'fourws · yaw rate r (deg/s, right axis rad/s) against simulated time (s)', 'fourws-yaw-rate'));
   $('export-png-ay').addEventListener('click', exportImage(() => plots.snapshot(1), plots,
@@ -806,7 +852,7 @@ function start(bridge) {
     },
     wasm: bridge.wasm, api: bridge.api, bridge, settings, fastForward,
     prediction: () => prediction.snapshot(),
-    topView: () => ({ worker: view.inWorker, image: view.snapshot() }),
+    topView: () => ({ worker: view.inWorker, image: view.snapshot(), overlays: view.overlaysAt }),
     plots: (k) => ({ worker: plots.inWorker, image: plots.snapshot(k) }),
     ready: Promise.all([view.ready, plots.ready, prediction.ready]).then(() => true), // the workers started (or are not used)
     setPrediction: (mode) => prediction.setMode(mode),

@@ -62,7 +62,10 @@ export class Controls {
     this.reset.addEventListener('click', () => on.reset());
     this.timeScale.addEventListener('change', () => on.timeScale(Number(this.timeScale.value)));
     this.preset.addEventListener('change', () => on.preset(this.preset.value, this.amplitudeDeg));
+    this._amplitudeKept = this.amplitude.value;
     this.amplitude.addEventListener('change', () => {
+      const note = this._settleAmplitude();
+      if (note) on.notice(note);
       if (this.preset.value !== 'manual') on.preset(this.preset.value, this.amplitudeDeg);
     });
     this.camFollow.addEventListener('click', () => on.cameraMode('follow'));
@@ -71,6 +74,34 @@ export class Controls {
     this.zoomOut.addEventListener('click', () => on.zoom(0.8));
 
     document.addEventListener('keydown', (e) => this._key(e));
+  }
+
+  /** Makes the amplitude field show the value in force: a number outside its range is set to the
+   * nearest end, anything else (empty, not a number) puts back the last good value. Returns what
+   * was corrected, for the user, or null. (The field showed 100 while the model used 10, and an
+   * emptied field silently meant 0.1.) */
+  _settleAmplitude() {
+    const el = this.amplitude;
+    const min = Number(el.min), max = Number(el.max);
+    const text = el.value.trim();
+    const v = Number(text);
+    if (text === '' || !Number.isFinite(v)) {
+      el.value = this._amplitudeKept;
+      return 'Amplitude: not a number from ' + min + ' to ' + max + '°; kept ' + this._amplitudeKept + '°.';
+    }
+    if (v < min || v > max) {
+      el.value = String(v < min ? min : max);
+      this._amplitudeKept = el.value;
+      return 'Amplitude ' + text + '° is outside ' + min + ' to ' + max + '°: set to ' + el.value + '°.';
+    }
+    this._amplitudeKept = el.value;
+    return null;
+  }
+
+  /** Sets the amplitude field (a value already checked, from the address). */
+  setAmplitude(deg) {
+    this.amplitude.value = String(deg);
+    this._amplitudeKept = this.amplitude.value;
   }
 
   get amplitudeDeg() {

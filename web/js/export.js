@@ -38,8 +38,8 @@ function wrap(ctx, text, width) {
 
 /**
  * A PNG of `source` (a canvas, or an ImageBitmap with its `dpr`) under a header: `title`, a line
- * of `detail`, and `legend` entries {colour, text}, each wrapped to the image's width. Resolves to
- * a Blob.
+ * of `detail`, and `legend` entries {colour, text, shape}, shape 'bar' (the default), 'dash' or
+ * 'dot', each wrapped to the image's width. Resolves to a Blob.
  */
 export function composePng(source, { title, detail, legend = [], background = '#161e2a', text = '#e7edf5', dim = '#9aa8ba', dpr }) {
   if (!(dpr > 0)) dpr = Math.max(1, source.width / Math.max(1, source.clientWidth || source.width));
@@ -91,7 +91,16 @@ export function composePng(source, { title, detail, legend = [], background = '#
     for (const row of rows) {
       for (const item of row) {
         ctx.fillStyle = item.colour;
-        ctx.fillRect(pad + item.x, y + 4 * dpr, 14 * dpr, 6 * dpr);
+        const x0 = pad + item.x;
+        if (item.shape === 'dash') {
+          for (let k = 0; k < 2; k++) ctx.fillRect(x0 + k * 7 * dpr, y + 6 * dpr, 4 * dpr, 2 * dpr);
+        } else if (item.shape === 'dot') {
+          ctx.beginPath();
+          ctx.arc(x0 + 4 * dpr, y + 7 * dpr, 4 * dpr, 0, 2 * Math.PI);
+          ctx.fill();
+        } else {
+          ctx.fillRect(x0, y + 4 * dpr, 14 * dpr, 6 * dpr);
+        }
         ctx.fillStyle = text;
         ctx.fillText(item.text, pad + item.x + 19 * dpr, y);
       }

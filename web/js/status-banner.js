@@ -1,5 +1,6 @@
 // The banner shown when the adapter reports a status other than 0 (MODEL.md §7, API.md status()),
-// or when the page finds a readout beyond what a car can do (code BEYOND, readouts.js PLAUSIBLE).
+// or when the page finds a readout beyond what a car can do (code BEYOND, readouts.js PLAUSIBLE), or
+// a turn harder than a road tyre's grip allows (code GRIP).
 
 const TEXT = {
   1: ['Outside the model\'s range: tyre slip past its peak.',
@@ -14,10 +15,18 @@ const TEXT = {
     'A value is beyond what a car can do (over 360 km/h, more than a turn a second, 5 g, or 45° of roll): the ' +
       'equations have left the range where they describe a car, so the run is paused and such readouts show their bound. ' +
       'Press Reset to start again (your settings are kept), or Play to watch what the equations do next.'],
+  5: ['More grip than a road tyre has: lateral acceleration over 1 g.',
+    'Road tyres hold about 0.8 to 1 g on dry asphalt; the paper\'s tyre law has no friction limit (its force grows ' +
+      'with the slip up to its peak, whatever the load on the tyre, about 3.7 g for this car), so the model turns harder ' +
+      'than a real car could. The numbers are the model\'s: a real car would slide here.'],
 };
 
 /** The page's own code (after the adapter's 0…3): a readout beyond PLAUSIBLE while the model reports 0 or 1. */
 export const BEYOND = 4;
+/** The page's own note while the model reports 0: |ay| past a road tyre's grip (app.js GRIP_G). */
+export const GRIP = 5;
+/** Codes that inform (the run goes on, the banner is not an error's). */
+const NOTES = [1, GRIP];
 
 export class StatusBanner {
   constructor(root, titleEl, detailEl) {
@@ -49,7 +58,7 @@ export class StatusBanner {
     // The model's own words; long decimals ("t = 21.814500000003676 s") cut to three places.
     const said = msg.replace(/(\d\.\d{3})\d+/g, '$1');
     this.detailEl.textContent = detail + (said && said !== title ? ' (Model: ' + said + ')' : '');
-    this.root.classList.toggle('is-error', code >= 2);
+    this.root.classList.toggle('is-error', !NOTES.includes(code));
     this.root.dataset.status = String(code);
     this.root.hidden = false;
   }

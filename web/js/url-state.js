@@ -56,6 +56,12 @@ export function parseQuery(search, ctx) {
   const messages = [];
   const d = ctx.defaults;
   const say = (text) => messages.push('URL: ' + text);
+  // A key given twice: the first counts, for every key alike, and the address says so.
+  const counts = new Map();
+  for (const [key] of q) counts.set(key, (counts.get(key) || 0) + 1);
+  for (const [key, n] of counts) {
+    if (n > 1) say(quote(key) + ' is given ' + n + ' times; using the first (' + quote(q.get(key)) + ')');
+  }
 
   const number = (key, range, fallback) => {
     if (!q.has(key)) return undefined;
@@ -161,8 +167,10 @@ export function parseQuery(search, ctx) {
   const names = [...specs.keys(), ...options.keys()];
   const params = {};
   const rawOf = {};
+  const read = new Set();
   for (const [key, raw] of q) {
-    if (!key.startsWith('p.')) continue;
+    if (!key.startsWith('p.') || read.has(key)) continue;
+    read.add(key);
     const name = key.slice(2);
     const spec = specs.get(name);
     const opt = options.get(name);

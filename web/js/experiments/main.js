@@ -19,6 +19,16 @@ const AMPLITUDE = { min: 0.1, max: 5 };
 const KL_LIMIT = 1;
 const MINUS = '−';
 
+
+/** An input's note with its steering angles at amplitude `a` instead of the catalog's A = 2°
+ * (the note describes the input: "to 2° over 1 s", "0 → +2° → −2° → 0"). The results it reports
+ * stay as checked at 2°, as the page's hint says. */
+export function withAmplitude(note, a, catalogA = 2) {
+  if (Math.abs(a - catalogA) < 1e-9) return note;
+  const shown = num(a, 2);
+  return note.replace(new RegExp('([+−]?)' + String(catalogA).replace('.', '\\.') + '°', 'g'), (m, sign) => sign + shown + '°');
+}
+
 function $(id) {
   const e = document.getElementById(id);
   if (!e) throw new Error('page element #' + id + ' is missing');
@@ -39,7 +49,8 @@ function phase(kl) {
   return kl < -1e-12 ? 'negative phase' : kl > 1e-12 ? 'positive phase' : '2WS';
 }
 
-/** Settings from the query string, each checked; anything odd falls back to the default. */
+/** Settings from the query string, each checked; anything odd falls back to the default, and
+ * `notices` says what was not used (as the simulator's address does). */
 function settingsFromUrl(catalog) {
   const q = new URLSearchParams(location.search);
   const s = {
@@ -51,22 +62,45 @@ function settingsFromUrl(catalog) {
     // 'dense' (the adapter's default: Dormand–Prince with dense output) or 'rk4' (?method=rk4:
     // RK4 at 1 ms, exactly what `fourws figures` computes; about 13 times slower).
     method: 'dense',
+    notices: [],
   };
-  if (q.get('method') === 'rk4') s.method = 'rk4';
-  const input = q.get('input');
-  if (input && catalog.inputs.some((i) => i.id === input)) s.input = input;
-  const speed = Number(q.get('speed'));
-  if (q.has('speed') && speed >= SPEED.min && speed <= SPEED.max) s.speed = Math.round(speed);
-  const amp = Number(q.get('amp'));
-  if (q.has('amp') && amp >= AMPLITUDE.min && amp <= AMPLITUDE.max) s.amplitudeDeg = +amp.toFixed(2);
-  if (q.get('preset') === 'damped') s.preset = 'damped';
+  const say = (text) => s.notices.push(text);
+  const shown = (raw) => '"' + (raw.length > 40 ? raw.slice(0, 40) + '…' : raw) + '"';
+  const choice = (key, options, fallback) => {
+    if (!q.has(key)) return fallback;
+    const raw = q.get(key);
+    if (options.includes(raw)) return raw;
+    say(`${key}=${shown(raw)} is not one of ${options.join(', ')}; using ${fallback}`);
+    return fallback;
+  };
+  const number = (key, range, unit, fallback) => {
+    if (!q.has(key)) return fallback;
+    const raw = q.get(key);
+    const x = raw.trim() === '' ? NaN : Number(raw);
+    if (Number.isFinite(x) && x >= range.min && x <= range.max) return x;
+    say(`${key}=${shown(raw)} is not a number from ${range.min} to ${range.max}${unit === '°' ? '' : ' '}${unit}; using ${num(fallback, 2)}`);
+    return fallback;
+  };
+  s.method = choice('method', ['dense', 'rk4'], 'dense');
+  s.input = choice('input', catalog.inputs.map((i) => i.id), s.input);
+  const speed = number('speed', SPEED, 'm/s', s.speed);
+  s.speed = Math.round(speed);
+  if (s.speed !== speed) say(`speed=${shown(q.get('speed'))} rounded to ${s.speed} m/s (the speeds are whole m/s)`);
+  s.amplitudeDeg = +number('amp', AMPLITUDE, '°', s.amplitudeDeg).toFixed(2);
+  s.preset = choice('preset', ['paper', 'damped'], 'paper');
   for (const part of (q.get('kl') || '').split(',')) {
     if (part.trim() === '') continue;
     const kl = Number(part);
-    if (!Number.isFinite(kl) || Math.abs(kl) > KL_LIMIT) continue;
+    if (!Number.isFinite(kl) || Math.abs(kl) > KL_LIMIT) {
+      say(`kl entry ${shown(part)} is not a ratio from −${KL_LIMIT} to ${KL_LIMIT}; left out`);
+      continue;
+    }
     const all = catalog.kls.map((k) => k.kl).concat(s.custom);
-    if (all.some((k) => Math.abs(k - kl) < 1e-9)) continue;
-    if (all.length >= MAX_KLS) break;
+    if (all.some((k) => Math.abs(k - kl) < 1e-9)) continue; // already compared: nothing lost
+    if (all.length >= MAX_KLS) {
+      say(`kl: at most ${MAX_KLS} ratios are compared; ${shown(part)} and any after it left out`);
+      break;
+    }
     s.custom.push(+kl.toFixed(3));
   }
   return s;
@@ -111,6 +145,17 @@ function start(engine, uPlot) {
   }));
 
   const state = settingsFromUrl(catalog);
+  if (state.notices.length) {
+    $('exp-notice-list').replaceChildren(...state.notices.map((m) => {
+      const li = document.createElement('li');
+      li.textContent = m; // never HTML: the address is untrusted
+      return li;
+    }));
+    $('exp-notices').hidden = false;
+  }
+  $('exp-notices-close').addEventListener('click', () => {
+    $('exp-notices').hidden = true;
+  });
   const views = catalog.figures.map((f) => new FigureView(uPlot, f, ui.figures));
   let last = null; // {job, out, figures: Map id -> {series, reference}}
   let timer = 0;
@@ -245,7 +290,7 @@ function start(engine, uPlot) {
     const inp = catalog.inputs[inputIndex()];
     $('exp-input-title').textContent = inp.title;
     $('exp-input-paper').textContent = '· paper ' + inp.paper;
-    $('exp-input-note').textContent = inp.note;
+    $('exp-input-note').textContent = withAmplitude(inp.note, state.amplitudeDeg, catalog.amplitudeDeg);
     const rk4 = `RK4 at ${num(catalog.dtS * 1000, 3)} ms`;
     const dense = catalog.pageMethod && state.method !== 'rk4';
     const cli = document.createElement('code'); // the command, as a command (not in backticks)
