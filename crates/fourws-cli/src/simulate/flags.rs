@@ -173,7 +173,7 @@ pub fn flags() -> Vec<Flag> {
             I,
             "--dt",
             "DT",
-            "step of rk4 (refused past its stability limit for the car: see the error) and sample interval of both methods, s",
+            "step of rk4 and sample interval of both methods, s; an rk4 step past its stability limit for the car is refused, and the message offers one that works",
         )
         .allowed(format!("a number in {}", range(DT_MIN_S, DT_MAX_S)))
         .default(crate::numfmt::sig(cfg.dt_s, 6)),
