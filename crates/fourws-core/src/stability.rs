@@ -17,7 +17,7 @@
 use crate::dynamics::derivative;
 use crate::error::Error;
 use crate::inputs::Inputs;
-use crate::math::{exp, ln};
+use crate::math::{exp, ln, sqrt};
 use crate::state::{State, N_STATES};
 use crate::Params;
 
@@ -31,6 +31,39 @@ const EXACT_SUBSTEPS_LOG2: u32 = 10;
 pub const STEPS_MAX: u64 = 1 << 24;
 
 type Mat = [[f64; M]; M];
+
+/// |λ|·dt that [`rk4_step_bound_s`] allows for its estimate of the fastest |λ|: RK4's limit is
+/// about 2.8 (2.785 on the negative real axis, 2√2 on the imaginary one), and the full model's
+/// fastest mode is within about 20 % of the estimate, from a light car to tyres 20 times the
+/// paper's (the tests below): 1.8 leaves the step at least 1.25 times inside the limit.
+const BOUND_MARGIN: f64 = 1.8;
+
+/// A step at which RK4 is stable for the vehicle driving at `speed_m_s`, from an estimate of its
+/// fastest modes: the linear single-track model's sway and yaw (blended with the standstill
+/// relaxation below the blend speed, as the model is), the roll and pitch springs and dampers,
+/// and the speed tracker. A few dozen flops, for a caller that picks a step per point (the page's
+/// prediction); [`Linearised`] checks a step exactly. Checked against it in the tests below.
+pub fn rk4_step_bound_s(p: &Params, speed_m_s: f64) -> f64 {
+    let speed = speed_m_s.abs();
+    let u = speed.max(p.u_floor_m_s);
+    let w = crate::standstill::dynamic_weight(p, speed);
+    let (cf, cr) = (p.axle_stiffness_front_n_per_rad(), p.axle_stiffness_rear_n_per_rad());
+    let (a, b, m, iz) = (p.a_m, p.b_m, p.mass_kg(), p.iz_kgm2);
+    // Sway and yaw: v̇ = a11·v + a12·r, ṙ = a21·v + a22·r (MODEL.md §8 c1).
+    let a11 = -(cf + cr) / (m * u);
+    let a12 = -(a * cf - b * cr) / (m * u) - u;
+    let a21 = -(a * cf - b * cr) / (iz * u);
+    let a22 = -(a * a * cf + b * b * cr) / (iz * u);
+    let (half_trace, det) = (0.5 * (a11 + a22), a11 * a22 - a12 * a21);
+    let disc = half_trace * half_trace - det;
+    let sway_yaw = if disc >= 0.0 { half_trace.abs() + sqrt(disc) } else { sqrt(det) };
+    let tyres = w * sway_yaw + (1.0 - w) / p.kinematic_relax_s;
+    // A spring–damper's |λ| is at most ω + c/I.
+    let roll = sqrt(p.k_roll_nm_per_rad / p.ix_sprung_kgm2) + p.c_roll_nms_per_rad / p.ix_sprung_kgm2;
+    let pitch = sqrt(p.k_pitch_nm_per_rad / p.iy_sprung_kgm2) + p.c_pitch_nms_per_rad / p.iy_sprung_kgm2;
+    let fastest = tyres.max(roll).max(pitch).max(1.0 / p.track_tau_s);
+    BOUND_MARGIN / fastest
+}
 
 /// The model's Jacobian about straight running at one speed, for step-stability checks.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -194,6 +227,59 @@ mod tests {
             jacobian[r][c] = x;
         }
         Linearised { jacobian }
+    }
+
+    /// Cars from light to stiff-tyred and stiff-sprung, as a user's parameters may make them.
+    fn cars() -> [(&'static str, Params); 7] {
+        let stiff = |k: f64| {
+            let mut p = Params::default();
+            p.c1_front_n_per_rad *= k;
+            p.c1_rear_n_per_rad *= k;
+            p
+        };
+        let mut light = Params::default();
+        (light.mass_sprung_kg, light.mass_unsprung_kg, light.iz_kgm2) = (300.0, 100.0, 400.0);
+        let mut springy = Params::default();
+        (springy.k_roll_nm_per_rad, springy.k_pitch_nm_per_rad) = (2e6, 2e6);
+        [
+            ("paper", Params::default()),
+            ("damped", crate::Preset::Damped.params()),
+            ("tyres ×2", stiff(2.0)),
+            ("tyres ×5", stiff(5.0)),
+            ("tyres ×20", stiff(20.0)),
+            ("light", light),
+            ("stiff springs", springy),
+        ]
+    }
+
+    const SPEEDS: [f64; 13] = [0.3, 0.8, 1.2, 1.5, 1.8, 2.0, 2.5, 3.0, 6.0, 10.0, 20.0, 40.0, 60.0];
+
+    #[test]
+    fn the_step_bound_is_stable_for_every_car_at_every_speed() {
+        for (name, p) in cars() {
+            for u in SPEEDS {
+                let l = Linearised::straight(&p, &Inputs::default(), u).unwrap();
+                let h = rk4_step_bound_s(&p, u);
+                // A stable step stays within a small factor of the flow; past the limit it is
+                // astronomically past it (rk4_limit_… below). 1.25 × the bound: still stable.
+                for k in [1.0, 1.25] {
+                    let g = l.rk4_excess_growth(k * h, 10_000);
+                    assert!(g < 5.0, "{name} at {u} m/s: {k} × the bound {h} s grows ×{g:e}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_step_bound_is_not_far_inside_the_limit() {
+        // Twice the bound is unstable where the tyres or the body set it: the estimate is not
+        // so cautious that the page's prediction takes many more steps than it needs.
+        let p = Params::default();
+        for u in [2.0, 3.0, 6.0, 10.0, 20.0, 60.0] {
+            let l = Linearised::straight(&p, &Inputs::default(), u).unwrap();
+            let h = rk4_step_bound_s(&p, u);
+            assert!(l.rk4_excess_growth(2.0 * h, 10_000) > 1e6, "paper car at {u} m/s: 2 × {h} s is still stable");
+        }
     }
 
     #[test]

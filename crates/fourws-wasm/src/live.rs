@@ -6,6 +6,7 @@ use fourws_core::channels::{self, N_CHANNELS};
 use fourws_core::inputs::{KL_MAX, SPEED_MAX_M_S, STEER_MAX_RAD};
 use fourws_core::run::{outputs_at, step_with};
 use fourws_core::scenario::Drive;
+use fourws_core::stability::rk4_step_bound_s;
 use fourws_core::tyre::peak_slip_rad;
 use fourws_core::{Inputs, Longitudinal, Outputs, Params, RearSteer, Scenario, ScenarioKind, State};
 use wasm_bindgen::prelude::*;
@@ -22,10 +23,9 @@ pub const PREDICT_MAX_S: f64 = 20.0;
 const PREDICT_MAX_POINTS: usize = 2001;
 /// Longest prediction step, s.
 pub const PREDICT_DT_MAX_S: f64 = 0.1;
-/// Below this speed the prediction sub-steps (see `predict`), m/s.
-const PREDICT_SLOW_M_S: f64 = 5.0;
-/// Largest prediction substep below [`PREDICT_SLOW_M_S`], s.
-const PREDICT_SLOW_DT_S: f64 = 0.025;
+/// Most RK4 substeps between two prediction points (a 100 ms point at the 1 ms the live run
+/// steps at; only cars far stiffer than any road car's need as many).
+const PREDICT_SUBSTEPS_MAX: f64 = 100.0;
 /// |sideslip| beyond which a vehicle counts as spun, rad (30°).
 const SPUN_SIDESLIP_RAD: f64 = 30.0 * core::f64::consts::PI / 180.0;
 /// A prediction seed (writePredictionSeed / predictFromSeed): the vehicle count, the steering as
@@ -349,9 +349,10 @@ impl Simulator {
 
     /// Predicts each vehicle's path over `horizon_s` (≤ 20 s) at step `dt_s` (5–100 ms) with the
     /// inputs held as they are now; returns points per vehicle (at `predictionPtr()`, x then y).
-    /// RK4 at 100 ms follows the 1 ms path within a millimetre over 5 s from 5 m/s up; a vehicle
-    /// slower than 5 m/s is stepped in substeps of at most 25 ms between the points, as there the
-    /// tyres' and the standstill blend's fast modes make longer RK4 steps inaccurate or unstable.
+    /// RK4 at 100 ms follows the 1 ms path within a millimetre over 5 s from 5 m/s up for the
+    /// paper's car; between two points a vehicle is stepped in substeps no longer than
+    /// `fourws_core::stability::rk4_step_bound_s` (its fastest modes: slow speeds, stiff tyres or
+    /// springs), where longer RK4 steps would be unstable.
     pub fn predict(&mut self, horizon_s: f64, dt_s: f64) -> usize {
         self.predict_paths(horizon_s, dt_s)
     }
@@ -444,16 +445,15 @@ impl Simulator {
             let mut s = self.states[v];
             let base = v * PREDICT_MAX_POINTS * 2;
             let mut ok = self.status[v] != STOPPED;
-            let mut sub = 1;
             for k in 0..points {
                 self.prediction[base + 2 * k] = s.x_m;
                 self.prediction[base + 2 * k + 1] = s.y_m;
                 if !ok || k + 1 == points {
                     continue;
                 }
-                if s.speed_m_s() < PREDICT_SLOW_M_S {
-                    sub = (dt / PREDICT_SLOW_DT_S).ceil().max(1.0) as usize;
-                }
+                // Substeps where the car's fastest modes make the point's step unstable for RK4
+                // (slow, stiff tyres, stiff springs): the bound is a few flops.
+                let sub = (dt / rk4_step_bound_s(&self.params, s.u_m_s)).ceil().clamp(1.0, PREDICT_SUBSTEPS_MAX) as usize;
                 let h = dt / sub as f64;
                 for _ in 0..sub {
                     if step_with(&self.params, &mut s, &drive, h).is_err() {

@@ -146,3 +146,29 @@ fn prediction_is_accurate_at_the_pages_step_down_to_low_speed() {
         assert!(err < 0.2, "{speed} m/s, {steer}°: the 100 ms path ends {err} m from the 5 ms one");
     }
 }
+
+#[wasm_bindgen_test]
+fn prediction_stays_stable_for_stiff_tyres_and_springs() {
+    // Regression: the prediction stepped at 100 ms whatever the car, and from 5 m/s up at once:
+    // with tyres five times the paper's the RK4 step was past its stability limit below about
+    // 20 m/s and the dashed path flew off (springs 20 times stiffer did the same to the body).
+    let cars = [
+        ("tyres ×5", obj(&[("c1_front_n_per_rad", JsValue::from_f64(222_000.0)), ("c1_rear_n_per_rad", JsValue::from_f64(218_000.0))])),
+        ("springs ×20", obj(&[("k_roll_nm_per_rad", JsValue::from_f64(1.7e6)), ("k_pitch_nm_per_rad", JsValue::from_f64(1.5e6))])),
+    ];
+    for (name, params) in cars {
+        for (speed, steer) in [(3.0, 10.0), (6.0, 10.0), (10.0, 5.0), (20.0, 3.0)] {
+            let mut sim = Simulator::new(params.clone(), None).unwrap();
+            sim.reset(speed).unwrap();
+            sim.set_speed_target(speed).unwrap();
+            sim.set_steer_deg(steer).unwrap();
+            for _ in 0..120 {
+                sim.advance(1.0 / 60.0);
+            }
+            let (xa, ya) = path_end(&mut sim, 0.1);
+            let (xb, yb) = path_end(&mut sim, 0.005);
+            let err = ((xa - xb).powi(2) + (ya - yb).powi(2)).sqrt();
+            assert!(err < 0.2, "{name}, {speed} m/s, {steer}°: the 100 ms path ends {err} m from the 5 ms one");
+        }
+    }
+}
