@@ -48,7 +48,7 @@ pub struct Outputs {
     pub wheel_spin_rad_s: [f64; 4],
     /// Drive torque T per rear wheel, N·m (negative: retarding).
     pub drive_torque_nm: f64,
-    /// Instantaneous turning radius √(u²+v²)/r, signed like r (positive right turn), m; ±∞ when r = 0.
+    /// Instantaneous turning radius √(u²+v²)/r, signed like r (positive right turn), m; +∞ when r = 0.
     pub radius_m: f64,
     /// Weight of the paper model against the standstill regime, 0–1 (1 above the blend speed).
     pub dynamic_weight: f64,

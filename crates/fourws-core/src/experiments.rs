@@ -289,7 +289,7 @@ pub const FIGURES: [Figure; 10] = [
                  \"proportional to the travelling speed\".",
                 "Same order at every speed: steady radii 114 m, 149 m and 214 m at 20 m/s. The radius grows \
                  with speed but not in proportion: 93 m, 149 m and 242 m for 2WS at 10, 20 and 30 m/s, \
-                 roughly as 1 + K·u², K being the car's understeer gradient.",
+                 roughly as 1 + K·u², K being the car's stability factor.",
             ),
             note(
                 Some(17),

@@ -26,7 +26,8 @@
 //!   `α_i = atan(v_i/u_floor) − atan(u_i·tan δ_i/u_floor)`, which is 0 for rolling without slip,
 //!   meets (21) at `u_i = u_floor` and is (21) itself above it.
 //!
-//! w and sat are C¹ in the state, so no state or derivative jumps at the band edges.
+//! The weight w is C¹ in the state and the slip angle continuous at `u_i = u_floor`, so the
+//! state derivative does not jump at the band edges.
 
 use crate::math::{atan, smoothstep, tan};
 use crate::params::Params;
