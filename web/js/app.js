@@ -74,6 +74,7 @@ function start(bridge) {
     kls: [...DEFAULT_KLS, fourthKl(paper, 20)],
     shown: [true, true, true, true],
     statusVehicle: -1,
+    statusKl: NaN, // the Kl of the car the banner names, as it named it
   };
   const activeN = () => (state.compare ? state.n : 1);
 
@@ -161,11 +162,13 @@ function start(bridge) {
       if (state.compare && v < bridge.nveh) guard(() => bridge.setKl(kl, v));
       showVehicles();
       changed();
+      if (!state.running) checkStatus(); // the banner names the car with its Kl; paused, no frame would
     },
     visible: (v, on) => {
       state.shown[v] = on;
       showVehicles();
       changed();
+      if (!state.running) checkStatus();
     },
     add: () => {
       state.kls[MAX_VEHICLES - 1] = fourthKl(bridge.params, sliders.speed.value);
@@ -387,8 +390,9 @@ function start(bridge) {
         }
       }
     }
-    const same = code === banner.code && who === state.statusVehicle;
-    if (same) return; // nothing new (and nothing to allocate)
+    // Nothing new (and nothing to allocate): the same state, the same car, its Kl unchanged.
+    const same = code === banner.code && who === state.statusVehicle && (who < 0 || state.kls[who] === state.statusKl);
+    if (same) return;
     let msg = '';
     try {
       msg = modelCode ? bridge.statusMessage(who) : '';
@@ -397,6 +401,7 @@ function start(bridge) {
       return;
     }
     state.statusVehicle = who;
+    state.statusKl = who < 0 ? NaN : state.kls[who];
     banner.show(code, msg, state.compare && code ? 'Car ' + (who + 1) + ' (' + klLabel(state.kls[who]) + ')' : '');
     // Spun, stopped or beyond a car's numbers: the model is past its range, so freeze the moment once (Play goes on).
     if (code >= 2 && code !== GRIP && state.autoPausedFor !== code) {

@@ -14,6 +14,10 @@
 import { errorText, fieldsNamed } from './url-state.js';
 import { numText } from './vehicles.js';
 
+/** Where the drawer (style.css: min(480px, 100vw) wide) leaves the page behind it less than a
+ * fifth of the window: there it is modal. */
+const DRAWER_COVERS_QUERY = '(max-width: 600px)';
+
 /** Groups, by parameter name; anything not listed goes to "Other". */
 const GROUPS = [
   ['Mass and inertia', ['mass_unsprung_kg', 'mass_sprung_kg', 'iz_kgm2', 'ix_sprung_kgm2', 'iy_sprung_kgm2', 'ixz_sprung_kgm2', 'gravity_m_s2']],
@@ -23,14 +27,14 @@ const GROUPS = [
   ['Suspension (roll and pitch)', ['k_roll_nm_per_rad', 'k_pitch_nm_per_rad', 'c_roll_nms_per_rad', 'c_pitch_nms_per_rad', 'krsf']],
   ['Driveline, engine and brakes', ['i_wheel_front_kgm2', 'i_driveline_kgm2', 'rr_offset_m', 'brake_front_share', 'engine_model', 'engine_torque_nm',
     'gear_ratio', 'final_drive_ratio', 'driveline_efficiency', 'engine_pmax_kw', 'engine_np_rpm', 'engine_c1', 'engine_c2']],
-  ['Low speed and speed tracking', ['u_floor_m_s', 'standstill_blend_m_s', 'standstill_friction_m_s', 'standstill_stick_s', 'kinematic_relax_s',
-    'track_tau_s', 'track_accel_max_m_s2', 'track_decel_max_m_s2', 'track_retard_torque_nm']],
+  ['Low speed and speed tracking', ['u_floor_m_s', 'standstill_blend_m_s', 'standstill_friction_m_s', 'kinematic_relax_s',
+    'track_tau_s', 'track_accel_max_m_s2', 'track_decel_max_m_s2', 'track_stop_decel_m_s2', 'track_retard_torque_nm']],
 ];
 
 const OPTION_DOCS = {
   tyre_model: 'Lateral tyre law: paper = the cubic −(C1·α − C3·α³), which loses force past its peak; saturate = the cubic held at its peak.',
   aero_model: 'Drag law: quadratic = ½ρ·Cx·Ax·u|u|; paper_linear = ½ρ·Cx·Ax·u as eq. (23) prints it.',
-  engine_model: 'Engine torque law (throttle mode only; the page drives with speed tracking): constant = throttle × Me; curve = the power curve (30)–(31).',
+  engine_model: 'Engine torque law: constant = throttle × Me; curve = the power curve (30)–(31). The page\'s speed tracking drives with it at full throttle at most, so a weaker engine (or the curve past its peak power) holds a lower speed than the target.',
 };
 
 function el(tag, cls, text) {
@@ -125,6 +129,14 @@ export class ParamsPanel {
         this.open(false);
       }
     });
+    // Esc closes it wherever the focus is (on a wide window the page beside it stays usable).
+    document.addEventListener('keydown', (e) => {
+      if (e.key === 'Escape' && !root.hidden && !e.defaultPrevented) this.open(false);
+    });
+    // Where the drawer covers the whole window (a phone), the page behind it is inert: the
+    // keyboard cannot reach the controls it hides. The query is the stylesheet's.
+    this._covers = matchMedia(DRAWER_COVERS_QUERY);
+    this._covers.addEventListener('change', () => this._coverPage(!root.hidden));
     this._show(this.applied);
     this._say('Using the paper\'s values (Table 1).', '');
   }
@@ -133,11 +145,20 @@ export class ParamsPanel {
     this.root.hidden = !on;
     this.opener.setAttribute('aria-expanded', on ? 'true' : 'false');
     document.body.classList.toggle('params-open', on);
+    this._coverPage(on);
     if (on) {
       const first = this.root.querySelector('#params-reset');
       if (first) first.focus();
     } else if (document.activeElement && this.root.contains(document.activeElement)) {
       this.opener.focus();
+    }
+  }
+
+  /** Makes everything but the drawer inert while it is open and covers the window. */
+  _coverPage(open) {
+    const cover = open && this._covers && this._covers.matches;
+    for (const e of document.body.children) {
+      if (e !== this.root && !e.contains(this.root) && e.tagName !== 'SCRIPT') e.inert = cover;
     }
   }
 

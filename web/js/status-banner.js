@@ -7,13 +7,13 @@ const TEXT = {
     'A tyre is sliding beyond the slip angle where its grip peaks, where the paper\'s cubic tyre law stops being ' +
       'realistic. Steer less or drive slower.'],
   2: ['Vehicle spun.',
-    'The car slides sideways by more than 30°: the model is past its range, so the run is paused. ' +
+    'The car slides sideways by more than 30°: the model is past its range, so the run paused when it happened. ' +
       'Press Reset to start again (or Play to watch what the equations do next).'],
   3: ['Stopped: the state became non-finite — press Reset.',
     'The numbers of the simulation overflowed, so the car is frozen where it was. Press Reset to start again.'],
   4: ['Outside the model\'s range: the numbers are no longer physical.',
     'A value is beyond what a car can do (over 360 km/h, more than a turn a second, 5 g, or 45° of roll): the ' +
-      'equations have left the range where they describe a car, so the run is paused and such readouts show their bound. ' +
+      'equations have left the range where they describe a car, so the run paused when it happened, and such readouts show their bound. ' +
       'Press Reset to start again (your settings are kept), or Play to watch what the equations do next.'],
   5: ['More grip than a road tyre has: lateral acceleration over 1 g.',
     'Road tyres hold about 0.8 to 1 g on dry asphalt; the paper\'s tyre law has no friction limit (its force grows ' +
