@@ -124,6 +124,22 @@ fn path_end(sim: &mut Simulator, dt: f64) -> (f64, f64) {
     unsafe { (*p.add(2 * (n - 1)), *p.add(2 * (n - 1) + 1)) }
 }
 
+/// After 2 s at `speed` and `steer` (°) with ratio `kl`, how far the end of the page's 5 s
+/// prediction at 100 ms lies from one at 5 ms, m.
+fn prediction_error(params: JsValue, speed: f64, steer: f64, kl: f64) -> f64 {
+    let mut sim = Simulator::new(params, None).unwrap();
+    sim.reset(speed).unwrap();
+    sim.set_speed_target(speed).unwrap();
+    sim.set_kl(0, kl).unwrap();
+    sim.set_steer_deg(steer).unwrap();
+    for _ in 0..120 {
+        sim.advance(1.0 / 60.0);
+    }
+    let (xa, ya) = path_end(&mut sim, 0.1);
+    let (xb, yb) = path_end(&mut sim, 0.005);
+    ((xa - xb).powi(2) + (ya - yb).powi(2)).sqrt()
+}
+
 #[wasm_bindgen_test]
 fn prediction_is_accurate_at_the_pages_step_down_to_low_speed() {
     // The page predicts at 100 ms; a reference at 5 ms must land within 0.2 m after 5 s, from a
@@ -132,17 +148,7 @@ fn prediction_is_accurate_at_the_pages_step_down_to_low_speed() {
         (0.5, 30.0), (1.0, 30.0), (2.0, 30.0), (3.0, 10.0), (4.0, 30.0), (5.5, 30.0), (7.0, 30.0), (10.0, 30.0), (10.0, 10.0),
         (20.0, 3.0), (20.0, 8.0), (35.0, 2.0),
     ] {
-        let mut sim = Simulator::new(JsValue::UNDEFINED, None).unwrap();
-        sim.reset(speed).unwrap();
-        sim.set_speed_target(speed).unwrap();
-        sim.set_kl(0, 0.3).unwrap();
-        sim.set_steer_deg(steer).unwrap();
-        for _ in 0..120 {
-            sim.advance(1.0 / 60.0);
-        }
-        let (xa, ya) = path_end(&mut sim, 0.1);
-        let (xb, yb) = path_end(&mut sim, 0.005);
-        let err = ((xa - xb).powi(2) + (ya - yb).powi(2)).sqrt();
+        let err = prediction_error(JsValue::UNDEFINED, speed, steer, 0.3);
         assert!(err < 0.2, "{speed} m/s, {steer}°: the 100 ms path ends {err} m from the 5 ms one");
     }
 }
@@ -158,16 +164,7 @@ fn prediction_stays_stable_for_stiff_tyres_and_springs() {
     ];
     for (name, params) in cars {
         for (speed, steer) in [(3.0, 10.0), (6.0, 10.0), (10.0, 5.0), (20.0, 3.0)] {
-            let mut sim = Simulator::new(params.clone(), None).unwrap();
-            sim.reset(speed).unwrap();
-            sim.set_speed_target(speed).unwrap();
-            sim.set_steer_deg(steer).unwrap();
-            for _ in 0..120 {
-                sim.advance(1.0 / 60.0);
-            }
-            let (xa, ya) = path_end(&mut sim, 0.1);
-            let (xb, yb) = path_end(&mut sim, 0.005);
-            let err = ((xa - xb).powi(2) + (ya - yb).powi(2)).sqrt();
+            let err = prediction_error(params.clone(), speed, steer, 0.0);
             assert!(err < 0.2, "{name}, {speed} m/s, {steer}°: the 100 ms path ends {err} m from the 5 ms one");
         }
     }
