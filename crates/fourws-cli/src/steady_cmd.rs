@@ -17,8 +17,9 @@ use serde::Serialize;
 
 /// Largest final residual accepted as converged (m/s², rad/s²).
 const RESIDUAL_MAX: f64 = 1.0e-8;
-/// Largest |roll| and |pitch| of a steady turn taken as a car's (0.5 rad ≈ 29°), rad.
-const PLAUSIBLE_ANGLE_RAD: f64 = 0.5;
+/// Largest |roll| and |pitch| of a steady turn taken as a car's (0.5 rad ≈ 29°), rad; also the
+/// limit past which `simulate` warns.
+pub const PLAUSIBLE_ANGLE_RAD: f64 = 0.5;
 
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Format {
@@ -291,7 +292,7 @@ impl Report<'_> {
         s.push_str(&help::wrap(
             &format!(
                 "Linear bicycle model (MODEL.md §8 c1) at the same inputs: r = {} rad/s{}.",
-                sig(if self.linear_difference().is_finite() { st.linear_r_rad_s } else { 0.0 }, 6),
+                sig(if d.is_finite() { st.linear_r_rad_s } else { 0.0 }, 6),
                 cmp
             ),
             0,

@@ -1,7 +1,7 @@
 //! Lateral tyre force, MODEL.md §3.3 (22): the paper's cubic and the saturating option.
 
 use crate::math::sqrt;
-use crate::params::TyreModel;
+use crate::params::{Params, TyreModel};
 
 /// Lateral force (positive to the wheel's right) at slip angle `alpha_rad`.
 ///
@@ -27,9 +27,28 @@ pub fn peak_slip_rad(c1_n_per_rad: f64, c3_n_per_rad3: f64) -> f64 {
     }
 }
 
+/// The first wheel (fR, fL, rR, rL) whose slip angle lies past its axle's peak, if any: where
+/// the cubic tyre loses force (or the saturating one gives no more).
+pub fn wheel_past_peak(p: &Params, slip_rad: &[f64; 4]) -> Option<usize> {
+    let front = peak_slip_rad(p.c1_front_n_per_rad, p.c3_front_n_per_rad3);
+    let rear = peak_slip_rad(p.c1_rear_n_per_rad, p.c3_rear_n_per_rad3);
+    slip_rad.iter().enumerate().position(|(i, a)| a.abs() > if i < 2 { front } else { rear })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_first_wheel_past_its_axles_peak_is_named() {
+        let mut p = Params::default();
+        p.c3_rear_n_per_rad3 *= 4.0; // the rear peak at half the front's slip
+        let (front, rear) = (peak_slip_rad(p.c1_front_n_per_rad, p.c3_front_n_per_rad3), peak_slip_rad(p.c1_rear_n_per_rad, p.c3_rear_n_per_rad3));
+        assert_eq!(wheel_past_peak(&p, &[0.0; 4]), None);
+        assert_eq!(wheel_past_peak(&p, &[0.99 * front, -0.99 * front, 0.99 * rear, 0.0]), None);
+        assert_eq!(wheel_past_peak(&p, &[0.0, -1.01 * front, 0.0, 0.0]), Some(1));
+        assert_eq!(wheel_past_peak(&p, &[0.9 * front, 0.0, 0.0, -1.01 * rear]), Some(3)); // past the rear peak only
+    }
 
     #[test]
     fn saturating_tyre_is_continuous_at_the_peak_and_flat_beyond() {

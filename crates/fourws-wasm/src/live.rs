@@ -7,7 +7,7 @@ use fourws_core::inputs::{KL_MAX, SPEED_MAX_M_S, STEER_MAX_RAD};
 use fourws_core::run::{outputs_at, step_with};
 use fourws_core::scenario::Drive;
 use fourws_core::stability::rk4_step_bound_s;
-use fourws_core::tyre::peak_slip_rad;
+use fourws_core::tyre::wheel_past_peak;
 use fourws_core::{Inputs, Longitudinal, Outputs, Params, RearSteer, Scenario, ScenarioKind, State};
 use wasm_bindgen::prelude::*;
 
@@ -484,10 +484,7 @@ impl Simulator {
         if self.status[v] == SPUN || self.status[v] == STOPPED {
             return;
         }
-        let p = &self.params;
-        let pk_f = peak_slip_rad(p.c1_front_n_per_rad, p.c3_front_n_per_rad3);
-        let pk_r = peak_slip_rad(p.c1_rear_n_per_rad, p.c3_rear_n_per_rad3);
-        let past = out.slip_rad[..2].iter().any(|a| a.abs() > pk_f) || out.slip_rad[2..].iter().any(|a| a.abs() > pk_r);
+        let past = wheel_past_peak(&self.params, &out.slip_rad).is_some();
         // Sideslip only means something once the car moves.
         let spun = out.sideslip_rad.abs() > SPUN_SIDESLIP_RAD && self.states[v].speed_m_s() > 1.0;
         self.status[v] = if spun {

@@ -42,7 +42,7 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
         }
     }
     let mut step_check = step_check::StepCheck::before_run(&setup)?;
-    let (t_col, u_col) = (column("t"), column("u"));
+    let [t_col, u_col] = ["t", "u"].map(|c| fourws_core::channels::index_of(c).expect("a channel of the core"));
     let mut watch = warnings::Watch::new(&setup.vehicle.params);
     let writer = output::open(setup.out.as_deref())?;
     let mut sink = Sink::start(writer, setup.format)?;
@@ -90,10 +90,6 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
     }
 }
 
-/// Sample column of a channel.
-fn column(name: &str) -> usize {
-    fourws_core::CHANNELS.iter().position(|c| c.name == name).unwrap_or(0)
-}
 
 /// Ends the output of a failed run (the JSON closed with its error) and says where the samples
 /// up to the failure are.

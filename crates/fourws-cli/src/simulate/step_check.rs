@@ -32,8 +32,8 @@ pub struct StepCheck {
     params: Params,
     inputs: Inputs,
     config: RunConfig,
-    /// Speeds checked, with their Jacobians' verdicts (true: stable).
-    checked: Vec<(f64, bool)>,
+    /// Speeds checked so far.
+    checked: Vec<f64>,
     next_t_s: f64,
 }
 
@@ -66,7 +66,7 @@ impl StepCheck {
                     check.advice(&speeds)?
                 )));
             }
-            check.checked.push((u, true));
+            check.checked.push(u);
         }
         Ok(Some(check))
     }
@@ -78,24 +78,23 @@ impl StepCheck {
             return Ok(());
         }
         self.next_t_s = t_s + CHECK_EVERY_S;
-        let near = |(c, _): &(f64, bool)| (u_m_s - c).abs() <= SPEED_SHARE * c.abs().max(1.0);
+        let near = |c: &f64| (u_m_s - c).abs() <= SPEED_SHARE * c.abs().max(1.0);
         if self.checked.iter().any(near) {
             return Ok(());
         }
         let dt = self.config.dt_s;
         let verdict = self.unstable(u_m_s, dt, steps_over(TRANSIENT_S, dt))?;
-        self.checked.push((u_m_s, verdict.is_none()));
+        self.checked.push(u_m_s);
         match verdict {
             None => Ok(()),
             Some(growth) => {
-                let speeds: Vec<f64> = self.checked.iter().map(|(u, _)| *u).collect();
                 Err(Failure::Run(format!(
                     "RK4's step --dt {} is unstable at u = {} m/s, reached at t = {} s: the run was stopped there (a disturbance would grow {} in a second where the car damps it); {}",
                     sig(dt, 6),
                     sig(u_m_s, 3),
                     sig(t_s, 10),
                     times(growth),
-                    self.advice(&speeds)?
+                    self.advice(&self.checked)?
                 )))
             }
         }

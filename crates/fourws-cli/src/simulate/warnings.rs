@@ -2,11 +2,11 @@
 //! itself succeeded, exit status 0). The same limits as `fourws steady` and the page: a tyre
 //! past its peak slip angle, a body rolled or pitched beyond 0.5 rad, a car spun.
 
-use fourws_core::tyre::peak_slip_rad;
-use fourws_core::{Params, Sample, CHANNELS};
+use crate::steady_cmd::PLAUSIBLE_ANGLE_RAD;
+use fourws_core::channels::index_of;
+use fourws_core::tyre::wheel_past_peak;
+use fourws_core::{Params, Sample};
 
-/// Largest |roll| and |pitch| taken as a car's (0.5 rad ≈ 29°), as `fourws steady`, rad.
-const PLAUSIBLE_ANGLE_RAD: f64 = 0.5;
 /// |sideslip| beyond which the car counts as spun (30°, as the page), rad.
 const SPUN_SIDESLIP_RAD: f64 = 30.0 * std::f64::consts::PI / 180.0;
 /// Speed below which sideslip says nothing (a car at rest may point anywhere), m/s.
@@ -14,8 +14,7 @@ const SPUN_MIN_SPEED_M_S: f64 = 1.0;
 
 /// Watches the samples of a run.
 pub struct Watch {
-    peak_front_rad: f64,
-    peak_rear_rad: f64,
+    params: Params,
     col: Columns,
     past_peak: Option<(f64, &'static str)>,
     tilted: Option<(f64, &'static str, f64)>,
@@ -24,31 +23,28 @@ pub struct Watch {
 
 struct Columns {
     t: usize,
-    slips: [(usize, &'static str); 4],
+    slips: [usize; 4],
     roll: usize,
     pitch: usize,
     beta: usize,
     speed: usize,
 }
 
+/// The wheels, in the order of the slip channels.
+const WHEELS: [&str; 4] = ["front right", "front left", "rear right", "rear left"];
+
 fn column(name: &str) -> usize {
-    CHANNELS.iter().position(|c| c.name == name).unwrap_or(0)
+    index_of(name).expect("a channel of the core")
 }
 
 impl Watch {
     /// A watch for a run of the vehicle `p`.
     pub fn new(p: &Params) -> Watch {
         Watch {
-            peak_front_rad: peak_slip_rad(p.c1_front_n_per_rad, p.c3_front_n_per_rad3),
-            peak_rear_rad: peak_slip_rad(p.c1_rear_n_per_rad, p.c3_rear_n_per_rad3),
+            params: *p,
             col: Columns {
                 t: column("t"),
-                slips: [
-                    (column("alpha_fr_rad"), "front right"),
-                    (column("alpha_fl_rad"), "front left"),
-                    (column("alpha_rr_rad"), "rear right"),
-                    (column("alpha_rl_rad"), "rear left"),
-                ],
+                slips: ["alpha_fr_rad", "alpha_fl_rad", "alpha_rr_rad", "alpha_rl_rad"].map(column),
                 roll: column("phi"),
                 pitch: column("theta"),
                 beta: column("beta_rad"),
@@ -65,12 +61,8 @@ impl Watch {
         let c = &self.col;
         let t = s[c.t];
         if self.past_peak.is_none() {
-            for (i, (col, name)) in c.slips.iter().enumerate() {
-                let peak = if i < 2 { self.peak_front_rad } else { self.peak_rear_rad };
-                if s[*col].abs() > peak {
-                    self.past_peak = Some((t, name));
-                    break;
-                }
+            if let Some(i) = wheel_past_peak(&self.params, &c.slips.map(|col| s[col])) {
+                self.past_peak = Some((t, WHEELS[i]));
             }
         }
         if self.tilted.is_none() {
