@@ -67,7 +67,37 @@ pub fn linear_bicycle_derivative(p: &Params, u_m_s: f64, v_m_s: f64, r_rad_s: f6
     ((ff + fr) / p.mass_kg() - r_rad_s * u_m_s, (p.a_m * ff - p.b_m * fr) / p.iz_kgm2)
 }
 
+/// The bicycle model's free response at forward speed `u_m_s`: `(v̇, ṙ) = A·(v, r)` with the
+/// steer held at zero (MODEL.md §8 c1), `A` in rows (v̇, ṙ). Its eigenvalues are the sway–yaw modes.
+pub fn state_matrix(p: &Params, u_m_s: f64) -> [[f64; 2]; 2] {
+    let (cf, cr) = (p.axle_stiffness_front_n_per_rad(), p.axle_stiffness_rear_n_per_rad());
+    let (a, b, m, iz, u) = (p.a_m, p.b_m, p.mass_kg(), p.iz_kgm2, u_m_s);
+    [
+        [-(cf + cr) / (m * u), -(a * cf - b * cr) / (m * u) - u],
+        [-(a * cf - b * cr) / (iz * u), -(a * a * cf + b * b * cr) / (iz * u)],
+    ]
+}
+
 fn solve2(a: [[f64; 2]; 2], b: [f64; 2]) -> (f64, f64) {
     let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
     ((b[0] * a[1][1] - a[0][1] * b[1]) / det, (a[0][0] * b[1] - a[1][0] * b[0]) / det)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn state_matrix_is_the_derivative_with_the_steer_at_zero() {
+        let p = Params::default();
+        for u in [3.0, 20.0, 45.0] {
+            let m = state_matrix(&p, u);
+            for (v, r) in [(0.3, 0.0), (0.0, 0.2), (-0.4, 0.1)] {
+                let (dv, dr) = linear_bicycle_derivative(&p, u, v, r, 0.0, 0.3);
+                let (mv, mr) = (m[0][0] * v + m[0][1] * r, m[1][0] * v + m[1][1] * r);
+                assert!((dv - mv).abs() <= 1e-12 * dv.abs().max(1.0), "v̇ at u {u}: {dv} vs {mv}");
+                assert!((dr - mr).abs() <= 1e-12 * dr.abs().max(1.0), "ṙ at u {u}: {dr} vs {mr}");
+            }
+        }
+    }
 }

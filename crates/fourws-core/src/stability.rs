@@ -47,13 +47,8 @@ pub fn rk4_step_bound_s(p: &Params, speed_m_s: f64) -> f64 {
     let speed = speed_m_s.abs();
     let u = speed.max(p.u_floor_m_s);
     let w = crate::standstill::dynamic_weight(p, speed);
-    let (cf, cr) = (p.axle_stiffness_front_n_per_rad(), p.axle_stiffness_rear_n_per_rad());
-    let (a, b, m, iz) = (p.a_m, p.b_m, p.mass_kg(), p.iz_kgm2);
-    // Sway and yaw: v̇ = a11·v + a12·r, ṙ = a21·v + a22·r (MODEL.md §8 c1).
-    let a11 = -(cf + cr) / (m * u);
-    let a12 = -(a * cf - b * cr) / (m * u) - u;
-    let a21 = -(a * cf - b * cr) / (iz * u);
-    let a22 = -(a * a * cf + b * b * cr) / (iz * u);
+    // Sway and yaw: the single-track modes (MODEL.md §8 c1).
+    let [[a11, a12], [a21, a22]] = crate::bicycle::state_matrix(p, u);
     let (half_trace, det) = (0.5 * (a11 + a22), a11 * a22 - a12 * a21);
     let disc = half_trace * half_trace - det;
     let sway_yaw = if disc >= 0.0 { half_trace.abs() + sqrt(disc) } else { sqrt(det) };

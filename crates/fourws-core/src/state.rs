@@ -3,6 +3,19 @@
 /// Number of integrated states.
 pub const N_STATES: usize = 10;
 
+/// |Sideslip| beyond which a moving car counts as spun, rad (30°): the paper's model describes a
+/// car that rolls along its wheels, not one sliding sideways.
+pub const SPUN_SIDESLIP_RAD: f64 = 30.0 * core::f64::consts::PI / 180.0;
+
+/// Ground speed below which sideslip says nothing (a car at rest may point anywhere), m/s.
+pub const SPUN_MIN_SPEED_M_S: f64 = 1.0;
+
+/// Whether a car with this sideslip angle (rad) and ground speed (m/s) has spun. The page's
+/// status, the CLI's warnings and their tests share this one test.
+pub fn spun(sideslip_rad: f64, speed_m_s: f64) -> bool {
+    sideslip_rad.abs() > SPUN_SIDESLIP_RAD && speed_m_s > SPUN_MIN_SPEED_M_S
+}
+
 /// Names of the integrated states, in vector order.
 pub const STATE_NAMES: [&str; N_STATES] =
     ["x_m", "y_m", "psi_rad", "u_m_s", "v_m_s", "r_rad_s", "phi_rad", "p_rad_s", "theta_rad", "q_rad_s"];
@@ -85,5 +98,20 @@ impl State {
     /// Speed of O over the ground, m/s.
     pub fn speed_m_s(&self) -> f64 {
         crate::math::hypot(self.u_m_s, self.v_m_s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spun_needs_both_the_sideslip_and_the_speed() {
+        let deg = core::f64::consts::PI / 180.0;
+        assert!(spun(31.0 * deg, 2.0));
+        assert!(spun(-31.0 * deg, 2.0)); // either way round
+        assert!(!spun(29.0 * deg, 2.0));
+        assert!(!spun(90.0 * deg, 0.5)); // at a crawl the sideslip is the direction of a creep
+        assert!(!spun(f64::NAN, 2.0)); // a non-finite state is the "stopped" status, not this one
     }
 }

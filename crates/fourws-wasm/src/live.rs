@@ -7,6 +7,7 @@ use fourws_core::inputs::{KL_MAX, SPEED_MAX_M_S, STEER_MAX_RAD};
 use fourws_core::run::{outputs_at, step_with};
 use fourws_core::scenario::Drive;
 use fourws_core::stability::rk4_step_bound_s;
+use fourws_core::state::spun;
 use fourws_core::tyre::wheel_past_peak;
 use fourws_core::{Inputs, Longitudinal, Outputs, Params, RearSteer, Scenario, ScenarioKind, State};
 use wasm_bindgen::prelude::*;
@@ -26,8 +27,6 @@ pub const PREDICT_DT_MAX_S: f64 = 0.1;
 /// Most RK4 substeps between two prediction points (a 100 ms point at the 1 ms the live run
 /// steps at; only cars far stiffer than any road car's need as many).
 const PREDICT_SUBSTEPS_MAX: f64 = 100.0;
-/// |sideslip| beyond which a vehicle counts as spun, rad (30°).
-const SPUN_SIDESLIP_RAD: f64 = 30.0 * core::f64::consts::PI / 180.0;
 /// A prediction seed (writePredictionSeed / predictFromSeed): the vehicle count, the steering as
 /// frozen for the prediction, the target speed and the time, then per vehicle slot its state
 /// (t, X, Y, ψ, u, v, r, φ, p, θ, q), Kl and status code.
@@ -485,9 +484,7 @@ impl Simulator {
             return;
         }
         let past = wheel_past_peak(&self.params, &out.slip_rad).is_some();
-        // Sideslip only means something once the car moves.
-        let spun = out.sideslip_rad.abs() > SPUN_SIDESLIP_RAD && self.states[v].speed_m_s() > 1.0;
-        self.status[v] = if spun {
+        self.status[v] = if spun(out.sideslip_rad, self.states[v].speed_m_s()) {
             SPUN
         } else if past {
             PAST_PEAK

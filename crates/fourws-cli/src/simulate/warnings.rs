@@ -4,13 +4,10 @@
 
 use crate::steady_cmd::PLAUSIBLE_ANGLE_RAD;
 use fourws_core::channels::index_of;
+use fourws_core::state::spun;
 use fourws_core::tyre::wheel_past_peak;
 use fourws_core::{Params, Sample};
 
-/// |sideslip| beyond which the car counts as spun (30°, as the page), rad.
-const SPUN_SIDESLIP_RAD: f64 = 30.0 * std::f64::consts::PI / 180.0;
-/// Speed below which sideslip says nothing (a car at rest may point anywhere), m/s.
-const SPUN_MIN_SPEED_M_S: f64 = 1.0;
 
 /// Watches the samples of a run.
 pub struct Watch {
@@ -73,7 +70,7 @@ impl Watch {
                 }
             }
         }
-        if self.spun.is_none() && s[c.beta].abs() > SPUN_SIDESLIP_RAD && s[c.speed] > SPUN_MIN_SPEED_M_S {
+        if self.spun.is_none() && spun(s[c.beta], s[c.speed]) {
             self.spun = Some(t);
         }
     }
