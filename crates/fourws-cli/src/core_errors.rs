@@ -54,7 +54,7 @@ pub fn input_error(args: &Parsed, e: Error) -> Failure {
             time(t_s)
         )),
         Error::StepTooSmall { t_s } => Failure::Run(format!(
-            "the adaptive step fell below its floor at t = {} s: the run was stopped; loosen --rtol / --atol",
+            "the adaptive integrator gave up at t = {} s (its step fell below its floor, or it took a million steps more than one per --dt output): the run was stopped; loosen --rtol / --atol, or bring the inputs back into the model's range",
             time(t_s)
         )),
         // The inputs were valid; the solver found no turn: a failed computation, not a usage error.

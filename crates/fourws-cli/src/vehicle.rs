@@ -28,7 +28,7 @@ pub struct Vehicle {
     pub sets: Vec<String>,
 }
 
-/// Where a run's vehicle came from, as the JSON summaries (`simulate --summary`, `steady --json`)
+/// Where a run's vehicle came from, as the JSON outputs (`simulate`'s summary, `steady`'s report)
 /// name it.
 #[derive(serde::Serialize)]
 pub struct VehicleSummary<'a> {
@@ -239,7 +239,10 @@ pub fn read_params_file(path: &str, base: Params) -> Result<Params, Failure> {
     let err = |m: String| usage(format!("--params {path}: {m}"));
     let text = std::fs::read_to_string(path).map_err(|e| err(crate::tables::io_reason(&e)))?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(&text); // byte-order mark of some editors
-    let value: Value = serde_json::from_str(text).map_err(|e| err(json_reason(&e)))?;
+    if text.trim().is_empty() {
+        return Err(err("the file is empty: expected a JSON object of parameters (as `fourws params` prints)".into()));
+    }
+    let value: Value = serde_json::from_str(text).map_err(|e| err(json_reason(&e) + &non_finite_hint(text, &e)))?;
     let Value::Object(file) = value else {
         return Err(err(format!(
             "expected a JSON object of parameters (as `fourws params` prints), found {}",
@@ -251,22 +254,29 @@ pub fn read_params_file(path: &str, base: Params) -> Result<Params, Failure> {
             "internal error: the parameters do not serialise to a JSON object".into(),
         ));
     };
-    let mut entries: Vec<(Vec<usize>, &String, &Value)> = file
+    // Where each key stands (its byte offset, its line), so that problems are told in file order.
+    let mut places: std::collections::HashMap<String, Vec<(usize, usize)>> = std::collections::HashMap::new();
+    for (key, offset, line) in top_level_keys(text) {
+        places.entry(key).or_default().push((offset, line));
+    }
+    let mut entries: Vec<(usize, Vec<usize>, &String, &Value)> = file
         .iter()
-        .map(|(k, v)| (key_lines(text, k), k, v))
+        .map(|(k, v)| {
+            let at = places.get(k).map(Vec::as_slice).unwrap_or_default();
+            (at.first().map_or(usize::MAX, |p| p.0), at.iter().map(|p| p.1).collect(), k, v)
+        })
         .collect();
-    entries.sort_by_key(|(lines, _, _)| lines.first().copied().unwrap_or(usize::MAX));
-    for (lines, key, value) in entries {
+    entries.sort_by_key(|e| e.0);
+    for (_, lines, key, value) in entries {
         let at = lines
             .first()
             .map(|l| format!(" at line {l}"))
             .unwrap_or_default();
         if lines.len() > 1 {
-            let list: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
-            return Err(err(format!(
-                "field \"{key}\" is given twice (lines {})",
-                list.join(", ")
-            )));
+            let mut list: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+            list.dedup();
+            let where_ = if list.len() == 1 { format!("on line {}", list[0]) } else { format!("lines {}", list.join(", ")) };
+            return Err(err(format!("field \"{key}\" is given twice ({where_})")));
         }
         if !merged.contains_key(key.as_str()) {
             return Err(err(format!(
@@ -307,22 +317,35 @@ fn check_field(key: &str, value: &Value) -> Result<(), String> {
     Ok(())
 }
 
-/// Lines (1-based) where `"key"` appears as an object key.
-fn key_lines(text: &str, key: &str) -> Vec<usize> {
-    let Ok(quoted) = serde_json::to_string(key) else {
-        return Vec::new();
-    };
-    let mut lines = Vec::new();
-    let mut from = 0;
-    while let Some(pos) = text[from..].find(&quoted) {
-        let start = from + pos;
-        let after = start + quoted.len();
-        if text[after..].trim_start().starts_with(':') {
-            lines.push(text[..start].matches('\n').count() + 1);
+/// The keys of the top-level object of the valid JSON `text`, in order, each with its byte offset
+/// and 1-based line, escapes decoded. One pass: a file of many keys is read in linear time.
+fn top_level_keys(text: &str) -> Vec<(String, usize, usize)> {
+    let bytes = text.as_bytes();
+    let (mut keys, mut depth, mut line, mut i) = (Vec::new(), 0usize, 1usize, 0usize);
+    while i < bytes.len() {
+        match bytes[i] {
+            b'\n' => line += 1,
+            b'{' | b'[' => depth += 1,
+            b'}' | b']' => depth = depth.saturating_sub(1),
+            b'"' => {
+                let start = i;
+                i += 1;
+                // A JSON string holds no raw newline; a backslash escapes the byte after it.
+                while i < bytes.len() && bytes[i] != b'"' {
+                    i += if bytes[i] == b'\\' { 2 } else { 1 };
+                }
+                let end = (i + 1).min(bytes.len());
+                if depth == 1 && text[end..].trim_start().starts_with(':') {
+                    if let Ok(key) = serde_json::from_str::<String>(&text[start..end]) {
+                        keys.push((key, start, line));
+                    }
+                }
+            }
+            _ => {}
         }
-        from = after;
+        i += 1;
     }
-    lines
+    keys
 }
 
 /// A short description of a JSON value for messages.
@@ -331,9 +354,28 @@ fn describe(v: &Value) -> String {
         Value::Null => "null".into(),
         Value::Bool(b) => b.to_string(),
         Value::Number(n) => n.to_string(),
-        Value::String(s) => format!("\"{s}\""),
+        Value::String(s) => serde_json::to_string(s).unwrap_or_else(|_| format!("\"{s}\"")),
         Value::Array(_) => "an array".into(),
         Value::Object(_) => "an object".into(),
+    }
+}
+
+/// What JSON cannot hold, said where serde_json only says what it expected: `NaN`, `Infinity`
+/// and numbers past f64's range.
+fn non_finite_hint(text: &str, e: &serde_json::Error) -> String {
+    const HINT: &str = " (JSON numbers are finite: NaN and Infinity are not JSON, and every parameter is a finite number in its range; `fourws params` lists them)";
+    if e.to_string().starts_with("number out of range") {
+        return HINT.into();
+    }
+    let at = text.lines().nth(e.line().saturating_sub(1)).and_then(|l| {
+        let col = e.column().saturating_sub(1);
+        l.char_indices().nth(col).map(|(i, _)| &l[i..])
+    });
+    let word = at.map(|a| a.trim_start_matches('-').to_ascii_lowercase()).unwrap_or_default();
+    if ["nan", "inf"].iter().any(|w| word.starts_with(w)) {
+        HINT.into()
+    } else {
+        String::new()
     }
 }
 

@@ -546,11 +546,10 @@ fn a_diverging_run_fails_with_status_1_naming_the_time() {
     ]);
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{err}");
-    assert!(
-        err.starts_with("error: ") && err.matches('\n').count() == 1,
-        "{err}"
-    );
-    assert!(err.contains("non-finite (u_m_s) at t = 0.687 s"), "{err}");
+    // The warnings of what led there, then the one error line.
+    let last = err.lines().last().unwrap_or_default();
+    assert!(last.starts_with("error: ") && err.lines().filter(|l| !l.starts_with("warning: ")).count() == 1, "{err}");
+    assert!(last.contains("non-finite (u_m_s) at t = 0.687 s"), "{err}");
     assert!(err.contains("--dt"), "{err}");
     // The samples before the failure were written.
     let rows = stdout(&o).lines().count();

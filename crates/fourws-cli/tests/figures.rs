@@ -393,9 +393,19 @@ fn one_input_other_speed_and_vehicle() {
     let html = std::fs::read_to_string(dir.path().join("index.html")).expect("index.html");
     assert!(html.contains("<section id=\"saw\">") && !html.contains("<section id=\"ramp\">"));
     assert!(
-        html.contains("the damped preset at 30 m/s, where they were not checked"),
+        html.contains("the damped preset at 30 m/s, where they were not checked (with damping,"),
         "caveat"
     );
+}
+
+#[test]
+fn an_undamped_change_is_named_without_the_damping_caveat() {
+    // Regression: any change to the paper car was reported as "with damping".
+    let dir = TempDir::new("set");
+    figures(&dir, &["--input", "ramp", "--set", "h_m=0.3", "--format", "svg"]);
+    let html = std::fs::read_to_string(dir.path().join("index.html")).expect("index.html");
+    assert!(html.contains("the vehicle paper + --set h_m=0.3 at 20 m/s, where they were not checked: read"), "caveat");
+    assert!(!html.contains("with damping"));
 }
 
 /// A command that must fail with `status` and one line on stderr containing each of `needles`.

@@ -164,7 +164,15 @@ fn steady_exit_statuses_and_the_comparison_at_kl_1() {
 
 #[test]
 fn a_failed_json_run_still_parses_with_its_error() {
-    let o = fails(&["simulate", "--input", "step", "--amplitude-deg", "40", "--speed", "30", "--kl", "-1", "--tyre", "saturate", "--format", "json"], 1, &["non-finite"]);
+    let o = fourws(&["simulate", "--input", "step", "--amplitude-deg", "40", "--speed", "30", "--kl", "-1", "--tyre", "saturate", "--format", "json"]);
+    assert_eq!(o.status.code(), Some(1));
+    // What the run did before it failed explains the failure: the warnings come first (they
+    // used to be dropped with the run), then the error.
+    let err = text(&o.stderr);
+    let lines: Vec<&str> = err.lines().collect();
+    assert_eq!(lines.len(), 4, "{err}");
+    assert!(lines[..3].iter().all(|l| l.starts_with("warning: ")) && lines[1].starts_with("warning: the car spun"), "{err}");
+    assert!(lines[3].starts_with("error: the state became non-finite"), "{err}");
     let doc: serde_json::Value = serde_json::from_slice(&o.stdout).expect("parses");
     assert!(!doc["samples"].as_array().unwrap().is_empty());
     assert!(doc["error"].as_str().unwrap().contains("non-finite"));
@@ -204,4 +212,55 @@ fn odd_values_get_plain_answers() {
     let long = "9".repeat(10_000) + "x";
     let o = fails(&["simulate", "--kl", &long], 2, &["--kl", "(10001 characters)"]);
     assert!(o.stderr.len() < 600, "{} bytes", o.stderr.len());
+}
+
+#[test]
+fn every_step_is_checked_whatever_the_output_thinning() {
+    // Regression: the step check and the warnings looked only at the rows --every kept, so a
+    // braked car stepped at 50 ms rolled backwards (u < 0) with exit status 0 at --every 100.
+    let base = ["simulate", "--speed", "20", "--dt", "0.05", "--mode", "brake", "--brake-torque", "2000", "--input", "constant", "--duration", "30"];
+    for every in ["1", "100"] {
+        let o = fourws(&[&base[..], &["--every", every]].concat());
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "--every {every}: {err}");
+        assert!(err.contains("RK4's step --dt 0.05 is unstable at u = 2.19 m/s, reached at t = 2.4 s"), "--every {every}: {err}");
+    }
+    // The warnings, and the time they name, do not depend on it either.
+    let spin = ["simulate", "--speed", "0", "--mode", "track", "--target-speed", "60", "--input", "constant", "--amplitude-deg", "68"];
+    let warned = |every: &str| text(&fourws(&[&spin[..], &["--every", every]].concat()).stderr);
+    let all = warned("1");
+    assert!(all.contains("warning: the car spun (sideslip past 30° at t = 0.295 s)"), "{all}");
+    assert_eq!(warned("100000"), all);
+    // The rows are still every N-th: t = 0, 0.1, …, 10.
+    let csv = ok(&["simulate", "--every", "100"]);
+    assert_eq!(csv.lines().count(), 1 + 101);
+    assert_eq!(last(&csv, "t"), 10.0);
+}
+
+#[test]
+fn params_files_are_read_in_one_pass_with_plain_messages() {
+    // Regression: each key was looked for from the start of the file; 80 000 keys took 52 s.
+    let many: String = (0..80_000).map(|i| format!("\"k{i}\": 1")).collect::<Vec<_>>().join(",\n");
+    let big = scratch("many.json", &format!("{{\n{many}\n}}"));
+    let start = std::time::Instant::now();
+    fails(&["params", "--params", big.to_str().unwrap()], 2, &["unknown field \"k0\" at line 2"]);
+    // Generous on a loaded machine: it takes tens of milliseconds.
+    assert!(start.elapsed().as_secs_f64() < 10.0, "{:?}", start.elapsed());
+    let cases = [
+        ("empty.json", "\n", "the file is empty: expected a JSON object of parameters"),
+        ("nan.json", r#"{"h_m": NaN}"#, "NaN and Infinity are not JSON"),
+        ("inf.json", r#"{"h_m": -Infinity}"#, "NaN and Infinity are not JSON"),
+        ("huge.json", r#"{"h_m": 1e999}"#, "number out of range at line 1, column 13 (JSON numbers are finite"),
+        ("big.json", r#"{"h_m": 1e308}"#, "parameter h_m = 1e308 is outside its allowed range [0, 1] at line 1"),
+        // A key inside a nested object is not a second top-level key.
+        ("nested.json", r#"{"x": {"mass_sprung_kg": 1}, "mass_sprung_kg": 1200}"#, "unknown field \"x\" at line 1"),
+        // An escaped key is the same key.
+        ("escaped.json", r#"{"h\u005fm": 0.2, "h_m": 0.3}"#, "field \"h_m\" is given twice (on line 1)"),
+        ("twice.json", "{\n\"h_m\": 0.2,\n\"h_m\": 0.3\n}", "field \"h_m\" is given twice (lines 2, 3)"),
+        ("quote.json", r#"{"a_m": "x\"y"}"#, "found \"x\\\"y\" at line 1"),
+    ];
+    for (name, contents, needle) in cases {
+        let f = scratch(name, contents);
+        fails(&["params", "--params", f.to_str().unwrap()], 2, &[needle]);
+    }
 }

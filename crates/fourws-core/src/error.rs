@@ -82,7 +82,7 @@ pub enum Error {
 
 impl Error {
     /// Writes the message of [`Display`](fmt::Display) with every number written as `num(x)`
-    /// displays (Display itself passes the f64 through: Rust's `{}`). For a caller that formats
+    /// displays (Display itself writes [`MessageNum`]: Rust's `{}`, huge numbers as `{:?}`). For a caller that formats
     /// numbers its own way — the wasm adapter formats them through JS, which leaves the core
     /// formatter's float code out of its binary — and must print the very same text.
     pub fn write_message<W: fmt::Write + ?Sized, N: fmt::Display>(&self, f: &mut W, num: impl Fn(f64) -> N) -> fmt::Result {
@@ -118,7 +118,27 @@ impl Error {
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        self.write_message(f, |x| x)
+        self.write_message(f, MessageNum)
+    }
+}
+
+/// Whether a message writes `x` in exponent form: from 1e16 on, where `{}` would spell out every
+/// digit (1e308 is 309 characters), as `{:?}` does. Smaller numbers read as `{}` writes them.
+pub fn message_uses_exponent(x: f64) -> bool {
+    x.is_finite() && x.abs() >= 1e16
+}
+
+/// A number in a message: `{:?}` (exponent form) where [`message_uses_exponent`], else `{}`.
+#[derive(Debug, Clone, Copy)]
+pub struct MessageNum(pub f64);
+
+impl fmt::Display for MessageNum {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if message_uses_exponent(self.0) {
+            write!(f, "{:?}", self.0)
+        } else {
+            write!(f, "{}", self.0)
+        }
     }
 }
 

@@ -504,13 +504,15 @@ pub const FIGURES: [Figure; 10] = [
                 None,
                 NO_FIGURE,
                 "Loops that do not shrink after the manoeuvre (no pitch damping); |q| stays below 0.25 °/s at \
-                 20 m/s, largest for Kl = −0.3.",
+                 20 m/s, largest for Kl = −0.3 (at 20 and 30 m/s; at 10 m/s, where every |q| stays below \
+                 0.04 °/s, smallest).",
             ),
             note(
                 None,
                 NO_FIGURE,
                 "Loops that do not shrink after the pulse (no pitch damping); |q| reaches 0.10 °/s for Kl = −0.3 \
-                 and stays below 0.03 °/s for the others at 20 m/s.",
+                 and stays below 0.03 °/s for the others at 20 m/s (at 10 m/s every |q| stays below 0.02 °/s, \
+                 smallest for Kl = −0.3).",
             ),
         ],
     },

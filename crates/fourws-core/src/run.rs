@@ -207,6 +207,8 @@ pub fn run<D: Drive, F: FnMut(&Sample)>(
         Method::Dopri5 { rtol, atol } => {
             let mut dp = Dopri5::<N_STATES>::new(rtol, atol);
             dp.h_max = cfg.dt_s.max(1.0e-3) * 100.0;
+            // Landing on every output takes a step each: the budget is on top of those.
+            dp.max_steps = dp.max_steps.saturating_add(n);
             let mut sys = VehicleSystem { params, drive };
             let mut y = state.vector();
             let mut t = t_start;

@@ -555,6 +555,21 @@ fn pitch_is_tiny_and_undamped() {
     shows(half_note, "0.10 °/s for Kl = −0.3", half_q[NEG]);
     assert!(half_note.contains("below 0.03 °/s for the others") && half_q[TWS] < 0.03 && half_q[POS] < 0.03, "{half_q:?}");
     eprintln!("max |q| at 20 m/s [°/s]: ramp {ramp_q:.4}, saw {saw_q:?}, halfsaw {half_q:?}");
+    // The ordering turns round at 10 m/s, as both notes say.
+    assert!(model_note("pitch-phase", "saw").contains("(at 20 and 30 m/s; at 10 m/s, where every |q| stays below 0.04 °/s, smallest)"));
+    assert!(half_note.contains("(at 10 m/s every |q| stays below 0.02 °/s, smallest for Kl = −0.3)"));
+    for (id, below_at_10) in [("saw", 0.04), ("halfsaw", 0.02)] {
+        for u in 0..3 {
+            let qs = per_kl(id, u, |r| max_abs(r, q) * DEG_PER_RAD);
+            let neg_is_largest = qs[NEG] > qs[TWS] && qs[NEG] > qs[POS];
+            let neg_is_smallest = qs[NEG] < qs[TWS] && qs[NEG] < qs[POS];
+            if u == 0 {
+                assert!(neg_is_smallest && qs.iter().all(|&x| x < below_at_10), "{id} U 10: |q| {qs:?}");
+            } else {
+                assert!(neg_is_largest, "{id} U {}: |q| {qs:?}", SPEEDS[u]);
+            }
+        }
+    }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -107,6 +107,9 @@ fn the_error_text_names_the_field_the_value_and_the_range() {
     }
     let text = Params::paper().set("h_m", f64::NAN).unwrap_err().to_string();
     assert!(text.contains("h_m") && text.contains("NaN"), "{text}");
+    // A huge value in exponent form: `{}` would spell out its 309 digits.
+    let text = Params::paper().set("h_m", -1e308).unwrap_err().to_string();
+    assert_eq!(text, "parameter h_m = -1e308 is outside its allowed range [0, 1]");
 }
 
 #[test]

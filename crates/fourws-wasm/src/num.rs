@@ -23,11 +23,21 @@ impl fmt::Display for Disp {
 }
 
 
-/// The message of a core error, numbers as Rust's `{}` writes them (so the text is the CLI's).
+/// The message of a core error, numbers as the core's `MessageNum` writes them (so the text is
+/// the CLI's).
 pub(crate) fn error_text(e: &Error) -> String {
     let mut s = String::new();
-    let _ = e.write_message(&mut s, Disp);
+    let _ = e.write_message(&mut s, MessageNum);
     s
+}
+
+/// Displays an f64 as `fourws_core::error::MessageNum` does.
+struct MessageNum(f64);
+
+impl fmt::Display for MessageNum {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&if fourws_core::error::message_uses_exponent(self.0) { debug(self.0) } else { display(self.0) })
+    }
 }
 
 /// Rust's `{}` of `x`.

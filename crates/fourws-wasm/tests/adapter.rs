@@ -24,6 +24,11 @@ fn bad_parameter_throws_naming_the_field_and_range() {
     let e = Simulator::new(obj(&[("mass_sprung_kg", JsValue::from_f64(-1.0))]), None).err().expect("must throw");
     let m = message(e);
     assert!(m.contains("mass_sprung_kg") && m.contains("-1") && m.contains("[50, 20000]"), "{m}");
+    // A huge value reads as the CLI writes it (exponent form), not as 301 digits.
+    let e = Simulator::new(obj(&[("mass_sprung_kg", JsValue::from_f64(1e300))]), None).err().expect("must throw");
+    let m = message(e);
+    let native = fourws_core::Error::ParamOutOfRange { name: "mass_sprung_kg", value: 1e300, min: 50.0, max: 20000.0 }.to_string();
+    assert!(m.contains(&native) && native.contains("= 1e300 is"), "{m} / {native}");
     let e = Simulator::new(obj(&[("no_such_field", JsValue::from_f64(1.0))]), None).err().expect("must throw");
     assert!(message(e).contains("no_such_field"));
     let e = Simulator::new(obj(&[("h_m", JsValue::from_str("tall"))]), None).err().expect("must throw");

@@ -32,10 +32,18 @@ fn applicability(settings: &Settings) -> String {
     let vehicle = if settings.paper_params {
         String::new()
     } else {
-        match &settings.vehicle.params_file {
-            Some(f) => format!("the parameters of {f}"),
-            None => format!("the {} preset", settings.vehicle.preset.name()),
+        let v = &settings.vehicle;
+        match (&v.params_file, v.sets.is_empty()) {
+            (None, true) => format!("the {} preset", v.preset.name()),
+            _ => format!("the vehicle {}", v.origin()),
         }
+    };
+    // The paper's car has neither roll nor pitch damping, and some notes are about that.
+    let p = &settings.vehicle.params;
+    let damped = if p.c_roll_nms_per_rad > 0.0 || p.c_pitch_nms_per_rad > 0.0 {
+        " (with damping, the remarks on undamped roll and pitch do not apply)"
+    } else {
+        ""
     };
     let differs = match (settings.paper_params, speed == experiments::SPEED_M_S, speed == 10.0 || speed == 30.0) {
         (true, true, _) => return format!("{checked} They apply to these figures."),
@@ -44,11 +52,7 @@ fn applicability(settings: &Settings) -> String {
             sig(speed, 6)
         ),
         (true, false, false) => format!("these figures are at {} m/s, where they were not checked", sig(speed, 6)),
-        (false, _, _) => format!(
-            "these figures use {vehicle} at {} m/s, where they were not checked (with damping, the remarks on \
-             undamped roll and pitch do not apply)",
-            sig(speed, 6)
-        ),
+        (false, _, _) => format!("these figures use {vehicle} at {} m/s, where they were not checked{damped}", sig(speed, 6)),
     };
     format!("{checked} But {differs}: read the figures themselves.")
 }

@@ -52,20 +52,28 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
         longitudinal: setup.longitudinal,
     };
     let drive = setup.scenario.drive(base);
+    // The core emits every step, so that the checks below see the whole run; only every
+    // `--every`-th sample is written.
+    let every = setup.config.every as u64;
+    let mut index = 0u64;
     let result = run(
         &setup.vehicle.params,
         &State::straight(setup.speed),
         &drive,
-        &setup.config,
+        &fourws_core::RunConfig { every: 1, ..setup.config },
         |s| {
-            if let Err(e) = sink.sample(s) {
-                // The callback cannot return an error; stop the run here (quietly on a closed pipe).
-                exit_on_write_error(e)
+            if index % every == 0 {
+                if let Err(e) = sink.sample(s) {
+                    // The callback cannot return an error; stop the run here (quietly on a closed pipe).
+                    exit_on_write_error(e)
+                }
             }
+            index += 1;
             watch.sample(s);
             if let Some(check) = &mut step_check {
                 if let Err(f) = check.during_run(s[t_col], s[u_col]) {
                     // As above: the run stops here, with what it wrote so far.
+                    print_warnings(&watch.warnings());
                     stop_run(&mut sink, f, setup.out.as_deref())
                 }
             }
@@ -77,16 +85,23 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
             let summary = setup.summary(&summary, sink.rows(), &warnings);
             sink.finish(&summary)?;
             // After the output, so that a reader of both streams sees them last.
-            let mut err = std::io::stderr().lock();
-            for w in &warnings {
-                let _ = writeln!(err, "warning: {w}");
-            }
+            print_warnings(&warnings);
             Ok(())
         }
         Err(e) => {
+            // What the run did before it failed often explains the failure: say it first.
+            print_warnings(&watch.warnings());
             let failure = input_error(&args, e);
             Err(close_failed(&mut sink, failure, setup.out.as_deref()))
         }
+    }
+}
+
+/// The `warning:` lines on stderr.
+fn print_warnings(warnings: &[String]) {
+    let mut err = std::io::stderr().lock();
+    for w in warnings {
+        let _ = writeln!(err, "warning: {w}");
     }
 }
 
