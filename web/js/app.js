@@ -112,6 +112,7 @@ function start(bridge) {
     steer: (deg) => {
       if (state.preset !== 'manual') setPreset('manual');
       guard(() => bridge.setSteerDeg(deg));
+      inputsShown();
       changed();
     },
     steerGrab: () => {
@@ -120,10 +121,12 @@ function start(bridge) {
     kl: (kl) => {
       if (!state.compare) guard(() => bridge.setKl(kl, 0));
       showPhase(kl);
+      inputsShown();
       changed();
     },
     speed: (mps) => {
       guard(() => bridge.setSpeedTarget(mps));
+      inputsShown();
       compareBar.show(state.compare, state.n, state.kls, state.shown, addTitle());
       changed();
     },
@@ -276,6 +279,7 @@ function start(bridge) {
       guard(() => bridge.setSteerDeg(sliders.steer.value));
     }
     updateScenarioCli();
+    inputsShown();
     changed();
   }
 
@@ -523,6 +527,13 @@ function start(bridge) {
   let started = false;
   function changed() {
     if (started) address.schedule();
+  }
+
+  /** After an input changed: the readouts and the view show the model's values with it at once
+   *  (the adapter has already re-evaluated them); paused, no step would. */
+  function inputsShown() {
+    state.readoutsDue = true;
+    view.dirty = true;
   }
 
   function showNotices(messages, title = 'Some settings in the address could not be used:') {

@@ -1,0 +1,29 @@
+// Paused, an edited input shows at once. Regression: after the steering or Kl slider moved while
+// the run was paused, the readouts kept the values from before (Kl −1 with "Rear steer 0.00°")
+// until Step or Play, though the model had already re-evaluated them.
+import { test, expect } from '@playwright/test';
+import { openPage, pauseAndSettle, value } from './helpers/sim-page.mjs';
+
+const DEG = Math.PI / 180;
+
+test('paused, the readouts follow the steering and Kl sliders at once', async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await openPage(page, '?steer=5');
+  await page.evaluate(() => window.fourws.fastForward(3));
+  await pauseAndSettle(page);
+  const t = await value(page, 'sim-time');
+  expect(await value(page, 'rear-steer')).toBe(0);
+  const ay0 = await value(page, 'lat-accel');
+
+  await page.getByTestId('kl').focus();
+  await page.keyboard.press('Home'); // Kl = −1: the rear wheels at −5°
+  await expect.poll(() => value(page, 'rear-steer')).toBeCloseTo(-5 * DEG, 6);
+  const ay1 = await value(page, 'lat-accel');
+  expect(Math.abs(ay1 - ay0)).toBeGreaterThan(1); // the rear tyres pull the other way: m/s²
+
+  await page.getByTestId('steer').focus();
+  await page.keyboard.press('Home'); // full left steer
+  await expect.poll(() => value(page, 'rear-steer')).toBeGreaterThan(0);
+  expect(await value(page, 'lat-accel')).not.toBe(ay1);
+  expect(await value(page, 'sim-time')).toBe(t); // still paused: nothing ran
+});
