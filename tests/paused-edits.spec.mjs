@@ -27,3 +27,20 @@ test('paused, the readouts follow the steering and Kl sliders at once', async ({
   expect(await value(page, 'lat-accel')).not.toBe(ay1);
   expect(await value(page, 'sim-time')).toBe(t); // still paused: nothing ran
 });
+
+test('a preset says how far it steers, one way or both, and since when', async ({ page }) => {
+  // Regression: every preset read "±2.0°", though the ramp, step and half-saw steer one way only;
+  // and nothing said that a preset picked mid-run starts then, not at the plots' t = 0.
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await openPage(page);
+  await page.evaluate(() => window.fourws.fastForward(2));
+  const note = page.locator('#sliders .slider-note').first();
+  await page.getByTestId('preset').selectOption('ramp');
+  await expect(note).toContainText(/Following the ramp input \(0 → 2\.0°, started at t = 2\.\d\d s; Reset starts it over at t = 0\)/);
+  await page.getByTestId('preset').selectOption('saw');
+  await expect(note).toContainText('(±2.0°, started at t = ');
+  await page.getByTestId('reset').click();
+  await expect(note).toHaveText('Following the saw input (±2.0°). Grab the slider to steer by hand.');
+  await page.getByTestId('preset').selectOption('manual');
+  await expect(note).toHaveText('');
+});

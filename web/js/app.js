@@ -21,7 +21,7 @@ import { cssVar } from './offscreen.js';
 import { Readouts } from './readouts.js';
 import { Controls } from './controls.js';
 import { StatusBanner, BEYOND, GRIP } from './status-banner.js';
-import { DEG_PER_RAD, fixed, signed } from './format.js';
+import { DEG_PER_RAD, G, fixed, signed } from './format.js';
 import { CompareReadouts, beyondRange, PLAUSIBLE } from './readouts.js';
 import { CompareBar } from './compare.js';
 import { RunHistory } from './history.js';
@@ -34,6 +34,7 @@ import { Prediction, DT_S, HORIZON_S, HORIZON_MIN_S, HORIZON_MAX_S } from './pre
 import { compactLayout } from './compact-layout.js';
 import { parseQuery, buildQuery, AddressWriter, beforeAddressRead, errorText } from './url-state.js';
 import { download, composePng, scenarioConfig, fileNum } from './export.js';
+import { acceptDecimalComma } from './decimal-comma.js';
 import {
   MAX_VEHICLES, DEFAULT_KLS, vehicleColours, klLabel, numText, fourthKl, fourthKlNote,
 } from './vehicles.js';
@@ -50,6 +51,7 @@ function $(id) {
 }
 
 function start(bridge) {
+  acceptDecimalComma();
   // First, so that the top view is measured in the layout it will have.
   compactLayout({
     elements: { transport: document.querySelector('.transport'), sliders: $('sliders'), toolbar: $('toolbar') },
@@ -265,6 +267,25 @@ function start(bridge) {
     reset();
   }
 
+  /** The steer a preset sweeps: "±2.0°" (saw, sine), "2.0°" (constant), "0 → 2.0°" (the others). */
+  function swingText(name, amp) {
+    const a = fixed(amp, 1) + '°';
+    if (name === 'constant') return a;
+    const sc = bridge.scenarios.find((s) => s.name === name);
+    return sc && sc.twoSided ? '±' + a : '0 → ' + a;
+  }
+
+  /** The steering slider's note: which preset drives it, how far, and since when. */
+  function showSteerNote() {
+    const name = state.preset;
+    if (name === 'manual') return sliders.steer.note('');
+    // A preset starts when it is picked: said, since the plots and the paper count from t = 0.
+    const t = bridge.latest(ch.t);
+    const when = t > 0 ? ', started at t = ' + fixed(t, 2) + ' s; Reset starts it over at t = 0' : '';
+    sliders.steer.note('Following the ' + name + ' input (' + swingText(name, controls.amplitudeDeg) + when +
+      '). Grab the slider to steer by hand.');
+  }
+
   function setPreset(name) {
     const amp = controls.amplitudeDeg;
     guard(() => bridge.setPreset(name, amp));
@@ -272,12 +293,8 @@ function start(bridge) {
     controls.showPreset(name);
     const driven = name !== 'manual';
     sliders.steer.root.classList.toggle('is-driven', driven);
-    if (driven) {
-      sliders.steer.note('Following the ' + name + ' input (±' + fixed(amp, 1) + '°). Grab the slider to steer by hand.');
-    } else {
-      sliders.steer.note('');
-      guard(() => bridge.setSteerDeg(sliders.steer.value));
-    }
+    showSteerNote();
+    if (!driven) guard(() => bridge.setSteerDeg(sliders.steer.value));
     updateScenarioCli();
     inputsShown();
     changed();
@@ -304,6 +321,7 @@ function start(bridge) {
     for (const t of trails) t.clear();
     plotBuffer.clear();
     history.clear();
+    showSteerNote();
     afterStateChange();
     // The start point, so that the path begins at the origin.
     const k = plotBuffer.begin(bridge.latest(ch.t));
@@ -463,7 +481,7 @@ function start(bridge) {
     setLiveText(yawNow, beyondRange('r', r / DEG_PER_RAD) ? beyond(r, PLAUSIBLE.r * DEG_PER_RAD) + ' deg/s (beyond the model\'s range)' :
       (Number.isFinite(r) ? fixed(r, 2) : '—') + ' deg/s');
     setLiveText(ayNow, beyondRange('ay', ay) ? beyond(ay, PLAUSIBLE.ay) + ' m/s² (beyond the model\'s range)' :
-      Number.isFinite(ay) ? fixed(ay, 2) + ' m/s² · ' + fixed(ay / 9.80665, 3) + ' g' : '— m/s²');
+      Number.isFinite(ay) ? fixed(ay, 2) + ' m/s² · ' + fixed(ay / G, 3) + ' g' : '— m/s²');
   }
 
   // ---------- the address ----------
@@ -635,7 +653,7 @@ function start(bridge) {
 
   const settingsLine = () => {
     const steer = state.preset === 'manual' ? 'steer ' + signed(sliders.steer.value, 2) + '°' :
-      state.preset + ' input ±' + fixed(controls.amplitudeDeg, 1) + '°';
+      state.preset + ' input ' + swingText(state.preset, controls.amplitudeDeg);
     const kl = state.compare ? '' : ' · ' + klLabel(sliders.kl.value);
     const changedParams = panel.changedNames();
     return 't = ' + fixed(bridge.latest(ch.t), 2) + ' s · ' + steer + kl + ' · target ' + fixed(sliders.speed.value, 1) + ' m/s' +
@@ -730,19 +748,22 @@ function start(bridge) {
     return out;
   };
 
-  async function exportPng(source, title, name, dpr, legend) {
+  async function exportPng(source, title, name, dpr, legend, detail, when) {
     try {
       const blob = await composePng(source, {
-        title, detail: settingsLine(), legend, dpr,
+        title, detail, legend, dpr,
         background: view.colours.panel, text: view.colours.text, dim: view.colours.textDim,
       });
-      download(blob, name + '-' + stamp() + '.png');
+      download(blob, name + '-' + when + '.png');
     } catch (e) {
       banner.error('The image could not be made.', errorText(e));
     }
   }
   /** A click that exports `snapshot()`'s image (from a worker or the page's canvas) drawn at `source.dpr`. */
   const exportImage = (snapshot, source, title, name, legend = legendItems) => async () => {
+    // The caption and the file name say the moment of the click, which the image shows: the
+    // run goes on while the image is fetched and composed.
+    const detail = settingsLine(), when = stamp(), items = legend();
     let image;
     try {
       image = await snapshot();
@@ -750,7 +771,7 @@ function start(bridge) {
       banner.error('The image could not be made.', errorText(e));
       return;
     }
-    exportPng(image, title, name, source.dpr, legend());
+    exportPng(image, title, name, source.dpr, items, detail, when);
   };
   $('export-png-view').addEventListener('click', exportImage(() => view.snapshot(), view, // the view as drawn now
     'fourws · top view (to scale, seen from above; X = start heading, Y to its right)', 'fourws-top-view', viewLegendItems));

@@ -37,6 +37,7 @@ export class CompareBar {
       vis.title = 'Show or hide this car in the top view and the plots';
       const box = el('input');
       box.type = 'checkbox';
+      box.autocomplete = 'off'; // a Back that reloads must not restore stale values (back-forward.spec)
       box.checked = true;
       box.dataset.testid = 'vis-' + v;
       const sw = el('span', 'swatch swatch-veh veh-' + v);
@@ -50,6 +51,7 @@ export class CompareBar {
       klLabelEl.textContent = 'Kl';
       const input = el('input');
       input.type = 'number';
+      input.autocomplete = 'off';
       input.id = klId;
       input.dataset.testid = 'kl-' + v;
       input.min = String(this.min);

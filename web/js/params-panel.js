@@ -195,6 +195,7 @@ export class ParamsPanel {
     const tail = cut > 0 ? doc.slice(cut + 2) : '';
     const input = el('input');
     input.type = 'number';
+    input.autocomplete = 'off'; // a Back that reloads must not restore stale values (back-forward.spec)
     input.step = 'any';
     input.min = String(spec.min);
     input.max = String(spec.max);
@@ -218,6 +219,7 @@ export class ParamsPanel {
   _optionField(opt) {
     const name = opt.name;
     const select = el('select');
+    select.autocomplete = 'off';
     for (const v of opt.values) {
       const o = el('option', '', v);
       o.value = v;

@@ -218,6 +218,7 @@ export class Prediction {
     const on = make('predict', 'Predict', this._predictTitle());
     const always = make('predict-always', 'Always', 'Keep the predicted path on, not only while a slider moves');
     const horizon = document.createElement('select');
+    horizon.autocomplete = 'off';
     horizon.dataset.testid = 'predict-horizon';
     horizon.setAttribute('aria-label', "Predicted path's horizon, s");
     horizon.title = 'How far ahead the predicted path looks';

@@ -41,6 +41,7 @@ class Slider {
 
     const input = el('input');
     input.type = 'range';
+    input.autocomplete = 'off';
     input.id = id;
     input.dataset.testid = cfg.testid;
     input.min = String(cfg.min);

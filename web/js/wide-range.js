@@ -32,6 +32,7 @@ export class WideRange {
     const label = document.createElement('label');
     const input = document.createElement('input');
     input.type = 'checkbox';
+    input.autocomplete = 'off';
     input.id = 'wide-range';
     input.dataset.testid = 'wide-range';
     input.disabled = true;

@@ -84,6 +84,12 @@ impl ScenarioKind {
             ScenarioKind::Table => "piecewise-linear (t, δf) table",
         }
     }
+
+    /// Whether the steer swings both ways (±A: the saw and the sine) rather than from 0 to A
+    /// and back at most; the table has no amplitude of its own.
+    pub fn two_sided(self) -> bool {
+        matches!(self, ScenarioKind::Saw | ScenarioKind::Sine)
+    }
 }
 
 /// A piecewise-linear steering table: (t s, δf degrees), times strictly increasing.

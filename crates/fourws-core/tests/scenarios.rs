@@ -104,3 +104,17 @@ fn names_round_trip() {
     }
     assert_eq!(ScenarioKind::from_name("zigzag"), None);
 }
+
+#[test]
+fn two_sided_kinds_are_the_ones_that_steer_both_ways() {
+    // The page writes "±A" for these and "0 → A" for the others.
+    for kind in fourws_core::ScenarioKind::ALL {
+        if kind == fourws_core::ScenarioKind::Table {
+            continue;
+        }
+        let sc = fourws_core::Scenario::new(kind).with_amplitude_deg(2.0);
+        let steer: Vec<f64> = (0..=10_000).map(|i| sc.steer_rad(i as f64 * 1e-3)).collect();
+        let below = steer.iter().any(|&d| d < -1e-9);
+        assert_eq!(below, kind.two_sided(), "{}", kind.name());
+    }
+}

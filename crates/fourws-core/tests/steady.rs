@@ -83,3 +83,19 @@ fn the_steady_turn_reports_its_slip_angles_and_whether_a_tyre_is_past_its_peak()
     assert!(hard.slip_rad[0].abs() > hard.peak_slip_rad[0], "{:?}", hard.slip_rad);
     assert!(hard.past_tyre_peak());
 }
+
+#[test]
+fn positive_phase_lines_the_body_up_with_its_path_at_speed_and_crabs_when_slow() {
+    // What the page's "What am I looking at?" says of Kl > 0 (it once said "moves sideways
+    // more … at speed", the opposite of the model above ~15 m/s): |β| against 2WS, 2° of steer.
+    let p = Params::paper();
+    let beta = |u: f64, kl: f64| {
+        let ss = steady_state(&p, u, 2.0 * DEG, kl).unwrap();
+        ss.v_m_s.atan2(u).abs()
+    };
+    assert!(beta(10.0, 0.3) > beta(10.0, 0.0), "at 10 m/s positive phase slides more");
+    for u in [20.0, 30.0] {
+        assert!(beta(u, 0.3) < 0.7 * beta(u, 0.0), "at {u} m/s positive phase slides less");
+        assert!(beta(u, 0.3) < beta(u, -0.3));
+    }
+}

@@ -76,14 +76,14 @@ pub fn channel_list() -> Result<JsValue, JsError> {
     Ok(js::array(CHANNELS.iter().map(|c| Obj::new().str("name", c.name).str("unit", c.unit).str("doc", c.doc).js())))
 }
 
-/// The steering scenarios: `{name, doc}`.
+/// The steering scenarios: `{name, doc, twoSided}` (twoSided: the steer swings ±A, not 0 → A).
 #[wasm_bindgen(js_name = scenarioList)]
 pub fn scenario_list() -> Result<JsValue, JsError> {
     Ok(js::array(
         ScenarioKind::ALL
             .iter()
             .filter(|k| **k != ScenarioKind::Table)
-            .map(|k| Obj::new().str("name", k.name()).str("doc", k.describe()).js()),
+            .map(|k| Obj::new().str("name", k.name()).str("doc", k.describe()).set("twoSided", JsValue::from_bool(k.two_sided())).js()),
     ))
 }
 

@@ -10,6 +10,7 @@ import { Engine } from './engine.js';
 import { boot } from '../boot.js';
 import { FigureView } from './figures.js';
 import { beforeAddressRead } from '../url-state.js';
+import { acceptDecimalComma } from '../decimal-comma.js';
 
 const DEBOUNCE_MS = { select: 50, slider: 220, number: 450 };
 const CUSTOM_COLOURS = ['#6a4c93', '#2b9348', '#e36414', '#3a86ff', '#8d6e63'];
@@ -107,6 +108,7 @@ function settingsFromUrl(catalog) {
 }
 
 function start(engine, uPlot) {
+  acceptDecimalComma();
   const catalog = engine.catalog;
   const channelIndex = new Map(engine.channels.map((c, i) => [c.name, i]));
   const nch = engine.channels.length;
