@@ -6,7 +6,8 @@
 # Steps (tools always runs first):
 #   tools         scripts/ensure-tools.sh all (installs whatever is missing)
 #   clippy        cargo clippy --workspace --all-targets -- -D warnings, and the wasm adapter
-#                 for wasm32-unknown-unknown (FOURWS_CLIPPY=0 npm test skips it)
+#                 for wasm32-unknown-unknown, and fourws-core's docs with warnings denied
+#                 (FOURWS_CLIPPY=0 npm test skips it)
 #   native        cargo test --workspace --release --no-fail-fast
 #   nostd         cargo build -p fourws-core --no-default-features --target wasm32v1-none
 #                 (and again with --features serde)
@@ -52,6 +53,8 @@ step_tools() { bash "$FOURWS_SCRIPTS/ensure-tools.sh" all; }
 step_clippy() {
   cargo clippy --workspace --all-targets -- -D warnings
   cargo clippy -p fourws-wasm --all-targets --target wasm32-unknown-unknown -- -D warnings
+  # The library's documentation: every intra-doc link resolves (its examples run in `native`).
+  RUSTDOCFLAGS="-D warnings" cargo doc -p fourws-core --no-deps --all-features
 }
 
 step_native() { cargo test --workspace --release --no-fail-fast; }

@@ -17,6 +17,7 @@ use crate::params::Params;
 use crate::standstill;
 use crate::state::N_STATES;
 use crate::tyre;
+use glam::DVec2;
 
 /// Wheel order used in every per-wheel array: front right, front left, rear right, rear left.
 pub const WHEELS: [&str; 4] = ["fr", "fl", "rr", "rl"];
@@ -125,9 +126,11 @@ pub(crate) fn evaluate_into(
     let mut f_lat = [0.0; 4];
     let mut spin = [0.0; 4];
     let mut v_floor = [0.0; 4];
+    // Velocity of each wheel centre (20): V_O + r × ρ_i for ρ_i = (x_i, y_i), in body axes.
+    let v_o = DVec2::new(u, v);
     for i in 0..4 {
-        ui[i] = u - r * yw[i];
-        vi[i] = v + r * xw[i];
+        let v_wheel = v_o + r * DVec2::new(xw[i], yw[i]).perp();
+        (ui[i], vi[i]) = (v_wheel.x, v_wheel.y);
         slip[i] = standstill::slip_angle_rad(p, ui[i], vi[i], delta[i]);
         let (c1, c3) = if i < 2 {
             (p.c1_front_n_per_rad, p.c3_front_n_per_rad3)
@@ -211,8 +214,10 @@ pub(crate) fn evaluate_into(
         r_dot = w_dyn * r_dot + (1.0 - w_dyn) * (r_kin - r) * relax;
     }
 
+    // Kinematics (1): the body-axes velocity of O turned by ψ into the ground frame.
     let (spsi, cpsi) = sin_cos(psi);
-    *dy = [u * cpsi - v * spsi, u * spsi + v * cpsi, r, u_dot, v_dot, r_dot, p_roll, z[3], q, z[4]];
+    let ground = DVec2::new(cpsi, spsi).rotate(DVec2::new(u, v));
+    *dy = [ground.x, ground.y, r, u_dot, v_dot, r_dot, p_roll, z[3], q, z[4]];
     let Some(outputs) = want else { return Ok(()) };
 
     let speed = hypot(u, v);

@@ -566,7 +566,7 @@ pub fn base_inputs(kl: f64) -> Inputs {
 }
 
 /// Runs one experiment: `input` with ratio `kl`, starting straight at `speed_m_s` in hold mode,
-/// with `params`; hands every `every`-th sample to `emit` (see [`crate::run`]).
+/// with `params`; hands every `every`-th sample to `emit` (see [`crate::run()`]).
 pub fn experiment_run<F: FnMut(&Sample)>(
     input: &Input,
     kl: f64,

@@ -33,7 +33,8 @@ pub struct ParamSpec {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(rename_all = "snake_case"))]
 pub enum TyreModel {
-    /// The paper's cubic `F = −(C1 α − C3 α³)` (22): loses force past its peak at 33°.
+    /// The paper's cubic `F = −(C1 α − C3 α³)` (22): loses force past its peak at α = √(C1 / 3 C3)
+    /// (33° for the paper's C3 = C1).
     #[default]
     Paper,
     /// The cubic up to its peak, then held at the peak force.
@@ -102,16 +103,34 @@ impl Preset {
     }
 }
 
+/// A field's doc text without the space `///` leaves in front of it (the schema shows it).
+const fn trim_doc(doc: &'static str) -> &'static str {
+    match doc.as_bytes() {
+        [b' ', rest @ ..] => match core::str::from_utf8(rest) {
+            Ok(rest) => rest,
+            Err(_) => doc,
+        },
+        _ => doc,
+    }
+}
+
 macro_rules! define_params {
     ($( $(#[doc = $doc:literal])+ $name:ident [$sym:literal, $unit:literal] = $def:expr, [$min:expr, $max:expr]; )*) => {
         /// Every parameter of the model. `Default` is the `paper` preset (MODEL.md §5).
         ///
-        /// Read-only during a step; all values in SI units as the field names say.
+        /// Read-only during a step; every value in the unit its name ends with (SI but for
+        /// `engine_pmax_kw` and `engine_np_rpm`, in the units engine data sheets use).
         #[derive(Debug, Clone, Copy, PartialEq)]
         #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize),
             serde(deny_unknown_fields, default))]
         pub struct Params {
-            $( $(#[doc = $doc])+ pub $name: f64, )*
+            $(
+                $(#[doc = $doc])+
+                #[doc = ""]
+                #[doc = concat!("Allowed: ", stringify!($min), " to ", stringify!($max), " ", $unit,
+                    " (checked by `validate` and `set`); paper value ", stringify!($def), ".")]
+                pub $name: f64,
+            )*
             /// Lateral tyre law: `paper` (cubic) or `saturate`.
             pub tyre_model: TyreModel,
             /// Drag law: `quadratic` or `paper_linear`.
@@ -135,7 +154,7 @@ macro_rules! define_params {
         pub const PARAM_SPECS: &[ParamSpec] = &[
             $( ParamSpec {
                 name: stringify!($name), unit: $unit, min: $min, max: $max, default: $def,
-                symbol: $sym, doc: concat!($($doc),+),
+                symbol: $sym, doc: trim_doc(concat!($($doc),+)),
             }, )*
         ];
 
@@ -220,7 +239,7 @@ define_params! {
     c_roll_nms_per_rad ["c_roll", "N·m·s/rad"] = 0.0, [0.0, 1.0e6];
     /// Pitch damping (an addition to the paper, which has none: 0). Typ. 0–10 000 N·m·s/rad.
     c_pitch_nms_per_rad ["c_pitch", "N·m·s/rad"] = 0.0, [0.0, 1.0e6];
-    /// Spin inertia of each wheel. Typ. 0.5–3 kg·m².
+    /// Spin inertia of each wheel, all four (the paper names it for the front wheels). Typ. 0.5–3 kg·m².
     i_wheel_front_kgm2 ["If", "kg·m²"] = 2.1, [0.0, 100.0];
     /// Driveline inertia added to each driven (rear) wheel while the drive is engaged. Typ. 0–1 kg·m².
     i_driveline_kgm2 ["It", "kg·m²"] = 0.136, [0.0, 100.0];

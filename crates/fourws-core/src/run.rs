@@ -63,12 +63,35 @@ fn outputs_into<D: Drive>(
 }
 
 /// One RK4 step of `dt_s` with inputs held constant; returns the outputs at the starting state.
+///
+/// The per-frame path: it checks nothing up front (it runs thousands of times a second). Check
+/// once before stepping — [`Params::validate`], [`crate::Inputs::validate`], [`State::validate`]
+/// and `dt_s` within [`DT_MIN_S`]..=[`DT_MAX_S`] (or [`RunConfig::validate`]) — as [`run`] does.
+/// What it never does is panic, or return `Ok` with a non-finite state: a step that blows up
+/// is `Err` ([`Error::NonFinite`], [`Error::Singular`]). `state.t_s` grows by `dt_s` at each
+/// step, so a long loop of steps drifts from `n·dt` by rounding; [`run`] keeps an exact grid.
+///
+/// ```
+/// use fourws_core::{step, Inputs, Params, RearSteer, State};
+///
+/// let p = Params::paper();
+/// p.validate().unwrap();
+/// let mut car = State::straight(20.0);
+/// // 2° of right steer, the rear wheels at 0.3 of it (positive phase), speed held.
+/// let inputs = Inputs { steer_front_rad: 2f64.to_radians(), rear_steer: RearSteer::Ratio(0.3), ..Inputs::default() };
+/// inputs.validate().unwrap();
+/// for _ in 0..3000 {
+///     step(&p, &mut car, &inputs, 1e-3).unwrap();
+/// }
+/// assert!(car.r_rad_s > 0.0 && car.y_m > 0.0); // turning right, to the right of the start
+/// ```
 pub fn step(params: &Params, state: &mut State, inputs: &crate::Inputs, dt_s: f64) -> Result<Outputs, Error> {
     step_with(params, state, inputs, dt_s)
 }
 
 /// One RK4 step of `dt_s` with inputs from `drive` at the stage times; returns the outputs at
-/// the starting state. On error the state is left unchanged.
+/// the starting state. On error the state is left unchanged. Like [`step`], it checks nothing
+/// up front.
 pub fn step_with<D: Drive>(params: &Params, state: &mut State, drive: &D, dt_s: f64) -> Result<Outputs, Error> {
     let t = state.t_s;
     let mut y = state.vector();
@@ -163,15 +186,17 @@ fn emit_finite<F: FnMut(&Sample)>(user_emit: &mut F, s: &Sample) -> Result<(), E
 fn check_start<D: Drive>(params: &Params, cfg: &RunConfig, drive: &D, initial: &State) -> Result<(), Error> {
     params.validate()?;
     cfg.validate()?;
+    drive.validate()?;
     drive.inputs_at(initial.t_s).validate()?;
-    match initial.first_non_finite() {
-        Some(name) => Err(Error::NonFinite { t_s: initial.t_s, state: name }),
-        None => Ok(()),
+    if let Some(name) = initial.first_non_finite() {
+        return Err(Error::NonFinite { t_s: initial.t_s, state: name });
     }
+    initial.validate()
 }
 
 /// Runs `drive` from `initial` for `cfg.duration_s`, calling `emit` with every kept sample
-/// (t = 0 first). Validates parameters, inputs at t = 0 and the settings first.
+/// (the one at `initial.t_s` first). Validates the parameters, the settings, the drive (a
+/// scenario's own settings), the inputs at the start and the initial state first.
 pub fn run<D: Drive, F: FnMut(&Sample)>(
     params: &Params,
     initial: &State,

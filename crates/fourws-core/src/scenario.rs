@@ -295,6 +295,12 @@ pub trait Drive {
     fn next_kink_after(&self, _t_s: f64) -> Option<f64> {
         None
     }
+    /// Checks the drive's own settings (a scenario's amplitude and times), naming the bad one;
+    /// [`crate::run()`] and its kin call it before the first step. The default checks nothing
+    /// beyond what the run checks anyway: the inputs at the start.
+    fn validate(&self) -> Result<(), Error> {
+        Ok(())
+    }
 }
 
 impl Drive for Inputs {
@@ -316,6 +322,10 @@ pub struct ScenarioDrive {
 }
 
 impl Drive for ScenarioDrive {
+    fn validate(&self) -> Result<(), Error> {
+        self.scenario.validate()?;
+        self.base.validate()
+    }
     fn inputs_at(&self, t_s: f64) -> Inputs {
         Inputs { steer_front_rad: self.scenario.steer_rad(t_s), ..self.base }
     }

@@ -16,6 +16,10 @@ pub fn spun(sideslip_rad: f64, speed_m_s: f64) -> bool {
     sideslip_rad.abs() > SPUN_SIDESLIP_RAD && speed_m_s > SPUN_MIN_SPEED_M_S
 }
 
+/// Largest yaw, roll or pitch rate a run may start with, rad/s (16 turns a second: far past
+/// any car).
+pub const RATE_MAX_RAD_S: f64 = 100.0;
+
 /// Names of the integrated states, in vector order.
 pub const STATE_NAMES: [&str; N_STATES] =
     ["x_m", "y_m", "psi_rad", "u_m_s", "v_m_s", "r_rad_s", "phi_rad", "p_rad_s", "theta_rad", "q_rad_s"];
@@ -49,7 +53,8 @@ pub struct State {
 }
 
 impl State {
-    /// At rest at the origin, heading along X, moving forward at `speed_m_s` (MODEL.md §2).
+    /// At the origin at t = 0, heading along X, moving straight ahead at `speed_m_s`, no roll or
+    /// pitch (MODEL.md §2).
     pub fn straight(speed_m_s: f64) -> State {
         State::from_vector(0.0, &[0.0, 0.0, 0.0, speed_m_s, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
     }
@@ -93,6 +98,35 @@ impl State {
             return Some("t_s");
         }
         self.vector().iter().position(|x| !x.is_finite()).map(|i| STATE_NAMES[i])
+    }
+
+    /// Checks that the state is one a run can start from, naming the first field that is not
+    /// (`initial u_m_s`, …): finite time and position; forward speed 0 to 60 m/s (the model
+    /// drives forwards, at the speeds it is made for) and |v| no more; roll and pitch within
+    /// ±90°; yaw, roll and pitch rates within ±[`RATE_MAX_RAD_S`]. Beyond these the model
+    /// describes no car, and an adaptive integrator can spend minutes before giving up.
+    pub fn validate(&self) -> Result<(), crate::Error> {
+        use crate::error::check_input;
+        use crate::inputs::SPEED_MAX_M_S;
+        let half_pi = core::f64::consts::FRAC_PI_2;
+        let big = f64::INFINITY; // any finite value
+        let checks = [
+            ("initial t_s", self.t_s, -big, big),
+            ("initial x_m", self.x_m, -big, big),
+            ("initial y_m", self.y_m, -big, big),
+            ("initial psi_rad", self.psi_rad, -big, big),
+            ("initial u_m_s", self.u_m_s, 0.0, SPEED_MAX_M_S),
+            ("initial v_m_s", self.v_m_s, -SPEED_MAX_M_S, SPEED_MAX_M_S),
+            ("initial r_rad_s", self.r_rad_s, -RATE_MAX_RAD_S, RATE_MAX_RAD_S),
+            ("initial phi_rad", self.phi_rad, -half_pi, half_pi),
+            ("initial p_rad_s", self.p_rad_s, -RATE_MAX_RAD_S, RATE_MAX_RAD_S),
+            ("initial theta_rad", self.theta_rad, -half_pi, half_pi),
+            ("initial q_rad_s", self.q_rad_s, -RATE_MAX_RAD_S, RATE_MAX_RAD_S),
+        ];
+        for (name, value, min, max) in checks {
+            check_input(name, value, min, max)?;
+        }
+        Ok(())
     }
 
     /// Speed of O over the ground, m/s.

@@ -63,9 +63,9 @@ pub fn rk4_steps(p: &Params, n: u32) -> f64 {
 pub enum RampMethod {
     /// RK4 at 1 ms, every sample emitted (10 001): `fourws simulate`'s default.
     Rk4,
-    /// Dormand–Prince 5(4) at rtol = atol = 1e-6, landing on every 10 ms output time ([`run`]).
+    /// Dormand–Prince 5(4) at rtol = atol = 1e-6, landing on every 10 ms output time ([`run`](crate::run::run)).
     Dopri5,
-    /// Dormand–Prince 5(4) at the page's tolerances with dense output every 10 ms ([`run_dense`]).
+    /// Dormand–Prince 5(4) at the page's tolerances with dense output every 10 ms ([`run_dense`](crate::run::run_dense)).
     Dense,
 }
 

@@ -18,9 +18,9 @@
 //! hang is reported with the case that caused it. Case counts are fixed (no persistence file,
 //! bounded shrinking): the file runs in a few seconds with `cargo test --release`.
 
-use fourws_core::error::Error;
+use fourws_core::error::{Error, MessageNum};
 use fourws_core::run::{DT_MAX_S, DT_MIN_S};
-use fourws_core::scenario::{ScenarioDrive, SteerTable, AMPLITUDE_MAX_DEG};
+use fourws_core::scenario::{Drive, ScenarioDrive, SteerTable, AMPLITUDE_MAX_DEG};
 use fourws_core::steady::steady_state;
 use fourws_core::{
     evaluate, run, run_dense, step, AeroModel, EngineModel, Inputs, KlTable, Longitudinal, Method, Params, Preset, RearSteer,
@@ -299,8 +299,9 @@ fn names_its_cause(e: &Error) -> Result<(), String> {
         | Error::BadOption { name, .. }
         | Error::InputOutOfRange { name, .. }
         | Error::BadTable { name, .. } => !name.is_empty() && msg.contains(name),
-        Error::NonFinite { t_s, state } => msg.contains(&format!("t = {t_s} s")) && msg.contains(state),
-        Error::Singular { t_s } | Error::StepTooSmall { t_s } => msg.contains(&format!("t = {t_s} s")),
+        // Numbers as messages write them (huge ones in exponent form).
+        Error::NonFinite { t_s, state } => msg.contains(&format!("t = {} s", MessageNum(t_s))) && msg.contains(state),
+        Error::Singular { t_s } | Error::StepTooSmall { t_s } => msg.contains(&format!("t = {} s", MessageNum(t_s))),
         Error::NoSteadyState { reason } => !reason.is_empty() && msg.contains(reason),
         Error::UnknownParameter => false,
     };
@@ -383,6 +384,10 @@ fn check_run_with(
             } else if let Err(v) = cfg.validate() {
                 if !same(&e, &v) {
                     return Err(format!("settings are invalid ({v}) but run returned {e}"));
+                }
+            } else if let Err(v) = drive.validate() {
+                if !same(&e, &v) {
+                    return Err(format!("the scenario is invalid ({v}) but run returned {e}"));
                 }
             } else if !is_time_error(&e) && !matches!(e, Error::InputOutOfRange { .. } | Error::NonFinite { .. }) {
                 return Err(format!("valid params and settings, but run returned {e:?}"));

@@ -53,8 +53,8 @@ fn a_run_that_blows_up_at_its_last_step_reports_it_instead_of_emitting_nan() {
     let sc = Scenario::new(ScenarioKind::Constant).with_amplitude_deg(12.487797654366341);
     let track = Inputs { steer_front_rad: 0.0, rear_steer: RearSteer::Ratio(0.0), longitudinal: Longitudinal::Track { target_m_s: 0.0 } };
     let cfg = RunConfig { duration_s: 0.17436248764111073, dt_s: 0.02906041460685179, ..RunConfig::default() };
-    if let Err(m) = check("fuzzer's case", &Params::paper(), &spinning, &sc, track, &cfg) {
-        failures.push(m);
-    }
+    // The fuzzer's state is now refused before the first step: no car yaws at 9226 rad/s.
+    let e = run(&Params::paper(), &spinning, &sc.drive(track), &cfg, |_| {}).unwrap_err();
+    assert!(matches!(e, Error::InputOutOfRange { name: "initial r_rad_s", .. }), "{e:?}");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -346,3 +346,36 @@ fn a_failed_step_leaves_the_state_unchanged() {
     }
     assert!(matches!(failed, Some(Error::NonFinite { .. })), "the unstable car never blew up: {failed:?}");
 }
+
+#[test]
+fn run_refuses_a_bad_scenario_and_an_impossible_start_by_name() {
+    // Regression: `run` checked only the inputs at the start, where a ramp still steers 0°, so
+    // a 100° ramp ran (δf past the steering limit) and a NaN amplitude reported a "singular"
+    // system at t = 0.5 s; and any finite start ran, 10 km/s or 1e9 rad/s included.
+    let p = Params::paper();
+    let cfg = RunConfig { duration_s: 1.0, ..RunConfig::default() };
+    let ramp = |sc: Scenario| run(&p, &State::straight(20.0), &sc.drive(Inputs::default()), &cfg, |_| {});
+    for (want, sc) in [
+        ("amplitude_deg", Scenario::new(ScenarioKind::Ramp).with_amplitude_deg(100.0)),
+        ("amplitude_deg", Scenario::new(ScenarioKind::Ramp).with_amplitude_deg(f64::NAN)),
+        ("ramp_s", Scenario { ramp_s: 0.0, ..Scenario::new(ScenarioKind::Ramp) }),
+        ("t0_s", Scenario { t0_s: -1.0, ..Scenario::new(ScenarioKind::Saw) }),
+    ] {
+        assert_eq!(input_error_name(ramp(sc).map(|_| ())), want, "{sc:?}");
+    }
+    let sc = Scenario::new(ScenarioKind::Ramp);
+    let start = |s: State| run(&p, &s, &sc.drive(Inputs::default()), &cfg, |_| {}).map(|_| ());
+    for (want, s) in [
+        ("initial u_m_s", State::straight(1.0e4)),
+        ("initial u_m_s", State::straight(-20.0)),
+        ("initial v_m_s", State { v_m_s: 80.0, ..State::straight(20.0) }),
+        ("initial r_rad_s", State { r_rad_s: -1.0e9, ..State::straight(20.0) }),
+        ("initial phi_rad", State { phi_rad: 2.0, ..State::straight(20.0) }),
+        ("initial theta_rad", State { theta_rad: -1.0e9, ..State::straight(20.0) }),
+        ("initial q_rad_s", State { q_rad_s: 101.0, ..State::straight(20.0) }),
+    ] {
+        assert_eq!(input_error_name(start(s)), want, "{s:?}");
+    }
+    // A car mid-manoeuvre is a fine start.
+    start(State { v_m_s: -0.5, r_rad_s: 0.4, phi_rad: -0.05, p_rad_s: 0.3, theta_rad: 0.01, ..State::straight(20.0) }).unwrap();
+}
