@@ -96,3 +96,24 @@ test('embedded with allow="clipboard-write", as the README shows: the link goes 
     await server.close();
   }
 });
+
+test('a link rebuilds the very car: parameters go in full', async ({ page, context }) => {
+  // Regression: parameters went into the address at 6 decimals, so the damped preset's computed
+  // dampers came back as another car ("the paper's values except c_roll…") and 1e-7 as 0.
+  await openPage(page);
+  await page.getByTestId('params-open').click();
+  await page.locator('#params-damped').click();
+  await expect(page.locator('#params-status')).toContainText('In force: the damped preset.');
+  const damped = await page.evaluate(() => window.fourws.bridge.params);
+  await expect.poll(() => new URL(page.url()).searchParams.has('p.c_roll_nms_per_rad')).toBe(true);
+  const page2 = await context.newPage();
+  await page2.goto(page.url());
+  await expect(page2.getByTestId('play')).toBeEnabled({ timeout: 30_000 });
+  expect(await page2.evaluate(() => window.fourws.bridge.params)).toEqual(damped);
+  await page2.getByTestId('params-open').click();
+  await expect(page2.locator('#params-status')).toContainText('In force: the damped preset.');
+  await page2.goto('./?p.c_m=0.0000001');
+  await expect(page2.getByTestId('play')).toBeEnabled({ timeout: 30_000 });
+  expect(await page2.evaluate(() => window.fourws.bridge.params.c_m)).toBe(1e-7);
+  await expect.poll(() => new URL(page2.url()).searchParams.get('p.c_m')).toBe('1e-7');
+});

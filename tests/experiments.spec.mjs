@@ -416,3 +416,26 @@ test('the experiments page works under a sub-path with the strict CSP, linked fr
     await server.close();
   }
 });
+
+test('a ratio is compared as it is kept, so none comes in twice, and the address keeps its commas', async ({ page, baseURL }) => {
+  // Regression: the set was checked with the typed value but kept it rounded to three decimals,
+  // so 0.9999 next to 1 gave two "Kl = +1" cars (and 0.0004 a second 2WS); the address read
+  // kl=1%2C-1.
+  const watch = await watchPage(page, baseURL);
+  await page.goto('./experiments.html?kl=1,0.9999999,1e-9,-0.5');
+  await waitReady(page, watch, 'ramp');
+  expect((await page.evaluate(() => window.fourwsExperiments.job)).kls).toEqual([-0.3, 0, 0.3, 1, -0.5]);
+  await expect(page.getByTestId('exp-url-messages')).toBeHidden();
+  const custom = page.getByTestId('exp-kl-custom');
+  for (const typed of ['0.9999', '-0.3004', '0.0004']) {
+    await custom.fill(typed);
+    await custom.press('Enter');
+    await expect(page.locator('#exp-kl-msg')).toContainText('is already in the set');
+  }
+  await custom.fill('0.12345');
+  await custom.press('Enter');
+  await expect(page.locator('#exp-kl-msg')).toHaveText('Added Kl = +0.123 (to three decimals).');
+  await waitReady(page, watch, 'ramp');
+  await expect.poll(() => new URL(page.url()).search).toContain('kl=1,-0.5,0.123');
+  watch.expectClean();
+});

@@ -246,7 +246,9 @@ export function buildQuery(s, ctx) {
   if (s.horizon !== d.horizon) put('horizon', numText(s.horizon));
   for (const spec of ctx.paramSchema) {
     const v = s.params[spec.name];
-    if (typeof v === 'number' && v !== ctx.paper[spec.name]) put('p.' + spec.name, numText(v));
+    // In full (shortest round-trip form): a link must rebuild the very car, the damped preset's
+    // computed dampers included (6 decimals made it another car, and 1e-7 became 0).
+    if (typeof v === 'number' && v !== ctx.paper[spec.name]) put('p.' + spec.name, String(v));
   }
   for (const o of ctx.optionSchema) {
     const v = s.params[o.name];

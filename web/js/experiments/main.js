@@ -91,7 +91,7 @@ function settingsFromUrl(catalog) {
   s.preset = choice('preset', ['paper', 'damped'], 'paper');
   for (const part of (q.get('kl') || '').split(',')) {
     if (part.trim() === '') continue;
-    const kl = Number(part);
+    const kl = +Number(part).toFixed(3); // as kept: compared as kept, so no ratio comes in twice
     if (!Number.isFinite(kl) || Math.abs(kl) > KL_LIMIT) {
       say(`kl entry ${shown(part)} is not a ratio from −${KL_LIMIT} to ${KL_LIMIT}; left out`);
       continue;
@@ -102,7 +102,8 @@ function settingsFromUrl(catalog) {
       say(`kl: at most ${MAX_KLS} ratios are compared; ${shown(part)} and any after it left out`);
       break;
     }
-    s.custom.push(+kl.toFixed(3));
+    if (kl !== Number(part)) say(`kl entry ${shown(part)} rounded to ${String(kl)} (three decimals)`);
+    s.custom.push(kl);
   }
   return s;
 }
@@ -224,7 +225,7 @@ function start(engine, uPlot) {
 
   function addKl() {
     const raw = ui.klCustom.value.trim().replace(MINUS, '-');
-    const kl = Number(raw);
+    const kl = +Number(raw).toFixed(3); // as kept: the set is checked for it as it will be
     const items = klItems();
     let msg = '';
     if (raw === '' || !Number.isFinite(kl)) msg = 'Type a number between −1 and 1.';
@@ -236,8 +237,9 @@ function start(engine, uPlot) {
       ui.klMsg.textContent = msg;
       return;
     }
-    state.custom.push(+kl.toFixed(3));
-    ui.klMsg.textContent = 'Added Kl = ' + signedKl(kl) + '.';
+    state.custom.push(kl);
+    const rounded = kl !== Number(raw) ? ' (to three decimals)' : '';
+    ui.klMsg.textContent = 'Added Kl = ' + signedKl(kl) + rounded + '.';
     changed(DEBOUNCE_MS.select);
   }
 
@@ -333,7 +335,8 @@ function start(engine, uPlot) {
     if (state.custom.length) q.set('kl', state.custom.join(','));
     if (state.method === 'rk4') q.set('method', 'rk4');
     try {
-      history.replaceState(null, '', '?' + q.toString());
+      // Commas as typed (a link to read and edit by hand; a comma needs no escape in a query).
+      history.replaceState(null, '', '?' + q.toString().replace(/%2C/g, ','));
     } catch (e) {
       // file:// or a sandboxed frame: the settings just stay out of the address bar.
     }
