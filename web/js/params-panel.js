@@ -115,6 +115,14 @@ export class ParamsPanel {
     root.querySelector('#params-reset').addEventListener('click', () => this._load({ ...this.paper }, 'the paper\'s values (Table 1)'));
     root.querySelector('#params-damped').addEventListener('click', () => this._load({ ...this.damped }, 'the damped preset (roll and pitch damping, ζ ≈ 0.3)'));
     root.querySelector('#params-save').addEventListener('click', () => this._save());
+    // A whole set loaded over edited values can be taken back (the address is rewritten at once,
+    // so the browser's Back would not bring them back).
+    this.undoButton = root.querySelector('#params-undo');
+    this._undoTo = null;
+    this.undoButton.addEventListener('click', () => {
+      const back = this._undoTo;
+      if (back) this._load(back, 'the values from before');
+    });
     const file = root.querySelector('#params-file');
     file.addEventListener('change', () => {
       const f = file.files && file.files[0];
@@ -299,6 +307,7 @@ export class ParamsPanel {
   }
 
   _apply(params, what) {
+    this._offerUndo(null);
     try {
       this.on.apply(params);
     } catch (e) {
@@ -323,6 +332,20 @@ export class ParamsPanel {
     if (!checked || !this._apply(checked, what)) {
       // Keep the user's last valid set on screen rather than a set that was refused.
       this._show(before);
+      return;
+    }
+    this._offerUndo(before);
+  }
+
+  /** Shows "Undo" back to `before` when applying a whole set changed something (null: hides it). */
+  _offerUndo(before) {
+    const offer = before && !this._same(before, this.applied);
+    this._undoTo = offer ? { ...before } : null;
+    this.undoButton.hidden = !offer;
+    if (offer) {
+      const changed = this.names.filter((n) => before[n] !== this.paper[n]);
+      this.undoButton.title = 'Back to the parameters in force before: ' +
+        (changed.length ? 'the paper\'s values except ' + changed.join(', ') : 'the paper\'s values');
     }
   }
 
@@ -354,9 +377,10 @@ export class ParamsPanel {
       this._say(name + ': ' + msg + '. Nothing was loaded; the parameters in force are unchanged.', 'error');
       return;
     }
+    const before = this.applied;
     this._show(full);
     const params = this._check();
-    if (params) this._apply(params, name);
+    if (params && this._apply(params, name)) this._offerUndo(before);
   }
 
   _save() {
@@ -378,6 +402,7 @@ export class ParamsPanel {
 
   /** The page applied `params` itself (start-up, the address): show them as in force. */
   setApplied(params) {
+    this._offerUndo(null);
     this.applied = { ...this.paper, ...params };
     this._show(this.applied);
     this._markChanged();
