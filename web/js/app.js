@@ -24,7 +24,7 @@ import { StatusBanner, BEYOND, GRIP } from './status-banner.js';
 import { DEG_PER_RAD, G, fixed, signed } from './format.js';
 import { CompareReadouts, beyondRange, PLAUSIBLE } from './readouts.js';
 import { CompareBar } from './compare.js';
-import { RunHistory } from './history.js';
+import { RunHistory, csvPartsOf } from './history.js';
 import { ParamsPanel } from './params-panel.js';
 import { WideRange } from './wide-range.js';
 import { makeFastForward } from './fast-forward.js';
@@ -667,10 +667,50 @@ function start(bridge) {
   };
   const stamp = () => 't' + fixed(bridge.latest(ch.t), 1).replace('−', '-') + 's';
 
+  // The run CSV: made in a worker (csv-worker.js) where the browser has one, as it can be
+  // seconds of work; here otherwise. The run goes on meanwhile; the file holds the run up to the
+  // click, and is named for it.
+  let csvWorker = null; // null: not tried yet; false: none
+  let csvJob = 0;
   $('export-csv').addEventListener('click', () => {
-    const parts = history.csvParts(bridge.channels);
+    const button = $('export-csv'), progress = $('run-csv-progress');
+    if (button.disabled) return;
     const what = state.compare ? 'compare' + bridge.nveh : 'kl' + fileNum(sliders.kl.value);
-    download(new Blob(parts, { type: 'text/csv' }), 'fourws-run-' + what + '-' + stamp() + '.csv');
+    const name = 'fourws-run-' + what + '-' + stamp() + '.csv';
+    const snap = history.snapshot();
+    const finish = (blob) => {
+      button.disabled = false;
+      progress.textContent = '';
+      if (blob) download(blob, name);
+    };
+    const here = (s) => finish(new Blob(csvPartsOf(s, bridge.channels), { type: 'text/csv' }));
+    if (csvWorker === null) {
+      try {
+        csvWorker = new Worker(new URL('./csv-worker.js', import.meta.url), { type: 'module', name: 'fourws-csv' });
+      } catch (e) {
+        console.warn('fourws: no CSV worker, making the CSV on the page:', e);
+        csvWorker = false;
+      }
+    }
+    if (!csvWorker) return here(snap);
+    const id = ++csvJob;
+    button.disabled = true;
+    progress.textContent = 'Preparing the CSV…';
+    const fail = (why) => {
+      console.warn('fourws: the CSV worker failed, making the CSV on the page:', why);
+      if (csvWorker) csvWorker.terminate();
+      csvWorker = false;
+      here(history.snapshot()); // the copy went to the worker
+    };
+    csvWorker.onerror = (e) => fail(e.message || 'it did not start');
+    csvWorker.onmessage = (ev) => {
+      const m = ev.data;
+      if (m.id !== id) return;
+      if (m.type === 'progress') progress.textContent = 'Preparing the CSV… ' + Math.floor((100 * m.done) / m.total) + ' %';
+      else if (m.type === 'done') finish(m.blob);
+      else fail(m.message);
+    };
+    csvWorker.postMessage({ id, snapshot: snap, channels: bridge.channels }, snap.cars.map((c) => c.buffer));
   });
 
   function scenarioSettings() {
@@ -887,7 +927,7 @@ function start(bridge) {
     get sim() {
       return bridge.sim; // a getter: Reset after a crash makes a fresh one
     },
-    wasm: bridge.wasm, api: bridge.api, bridge, settings, fastForward,
+    wasm: bridge.wasm, api: bridge.api, bridge, settings, fastForward, runHistory: history,
     prediction: () => prediction.snapshot(),
     topView: () => ({ worker: view.inWorker, image: view.snapshot(), overlays: view.overlaysAt }),
     plots: (k) => ({ worker: plots.inWorker, image: plots.snapshot(k) }),

@@ -95,26 +95,56 @@ export class RunHistory {
     return this.length * this.sampleDtS;
   }
 
+  /**
+   * A copy of the run so far, oldest sample first: `{ nch, rows, cars }`, `cars` one
+   * Float64Array of `rows × nch` per vehicle. A memory copy, quick even for ten minutes of four
+   * cars; the text is made from it elsewhere (csvPartsOf, in a worker), while the run goes on.
+   */
+  snapshot() {
+    const nch = this.nch, cap = this.capacity, n = this.length;
+    const cars = [];
+    for (let v = 0; v < this.nveh; v++) {
+      const buf = this.buffers[v], out = new Float64Array(n * nch);
+      const first = Math.min(n, cap - this.start); // up to the end of the ring, then from its start
+      out.set(buf.subarray(this.start * nch, (this.start + first) * nch), 0);
+      if (first < n) out.set(buf.subarray(0, (n - first) * nch), first * nch);
+      cars.push(out);
+    }
+    return { nch, rows: n, cars };
+  }
+
   /** The CSV as Blob parts (strings of about 1000 rows each), `channels` = channelList(). */
   csvParts(channels) {
-    const parts = ['vehicle,' + channels.map(columnName).join(',') + '\n'];
-    const nch = this.nch, cap = this.capacity;
-    const row = new Array(nch + 1);
-    let chunk = [];
-    for (let v = 0; v < this.nveh; v++) {
-      const buf = this.buffers[v];
-      row[0] = String(v + 1);
-      for (let k = 0; k < this.length; k++) {
-        const base = ((this.start + k) % cap) * nch;
-        for (let c = 0; c < nch; c++) row[c + 1] = numberText(buf[base + c]);
-        chunk.push(row.join(','));
-        if (chunk.length === 1000) {
-          parts.push(chunk.join('\n') + '\n');
-          chunk = [];
-        }
+    return csvPartsOf(this.snapshot(), channels);
+  }
+}
+
+/**
+ * The CSV text of a `snapshot()` as Blob parts of about 1000 rows each. `onRows(done, total)`,
+ * if given, hears of the progress after each part.
+ */
+export function csvPartsOf(snap, channels, onRows) {
+  const parts = ['vehicle,' + channels.map(columnName).join(',') + '\n'];
+  const { nch, rows, cars } = snap;
+  const total = rows * cars.length;
+  const row = new Array(nch + 1);
+  let chunk = [];
+  let done = 0;
+  for (let v = 0; v < cars.length; v++) {
+    const buf = cars[v];
+    row[0] = String(v + 1);
+    for (let k = 0; k < rows; k++) {
+      const base = k * nch;
+      for (let c = 0; c < nch; c++) row[c + 1] = numberText(buf[base + c]);
+      chunk.push(row.join(','));
+      if (chunk.length === 1000) {
+        parts.push(chunk.join('\n') + '\n');
+        chunk = [];
+        done += 1000;
+        if (onRows) onRows(done, total);
       }
     }
-    if (chunk.length) parts.push(chunk.join('\n') + '\n');
-    return parts;
   }
+  if (chunk.length) parts.push(chunk.join('\n') + '\n');
+  return parts;
 }
