@@ -206,7 +206,7 @@ impl Parsed {
         let Some(text) = self.text(name) else {
             return Ok(None);
         };
-        match text.trim().parse::<f64>() {
+        match crate::numfmt::parse(text) {
             Ok(x) if x.is_finite() => Ok(Some(x)),
             Ok(_) => Err(usage(format!(
                 "{name} {text} is not a finite number{}",

@@ -29,7 +29,7 @@ pub fn input_error(args: &Parsed, e: Error) -> Failure {
             "--duration {} / --dt {} is {} steps, more than the {} allowed",
             args.text("--duration").unwrap_or("10"),
             args.text("--dt").unwrap_or("0.001"),
-            crate::numfmt::sig(value, 4),
+            crate::numfmt::sig(value, 10),
             crate::numfmt::sig(max, 4)
         )),
         Error::InputOutOfRange { name, min, max, .. } => {

@@ -51,7 +51,7 @@ impl From<io::Error> for Failure {
         if e.kind() == io::ErrorKind::BrokenPipe {
             Failure::Quiet
         } else {
-            Failure::Run(format!("cannot write the output: {e}"))
+            Failure::Run(format!("cannot write the output: {}", crate::tables::io_reason(&e)))
         }
     }
 }

@@ -1,4 +1,4 @@
-//! Number formatting for people (ranges in messages, the text reports). Data output (CSV,
+//! Number parsing and formatting for people (ranges in messages, the text reports). Data output (CSV,
 //! JSON samples) never goes through here: it prints every f64 in full round-trip precision.
 
 /// `x` with `digits` significant digits, trailing zeros dropped; exponent form outside
@@ -58,6 +58,16 @@ fn trim_zeros(s: &str) -> String {
     }
 }
 
+/// A number as a person may type it: spaces around it ignored, and the minus sign U+2212 (as
+/// this tool's own help and the page print "−0.3") read as `-`. Rust's `f64` syntax otherwise.
+pub fn parse(text: &str) -> Result<f64, std::num::ParseFloatError> {
+    let t = text.trim();
+    match t.strip_prefix('\u{2212}') {
+        Some(rest) => format!("-{rest}").parse(),
+        None => t.parse(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -80,5 +90,13 @@ mod tests {
         assert_eq!(range(0.0, 1.0e5), "[0, 100000]");
         assert_eq!(bound(1.2 * 180.0 / std::f64::consts::PI), "68.7549");
         assert_eq!(bound(1.0e-14), "1e-14");
+    }
+
+    #[test]
+    fn a_typographic_minus_reads_as_minus() {
+        assert_eq!(parse(" −0.3 "), Ok(-0.3));
+        assert_eq!(parse("-2"), Ok(-2.0));
+        assert!(parse("0,3").is_err());
+        assert!(parse("−").is_err());
     }
 }

@@ -58,7 +58,7 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
         return output::print(&help::command_help("steady", args.flags()));
     }
     let vehicle = vehicle::build(&args)?;
-    args.only_with("--engine", false, "fourws simulate --mode throttle or track: a steady turn holds its speed, so no engine torque law acts")?;
+    vehicle.engine_law_only_with(&args, false, "fourws simulate --mode throttle or track: a steady turn holds its speed, so no engine torque law acts")?;
     let p = &vehicle.params;
     let speed = args.number("--speed")?.unwrap_or(DEFAULT_SPEED_M_S);
     if !(p.standstill_blend_m_s..=SPEED_MAX_M_S).contains(&speed) {

@@ -63,7 +63,7 @@ fn read_rows(
                 fields.len()
             )));
         }
-        let parsed: Vec<Option<f64>> = fields.iter().map(|f| f.parse::<f64>().ok()).collect();
+        let parsed: Vec<Option<f64>> = fields.iter().map(|f| crate::numfmt::parse(f).ok()).collect();
         if first && parsed.iter().all(Option::is_none) {
             continue; // header
         }

@@ -55,6 +55,17 @@ impl Vehicle {
         o
     }
 
+    /// Refuses the engine law where no engine torque acts (`context` says where it does),
+    /// whether it came from `--engine` or `--set engine_model=…`; a `--params` file is a whole
+    /// car and may name one.
+    pub fn engine_law_only_with(&self, args: &Parsed, applies: bool, context: &str) -> Result<(), Failure> {
+        args.only_with("--engine", applies, context)?;
+        match self.sets.iter().find(|s| s.split_once('=').is_some_and(|(n, _)| n.trim() == "engine_model")) {
+            Some(s) if !applies => Err(usage(format!("--set {s} applies only to {context}"))),
+            _ => Ok(()),
+        }
+    }
+
     /// The vehicle as the JSON summaries name it.
     pub fn summary(&self) -> VehicleSummary<'_> {
         let p = &self.params;
@@ -184,7 +195,7 @@ fn apply_set(params: &mut Params, assignment: &str) -> Result<(), Failure> {
     };
     let (name, value) = (name.trim(), value.trim());
     if let Some(spec) = spec_of(name) {
-        let x = match value.parse::<f64>() {
+        let x = match crate::numfmt::parse(value) {
             Ok(x) if x.is_finite() => x,
             _ => {
                 return Err(err(format!(

@@ -264,3 +264,25 @@ fn params_files_are_read_in_one_pass_with_plain_messages() {
         fails(&["params", "--params", f.to_str().unwrap()], 2, &[needle]);
     }
 }
+
+#[test]
+fn settings_without_effect_and_numbers_as_people_write_them() {
+    // Regressions: a --t0 past the end ran a run that never steered, exit 0; --set
+    // engine_model=… passed where --engine is refused; "−0.3", as the help prints it, was not a
+    // number; the JSON's duration echoed the request, not the run; 1000.001 s at 1 µs read
+    // "1e9 steps, more than the 1e9 allowed".
+    fails(&["simulate", "--t0", "20"], 2, &["--t0 20 is not before the end of the run (--duration 10 s): the ramp input would never start"]);
+    ok(&["simulate", "--t0", "9.5"]);
+    fails(&["steady", "--set", "engine_model=curve"], 2, &["--set engine_model=curve applies only to fourws simulate --mode throttle or track"]);
+    fails(&["figures", "--out", "x", "--set", "engine_model=curve"], 2, &["--set engine_model=curve applies only to"]);
+    fails(&["simulate", "--set", "engine_model=curve"], 2, &["--set engine_model=curve applies only to --mode throttle or track"]);
+    ok(&["simulate", "--set", "engine_model=curve", "--mode", "throttle", "--throttle", "0.2", "--input", "none", "--duration", "1"]);
+    let typed = ok(&["simulate", "--kl", "\u{2212}0.3", "--duration", "1"]);
+    assert_eq!(last(&typed, "kl"), -0.3);
+    assert_eq!(typed, ok(&["simulate", "--kl", "-0.3", "--duration", "1"]));
+    let table = scratch("minus.csv", "t_s,steer_deg\n0,0\n1,\u{2212}2\n");
+    assert_eq!(last(&ok(&["simulate", "--input", "table", "--table", table.to_str().unwrap(), "--duration", "1"]), "delta_f_rad"), -2f64.to_radians());
+    let doc: serde_json::Value = serde_json::from_str(&ok(&["simulate", "--format", "json", "--duration", "0.0015"])).unwrap();
+    assert_eq!(doc["summary"]["integration"]["duration_s"], 0.002);
+    fails(&["simulate", "--dt", "1e-6", "--duration", "1000.001"], 2, &["is 1.000001e9 steps, more than the 1e9 allowed"]);
+}

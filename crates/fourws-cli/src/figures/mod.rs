@@ -84,7 +84,7 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
         .unwrap_or(DEFAULT_SPEED_M_S);
     args.choice("--format", &[("svg", ())])?;
     let vehicle = vehicle::build(&args)?;
-    args.only_with("--engine", false, "fourws simulate --mode throttle or track: the paper's runs hold their speed, so no engine torque law acts")?;
+    vehicle.engine_law_only_with(&args, false, "fourws simulate --mode throttle or track: the paper's runs hold their speed, so no engine torque law acts")?;
     let Some(out) = args.text("--out") else {
         return Err(usage(
             "--out DIR is required: the directory to write the figures and index.html to",

@@ -54,13 +54,21 @@ impl Setup {
         let config = config(args)?;
         // A setting that has no effect is an error (the help's rule), as for the scenario settings.
         let engine_acts = matches!(longitudinal, Longitudinal::Throttle { .. } | Longitudinal::Track { .. });
-        args.only_with("--engine", engine_acts, "--mode throttle or track (in hold and brake modes no engine torque acts)")?;
+        vehicle.engine_law_only_with(args, engine_acts, "--mode throttle or track (in hold and brake modes no engine torque acts)")?;
         if scenario.kind == ScenarioKind::None {
             for flag in ["--kl", "--kl-schedule"] {
                 args.only_with(flag, false, "a run that steers: with --input none, δf = 0, so δr = Kl·δf is 0 too")?;
             }
         }
         check_steps_per_period(&scenario, &config)?;
+        if args.has("--t0") && scenario.t0_s >= config.duration_s {
+            return Err(crate::failure::usage(format!(
+                "--t0 {} is not before the end of the run (--duration {} s): the {} input would never start; give a t0 below the duration",
+                args.text("--t0").unwrap_or_default(),
+                crate::numfmt::sig(config.duration_s, 10),
+                scenario.kind.name()
+            )));
+        }
         let out = args.text("--out").map(str::to_string);
         let inferred = match &out {
             Some(p) if p.to_ascii_lowercase().ends_with(".json") => Format::Json,

@@ -76,7 +76,8 @@ impl Setup {
             integration: IntegrationSummary {
                 method: self.config.method.name(),
                 dt_s: self.config.dt_s,
-                duration_s: self.config.duration_s,
+                // As run: --duration rounded to whole steps.
+                duration_s: s.steps as f64 * self.config.dt_s,
                 every: self.config.every,
                 rtol,
                 atol,
