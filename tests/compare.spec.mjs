@@ -140,6 +140,13 @@ test.describe('compare 2WS and 4WS', () => {
     await expect(page.getByTestId('kl-msg-0')).toContainText('outside');
     await expect(page.getByTestId('kl-0')).toHaveAttribute('aria-invalid', 'true');
     expect(await page.evaluate(() => window.fourws.bridge.latest(window.fourws.bridge.ch.kl, 0))).toBe(-0.3);
+    await expect(page.getByTestId('kl-msg-0')).toContainText('car 1 keeps Kl = -0.3');
+    // Typed key by key, "1e999" passes through "1", which the car takes: the message says so
+    // (it used to say only "Kl must be a number").
+    await page.getByTestId('kl-0').fill('');
+    await page.getByTestId('kl-0').pressSequentially('1e999');
+    await expect(page.getByTestId('kl-msg-0')).toContainText('car 1 keeps Kl = 1');
+    expect(await page.evaluate(() => window.fourws.bridge.latest(window.fourws.bridge.ch.kl, 0))).toBe(1);
     await page.getByTestId('kl-0').fill('-0.5');
     await expect(page.getByTestId('kl-msg-0')).toHaveText('');
     await expect.poll(() => page.evaluate(() => window.fourws.bridge.latest(window.fourws.bridge.ch.kl, 0))).toBe(-0.5);

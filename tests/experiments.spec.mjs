@@ -439,3 +439,20 @@ test('a ratio is compared as it is kept, so none comes in twice, and the address
   await expect.poll(() => new URL(page.url()).search).toContain('kl=1,-0.5,0.123');
   watch.expectClean();
 });
+
+test('an amplitude left empty or not a number shows the amplitude in force', async ({ page, baseURL }) => {
+  // Regression: "abc" left the field blank while the figures used the last amplitude.
+  const watch = await watchPage(page, baseURL);
+  await page.goto('./experiments.html?amp=1.5');
+  await waitReady(page, watch, 'ramp');
+  const amp = page.getByTestId('exp-amplitude');
+  for (const typed of ['abc', '']) {
+    await amp.fill('');
+    if (typed) await amp.pressSequentially(typed);
+    await amp.press('Enter');
+    await amp.blur();
+    await expect(amp, typed).toHaveValue('1.5');
+  }
+  expect((await page.evaluate(() => window.fourwsExperiments.job)).amplitudeDeg).toBe(1.5);
+  watch.expectClean();
+});

@@ -322,6 +322,18 @@ test.describe('the simulator page', () => {
     expect(await inForce()).toBe(3.5);
     await expect(notice).toBeHidden();
     await expect.poll(() => page.evaluate(() => new URLSearchParams(location.search).get('amp'))).toBe('3.5');
+    // Regressions: a correction's notice stayed up after a good value replaced it, and "010"
+    // stayed in the field (a later notice then said "kept 010°").
+    await amp.fill('100');
+    await amp.press('Enter');
+    await expect(notice).toBeVisible();
+    await amp.fill('010');
+    await amp.press('Enter');
+    await expect(notice).toBeHidden();
+    await expect(amp).toHaveValue('10');
+    await amp.fill('');
+    await amp.press('Enter');
+    await expect(notice).toContainText('kept 10°.');
   });
 
   test('without WebAssembly the page explains what happened (never blank)', async ({ page }) => {

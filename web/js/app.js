@@ -50,6 +50,9 @@ function $(id) {
   return document.getElementById(id);
 }
 
+/** The title of the notice that says a typed setting was corrected. */
+const CORRECTED = 'A setting was corrected:';
+
 function start(bridge) {
   acceptDecimalComma();
   // First, so that the top view is measured in the layout it will have.
@@ -149,7 +152,10 @@ function start(bridge) {
       changed();
     },
     preset: (name) => setPreset(name),
-    notice: (text) => showNotices([text], 'A setting was corrected:'),
+    notice: (text) => {
+      if (text) showNotices([text], CORRECTED);
+      else if (!$('notices').hidden && $('notice-title').textContent === CORRECTED) showNotices([], CORRECTED);
+    },
     cameraMode: (mode) => view.camera.setMode(mode),
     zoom: (f) => view.camera.zoomBy(f),
   });

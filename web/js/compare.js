@@ -82,11 +82,7 @@ export class CompareBar {
         if (kl !== null) on.kl(v, kl);
       };
       input.addEventListener('input', commit);
-      input.addEventListener('change', () => {
-        commit();
-        // Leaving a bad field: say again what is in force.
-        if (this._parse(v) === null) this.items[v].msg.textContent += ' — car ' + (v + 1) + ' keeps Kl = ' + numText(this.items[v].kl);
-      });
+      input.addEventListener('change', commit);
       this.list.append(item);
       this.items.push({ item, box, input, msg, kl: 0 });
     }
@@ -108,7 +104,9 @@ export class CompareBar {
     } else if (x < this.min || x > this.max) {
       problem = 'Kl = ' + text + ' is outside [' + this.min + ', ' + this.max + ']';
     }
-    it.msg.textContent = problem;
+    // A bad field says what the car runs at meanwhile: the last good value, which may be one
+    // typed on the way (the "1" of "1e999").
+    it.msg.textContent = problem ? problem + ' — car ' + (v + 1) + ' keeps Kl = ' + numText(it.kl) : '';
     it.input.setAttribute('aria-invalid', problem ? 'true' : 'false');
     it.item.classList.toggle('is-invalid', !!problem);
     if (problem) return null;

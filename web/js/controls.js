@@ -64,8 +64,7 @@ export class Controls {
     this.preset.addEventListener('change', () => on.preset(this.preset.value, this.amplitudeDeg));
     this._amplitudeKept = this.amplitude.value;
     this.amplitude.addEventListener('change', () => {
-      const note = this._settleAmplitude();
-      if (note) on.notice(note);
+      on.notice(this._settleAmplitude()); // null: a good value, and any earlier correction is old news
       if (this.preset.value !== 'manual') on.preset(this.preset.value, this.amplitudeDeg);
     });
     this.camFollow.addEventListener('click', () => on.cameraMode('follow'));
@@ -94,6 +93,7 @@ export class Controls {
       this._amplitudeKept = el.value;
       return 'Amplitude ' + text + '° is outside ' + min + ' to ' + max + '°: set to ' + el.value + '°.';
     }
+    el.value = String(v); // as the model reads it: "010" shows as 10
     this._amplitudeKept = el.value;
     return null;
   }

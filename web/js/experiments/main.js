@@ -259,7 +259,11 @@ function start(engine, uPlot) {
   }
   const onAmplitude = (delay) => {
     const v = Number(ui.amplitude.value);
-    if (!Number.isFinite(v) || ui.amplitude.value === '') return;
+    if (!Number.isFinite(v) || ui.amplitude.value === '') {
+      // Left empty or not a number: show the amplitude the figures use rather than a blank.
+      if (delay === 0) ui.amplitude.value = String(state.amplitudeDeg);
+      return;
+    }
     const clamped = Math.min(AMPLITUDE.max, Math.max(AMPLITUDE.min, v));
     if (clamped !== v && delay === 0) ui.amplitude.value = String(clamped);
     if (+clamped.toFixed(2) === state.amplitudeDeg) return;
