@@ -134,11 +134,20 @@ fn missing_value(command: &str, flag: &Flag) -> Failure {
 }
 
 fn unknown_option(command: &str, name: &str, flags: &[Flag]) -> Failure {
-    let best = flags
-        .iter()
-        .map(|f| (edit_distance(name, f.name), f.name))
-        .filter(|(d, _)| *d <= 2)
-        .min_by_key(|(d, _)| *d);
+    // A cut-short name ("--dur") means the one option it begins, if only one does; else the
+    // nearest by spelling. (Options are never taken by prefix: the hint only names it.)
+    let mut starting = flags.iter().filter(|f| name.len() > 3 && f.name.starts_with(name));
+    let only = match (starting.next(), starting.next()) {
+        (Some(f), None) => Some((0, f.name)),
+        _ => None,
+    };
+    let best = only.or_else(|| {
+        flags
+            .iter()
+            .map(|f| (edit_distance(name, f.name), f.name))
+            .filter(|(d, _)| *d <= 2)
+            .min_by_key(|(d, _)| *d)
+    });
     match best {
         Some((_, close)) => usage(format!(
             "unknown option {name} for fourws {command}; did you mean {close}? (see fourws help {command})"
@@ -290,6 +299,8 @@ mod tests {
         vec![
             Flag::new("g", "--kl", "K", "ratio").allowed("a number in [-1, 1]"),
             Flag::new("g", "--set", "N=V", "set").repeatable(),
+            Flag::new("g", "--speed", "U", "speed"),
+            Flag::new("g", "--dt", "DT", "step"),
         ]
     }
 
@@ -318,6 +329,8 @@ mod tests {
         assert!(msg(&["--kl"]).starts_with("--kl needs a value"));
         assert!(msg(&["--kl", "--set", "a=1"]).starts_with("--kl needs a value"));
         assert!(msg(&["--kx", "1"]).contains("did you mean --kl?"));
+        // A cut-short name is hinted at the option it begins (it was "--dt" for "--dur").
+        assert!(msg(&["--spe", "1"]).contains("did you mean --speed?"), "{}", msg(&["--spe", "1"]));
         assert!(msg(&["--kl", "1", "--kl", "2"]).contains("given twice"));
         assert!(msg(&["stray"]).contains("unexpected argument"));
         let p = parse("x", &args(&["--kl", "nan"]), flags()).unwrap();

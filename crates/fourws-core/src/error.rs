@@ -142,8 +142,8 @@ impl fmt::Display for MessageNum {
     }
 }
 
-#[cfg(feature = "std")]
-impl std::error::Error for Error {}
+// `core::error::Error` (Rust 1.81+): the std trait itself, so no_std users have it too.
+impl core::error::Error for Error {}
 
 /// Checks that `value` is finite and in `[min, max]`.
 pub(crate) fn check_input(name: &'static str, value: f64, min: f64, max: f64) -> Result<(), Error> {
