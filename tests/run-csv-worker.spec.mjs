@@ -40,3 +40,25 @@ test('a long run\'s CSV is made off the page\'s thread, row for row the run', as
   await expect(page.getByTestId('run-csv-progress')).toHaveText('');
   await expect(page.getByTestId('export-csv')).toBeEnabled();
 });
+
+test('paused, the run CSV ends at the state on the screen', async ({ page }) => {
+  // Regression: the rows are the states each step started from, so the file ended one sample
+  // (10 ms) before the readouts: "10.30 s" on the page, 10.29 in the last row.
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await openPage(page, '?steer=2');
+  await page.evaluate(() => window.fourws.fastForward(2));
+  await setRunning(page, false);
+  const shown = await page.evaluate(() => {
+    const b = window.fourws.bridge;
+    return { t: b.latest(b.ch.t), r: b.latest(b.ch.r) };
+  });
+  await page.getByTestId('export-menu').click();
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-csv').click()]);
+  const lines = readFileSync(await dl.path(), 'utf8').trimEnd().split('\n');
+  const header = lines[0].split(',');
+  const last = lines[lines.length - 1].split(',');
+  expect(Number(last[header.indexOf('t_s')])).toBe(shown.t);
+  expect(Number(last[header.indexOf('r_rad_s')])).toBe(shown.r);
+  const before = lines[lines.length - 2].split(',');
+  expect(Number(before[header.indexOf('t_s')])).toBeLessThan(shown.t); // once, not twice
+});

@@ -364,7 +364,28 @@ function start(bridge) {
     history.pushFrom(mem, at, n, nveh);
     plotBuffer.flush();
     afterStateChange();
-    if (state.frame % STATUS_EVERY_FRAMES === 0 || !state.running) checkStatus();
+    if (state.frame % STATUS_EVERY_FRAMES === 0 || !state.running) {
+      checkStatus();
+      showSpeedNote();
+    }
+  }
+
+  /** The speed slider's note: a car held below the target speed by its engine, and why (the
+   *  page holds the speed with the drive torque, up to full throttle; a hard turn at speed takes
+   *  more power than the paper's engine has). */
+  function showSpeedNote() {
+    const target = sliders.speed.value;
+    let text = '';
+    for (let v = 0; v < bridge.nveh; v++) {
+      if (state.compare && !state.shown[v]) continue;
+      const u = bridge.latest(ch.speed, v);
+      if (bridge.fullThrottle(v) && u < target - 0.5) {
+        text = (state.compare ? 'Car ' + (v + 1) : 'The car') + ' is below the target, at ' + fixed(u, 1) +
+          ' m/s: its engine gives all the torque it has (a turn takes power too).';
+        break;
+      }
+    }
+    sliders.speed.note(text);
   }
 
   function afterStateChange() {
@@ -677,13 +698,15 @@ function start(bridge) {
   // seconds of work; here otherwise. The run goes on meanwhile; the file holds the run up to the
   // click, and is named for it.
   let csvWorker = null; // null: not tried yet; false: none
+  /** Car v's latest sample, every channel in the history's order (the adapter's). */
+  const latestSample = (v) => Float64Array.from(bridge.channels, (_, i) => bridge.latest(i, v));
   let csvJob = 0;
   $('export-csv').addEventListener('click', () => {
     const button = $('export-csv'), progress = $('run-csv-progress');
     if (button.disabled) return;
     const what = state.compare ? 'compare' + bridge.nveh : 'kl' + fileNum(sliders.kl.value);
     const name = 'fourws-run-' + what + '-' + stamp() + '.csv';
-    const snap = history.snapshot();
+    const snap = history.snapshot(latestSample);
     const finish = (blob) => {
       button.disabled = false;
       progress.textContent = '';
@@ -706,7 +729,7 @@ function start(bridge) {
       console.warn('fourws: the CSV worker failed, making the CSV on the page:', why);
       if (csvWorker) csvWorker.terminate();
       csvWorker = false;
-      here(history.snapshot()); // the copy went to the worker
+      here(history.snapshot(latestSample)); // the copy went to the worker
     };
     csvWorker.onerror = (e) => fail(e.message || 'it did not start');
     csvWorker.onmessage = (ev) => {

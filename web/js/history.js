@@ -100,17 +100,22 @@ export class RunHistory {
    * Float64Array of `rows × nch` per vehicle. A memory copy, quick even for ten minutes of four
    * cars; the text is made from it elsewhere (csvPartsOf, in a worker), while the run goes on.
    */
-  snapshot() {
+  snapshot(now) {
     const nch = this.nch, cap = this.capacity, n = this.length;
+    // The samples are the states each step started from, so the run's latest state (what the
+    // page shows) is not among them yet: `now(v)`, if given, is car v's, added as a last row
+    // when it is later than the last sample (channel 0 is the time).
+    const extra = now && n > 0 && now(0)[0] > this.buffers[0][((this.start + n - 1) % cap) * nch] ? 1 : 0;
     const cars = [];
     for (let v = 0; v < this.nveh; v++) {
-      const buf = this.buffers[v], out = new Float64Array(n * nch);
+      const buf = this.buffers[v], out = new Float64Array((n + extra) * nch);
       const first = Math.min(n, cap - this.start); // up to the end of the ring, then from its start
       out.set(buf.subarray(this.start * nch, (this.start + first) * nch), 0);
       if (first < n) out.set(buf.subarray(0, (n - first) * nch), first * nch);
+      if (extra) out.set(now(v), n * nch);
       cars.push(out);
     }
-    return { nch, rows: n, cars };
+    return { nch, rows: n + extra, cars };
   }
 
   /** The CSV as Blob parts (strings of about 1000 rows each), `channels` = channelList(). */

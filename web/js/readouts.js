@@ -97,13 +97,14 @@ const DEFS = [
     sub: (v) => side(v, 1e-6, 'leans right', 'leans left', 'level'),
   },
   {
-    // Shown within ±180° (where the car points), with the whole turns made; data-value keeps ψ itself.
+    // Shown within ±180° (where the car points), with how far it has turned once that is past
+    // 180° (a right turn then points "left of start": said why); data-value keeps ψ itself.
     testid: 'heading', ch: 'psi', label: 'Heading ψ', si: 'rad',
     main: (v) => signed(wrapAngle(v) * DEG_PER_RAD, 1), unit: '°',
     sub: (v) => {
-      const turns = Math.floor(Math.abs(v) / (2 * Math.PI));
       const where = side(wrapAngle(v), 1e-6, 'right of start', 'left of start', 'as at start');
-      return turns ? where + ' · ' + turns + (turns === 1 ? ' turn ' : ' turns ') + (v > 0 ? 'right' : 'left') : where;
+      if (!(Math.abs(v) > Math.PI)) return where;
+      return where + ' · turned ' + fixed(Math.abs(v) * DEG_PER_RAD, 0) + '° ' + (v > 0 ? 'right' : 'left');
     },
   },
   {

@@ -10,6 +10,9 @@
 
 import { loadModel } from './boot.js';
 
+/** Status codes in the adapter's status block, one per vehicle slot; the full-throttle flags follow. */
+const STATUS_SLOTS = 4;
+
 /** Loads the adapter and its WebAssembly; resolves to a SimBridge or rejects with a BootError. */
 export async function loadSimulator() {
   const { api, wasm } = await loadModel();
@@ -104,6 +107,11 @@ export class SimBridge {
   /** Vehicle `v`'s status, read from memory (no call): 0 ok, 1 tyre past its peak, 2 spun, 3 stopped. */
   status(v = 0) {
     return this.mem[this._statusAt + v];
+  }
+
+  /** Whether vehicle `v`'s drive line gives all it can (it cannot hold the target speed), from memory. */
+  fullThrottle(v = 0) {
+    return this.mem[this._statusAt + STATUS_SLOTS + v] === 1;
   }
 
   statusMessage(v = 0) {

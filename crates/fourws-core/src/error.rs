@@ -146,6 +146,7 @@ impl fmt::Display for MessageNum {
 impl core::error::Error for Error {}
 
 /// Checks that `value` is finite and in `[min, max]`.
+#[inline(never)] // a cold check, called from many places: one copy
 pub(crate) fn check_input(name: &'static str, value: f64, min: f64, max: f64) -> Result<(), Error> {
     if value.is_finite() && value >= min && value <= max {
         Ok(())

@@ -106,27 +106,26 @@ impl State {
     /// ±90°; yaw, roll and pitch rates within ±[`RATE_MAX_RAD_S`]. Beyond these the model
     /// describes no car, and an adaptive integrator can spend minutes before giving up.
     pub fn validate(&self) -> Result<(), crate::Error> {
-        use crate::error::check_input;
         use crate::inputs::SPEED_MAX_M_S;
-        let half_pi = core::f64::consts::FRAC_PI_2;
-        let big = f64::INFINITY; // any finite value
-        let checks = [
-            ("initial t_s", self.t_s, -big, big),
-            ("initial x_m", self.x_m, -big, big),
-            ("initial y_m", self.y_m, -big, big),
-            ("initial psi_rad", self.psi_rad, -big, big),
-            ("initial u_m_s", self.u_m_s, 0.0, SPEED_MAX_M_S),
-            ("initial v_m_s", self.v_m_s, -SPEED_MAX_M_S, SPEED_MAX_M_S),
-            ("initial r_rad_s", self.r_rad_s, -RATE_MAX_RAD_S, RATE_MAX_RAD_S),
-            ("initial phi_rad", self.phi_rad, -half_pi, half_pi),
-            ("initial p_rad_s", self.p_rad_s, -RATE_MAX_RAD_S, RATE_MAX_RAD_S),
-            ("initial theta_rad", self.theta_rad, -half_pi, half_pi),
-            ("initial q_rad_s", self.q_rad_s, -RATE_MAX_RAD_S, RATE_MAX_RAD_S),
-        ];
-        for (name, value, min, max) in checks {
-            check_input(name, value, min, max)?;
+        use core::f64::consts::FRAC_PI_2;
+        if let Some(name) = self.first_non_finite() {
+            return Err(crate::Error::InputOutOfRange { name, value: f64::NAN, min: f64::NEG_INFINITY, max: f64::INFINITY });
         }
-        Ok(())
+        // (vector index, name, min, max); position and heading may be anything finite.
+        const LIMITS: [(usize, &str, f64, f64); 7] = [
+            (3, "initial u_m_s", 0.0, SPEED_MAX_M_S),
+            (4, "initial v_m_s", -SPEED_MAX_M_S, SPEED_MAX_M_S),
+            (5, "initial r_rad_s", -RATE_MAX_RAD_S, RATE_MAX_RAD_S),
+            (6, "initial phi_rad", -FRAC_PI_2, FRAC_PI_2),
+            (7, "initial p_rad_s", -RATE_MAX_RAD_S, RATE_MAX_RAD_S),
+            (8, "initial theta_rad", -FRAC_PI_2, FRAC_PI_2),
+            (9, "initial q_rad_s", -RATE_MAX_RAD_S, RATE_MAX_RAD_S),
+        ];
+        let s = self.vector();
+        match LIMITS.iter().find(|l| !(s[l.0] >= l.2 && s[l.0] <= l.3)) {
+            Some(&(i, name, min, max)) => Err(crate::Error::InputOutOfRange { name, value: s[i], min, max }),
+            None => Ok(()),
+        }
     }
 
     /// Speed of O over the ground, m/s.

@@ -134,7 +134,7 @@ impl Simulator {
             latest: vec![0.0; MAX_VEHICLES * N_CHANNELS],
             prediction: vec![0.0; MAX_VEHICLES * PREDICT_MAX_POINTS * 2],
             seed: [0.0; SEED_LEN],
-            status_codes: vec![0.0; MAX_VEHICLES],
+            status_codes: vec![0.0; 2 * MAX_VEHICLES],
         };
         sim.refresh_latest();
         Ok(sim)
@@ -324,7 +324,8 @@ impl Simulator {
         self.latest.as_ptr() as usize
     }
 
-    /// Byte offset of the vehicles' status codes (f64 each, as `status(i)`), refreshed with `latestPtr()`.
+    /// Byte offset of the vehicles' status codes (f64 each, as `status(i)`), then as many full-throttle
+    /// flags (1 when `atFullThrottle(i)`), refreshed with `latestPtr()`.
     #[wasm_bindgen(js_name = statusPtr)]
     pub fn status_ptr(&self) -> usize {
         self.status_codes.as_ptr() as usize
@@ -501,6 +502,7 @@ impl Simulator {
             let drive = self.drive(v);
             let mut s = self.states[v];
             s.t_s = self.time_s;
+            let mut full_throttle = false;
             match outputs_at(&self.params, &s, &drive) {
                 Ok(out) => {
                     let sample = channels::sample(&s, &out);
@@ -508,12 +510,36 @@ impl Simulator {
                         None => self.latest[v * N_CHANNELS..(v + 1) * N_CHANNELS].copy_from_slice(&sample),
                         Some(name) => self.stop(v, &format!("{name} became non-finite at t = {} s", millis(s.t_s))),
                     }
+                    full_throttle = at_full_torque(&self.params, &out);
                 }
                 Err(e) => self.stop(v, &crate::num::error_text(&e)),
             }
+            self.status_codes[MAX_VEHICLES + v] = if full_throttle { 1.0 } else { 0.0 };
         }
         for v in 0..MAX_VEHICLES {
             self.status_codes[v] = self.status[v] as f64;
+            if v >= self.vehicles || self.status[v] == STOPPED {
+                self.status_codes[MAX_VEHICLES + v] = 0.0;
+            }
         }
     }
+}
+
+/// Whether the speed tracker's torque is held at what the drive line gives at full throttle.
+#[inline(never)] // once a frame per car: kept out of the frame loop's code
+fn at_full_torque(p: &Params, out: &Outputs) -> bool {
+    let rear_spin = 0.5 * (out.wheel_spin_rad_s[2] + out.wheel_spin_rad_s[3]);
+    let t_max = fourws_core::engine::drive_torque_nm(p, 1.0, rear_spin);
+    t_max > 0.0 && out.drive_torque_nm >= t_max * (1.0 - 1e-9)
+}
+
+/// Rust-side reads of what the page reads from memory (for the adapter's tests).
+impl Simulator {
+    /// Whether vehicle `i`'s drive line gives all the torque it can (the speed tracker asks for
+    /// more): in a hard turn the car then cannot hold the target speed, and the page says why. Not exported: the page reads the flags
+    /// from `statusPtr()`'s block, with no call.
+    pub fn at_full_throttle(&self, i: usize) -> bool {
+        self.status_codes.get(MAX_VEHICLES + i).is_some_and(|&f| f == 1.0)
+    }
+
 }

@@ -104,6 +104,25 @@ fn speed_follows_the_target_through_the_torques() {
 }
 
 #[wasm_bindgen_test]
+fn a_hard_turn_at_speed_runs_at_full_throttle_below_the_target() {
+    // The page says why the car falls short of the target speed: its drive line is at its limit.
+    let mut sim = Simulator::new(JsValue::UNDEFINED, None).unwrap();
+    sim.reset(30.0).unwrap();
+    sim.set_speed_target(30.0).unwrap();
+    for _ in 0..(3 * 60) {
+        sim.advance(1.0 / 60.0);
+    }
+    assert!(!sim.at_full_throttle(0), "straight at 30 m/s the engine has torque to spare");
+    sim.set_steer_deg(10.0).unwrap();
+    for _ in 0..(20 * 60) {
+        sim.advance(1.0 / 60.0);
+    }
+    let u = latest(&sim, 0, "u");
+    assert!(sim.at_full_throttle(0) && u < 29.0, "u = {u}");
+    assert!(!sim.at_full_throttle(7), "no such car");
+}
+
+#[wasm_bindgen_test]
 fn presets_drive_the_steering_from_the_current_time() {
     let mut sim = Simulator::new(JsValue::UNDEFINED, None).unwrap();
     for _ in 0..60 {
