@@ -13,7 +13,8 @@
 #                 (and again with --features serde)
 #   wasm-node     cargo test -p fourws-wasm --release --target wasm32-unknown-unknown, in Node
 #   wasm-browser  the same tests in headless Chromium (chromedriver + webdriver.json)
-#   site          scripts/build.sh (release wasm, wasm-opt, dist/)
+#   site          scripts/build.sh (release wasm, wasm-opt, dist/); fails if the wasm is 60 000
+#                 bytes gzipped or more
 #   e2e           npx playwright test (tests/*.spec.mjs against dist/)
 #
 # Ends with one line "steps: N passed, N failed".
@@ -82,7 +83,13 @@ step_wasm-browser() {
   cargo test -p fourws-wasm --release --target wasm32-unknown-unknown
 }
 
-step_site() { bash "$FOURWS_SCRIPTS/build.sh"; }
+step_site() {
+  bash "$FOURWS_SCRIPTS/build.sh"
+  # The size target of the performance issue: the release wasm under 60 KB gzipped.
+  local gz
+  gz="$(gzip -9 -c dist/pkg/fourws_wasm_bg.wasm | wc -c)"
+  (( gz < 60000 )) || fourws_die "the release wasm is $gz bytes gzipped, over the 60 000 it must stay under"
+}
 
 step_e2e() {
   [[ -f dist/index.html ]] || fourws_die "dist/ is not built: run the 'site' step first (npm run build)"
