@@ -373,19 +373,23 @@ function start(bridge) {
   /** The speed slider's note: a car held below the target speed by its engine, and why (the
    *  page holds the speed with the drive torque, up to full throttle; a hard turn at speed takes
    *  more power than the paper's engine has). */
+  let speedNoteKey = -1; // which car at what speed (0.1 m/s) the note shows: no new text while it holds
   function showSpeedNote() {
     const target = sliders.speed.value;
-    let text = '';
+    let who = -1, u = 0;
     for (let v = 0; v < bridge.nveh; v++) {
       if (state.compare && !state.shown[v]) continue;
-      const u = bridge.latest(ch.speed, v);
+      u = bridge.latest(ch.speed, v);
       if (bridge.fullThrottle(v) && u < target - 0.5) {
-        text = (state.compare ? 'Car ' + (v + 1) : 'The car') + ' is below the target, at ' + fixed(u, 1) +
-          ' m/s: its engine gives all the torque it has (a turn takes power too).';
+        who = v;
         break;
       }
     }
-    sliders.speed.note(text);
+    const key = who < 0 ? -1 : who * 1e4 + Math.round(u * 10) + (state.compare ? 5e4 : 0);
+    if (key === speedNoteKey) return;
+    speedNoteKey = key;
+    sliders.speed.note(who < 0 ? '' : (state.compare ? 'Car ' + (who + 1) : 'The car') + ' is below the target, at ' +
+      fixed(u, 1) + ' m/s: its engine gives all the torque it has (a turn takes power too).');
   }
 
   function afterStateChange() {
