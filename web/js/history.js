@@ -105,23 +105,20 @@ export class RunHistory {
     // The samples are the states each step started from, so the run's latest state (what the
     // page shows) is not among them yet: `now(v)`, if given, is car v's, added as a last row
     // when it is later than the last sample (channel 0 is the time).
-    const extra = now && n > 0 && now(0)[0] > this.buffers[0][((this.start + n - 1) % cap) * nch] ? 1 : 0;
+    const tails = now && n > 0 ? Array.from({ length: this.nveh }, (_, v) => now(v)) : null;
+    const extra = tails && tails[0][0] > this.buffers[0][((this.start + n - 1) % cap) * nch] ? 1 : 0;
     const cars = [];
     for (let v = 0; v < this.nveh; v++) {
       const buf = this.buffers[v], out = new Float64Array((n + extra) * nch);
       const first = Math.min(n, cap - this.start); // up to the end of the ring, then from its start
       out.set(buf.subarray(this.start * nch, (this.start + first) * nch), 0);
       if (first < n) out.set(buf.subarray(0, (n - first) * nch), first * nch);
-      if (extra) out.set(now(v), n * nch);
+      if (extra) out.set(tails[v], n * nch);
       cars.push(out);
     }
     return { nch, rows: n + extra, cars };
   }
 
-  /** The CSV as Blob parts (strings of about 1000 rows each), `channels` = channelList(). */
-  csvParts(channels) {
-    return csvPartsOf(this.snapshot(), channels);
-  }
 }
 
 /**

@@ -9,9 +9,7 @@
 // default, so the single-vehicle callers need not know.
 
 import { loadModel } from './boot.js';
-
-/** Status codes in the adapter's status block, one per vehicle slot; the full-throttle flags follow. */
-const STATUS_SLOTS = 4;
+import { MAX_VEHICLES } from './vehicles.js';
 
 /** Loads the adapter and its WebAssembly; resolves to a SimBridge or rejects with a BootError. */
 export async function loadSimulator() {
@@ -111,7 +109,8 @@ export class SimBridge {
 
   /** Whether vehicle `v`'s drive line gives all it can (it cannot hold the target speed), from memory. */
   fullThrottle(v = 0) {
-    return this.mem[this._statusAt + STATUS_SLOTS + v] === 1;
+    // The adapter's status block: a code per vehicle slot, then the slots' full-throttle flags.
+    return this.mem[this._statusAt + MAX_VEHICLES + v] === 1;
   }
 
   statusMessage(v = 0) {

@@ -57,6 +57,15 @@ pub struct Outputs {
     pub accelerations: [f64; 5],
 }
 
+impl Outputs {
+    /// Whether the drive torque is at what full throttle gives (track mode: the speed tracker
+    /// asked for more, so the car falls below its target speed, as in a hard turn at speed).
+    pub fn drive_at_full_throttle(&self, p: &Params) -> bool {
+        let t_max = engine::full_throttle_torque_nm(p, &self.wheel_spin_rad_s);
+        t_max > 0.0 && self.drive_torque_nm >= t_max * (1.0 - 1e-9)
+    }
+}
+
 /// The result of one derivative evaluation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Evaluation {
@@ -194,7 +203,7 @@ pub(crate) fn evaluate_into(
     };
     if let Longitudinal::Track { .. } = inputs.longitudinal {
         // The tracker asks for an acceleration; the drive line can only give so much torque.
-        let t_max = engine::drive_torque_nm(p, 1.0, 0.5 * (spin[2] + spin[3]));
+        let t_max = engine::full_throttle_torque_nm(p, &spin);
         let t_min = -p.track_retard_torque_nm;
         let t = solved.drive.eval(&solved.z);
         if t > t_max || t < t_min {

@@ -24,6 +24,13 @@ pub fn drive_torque_nm(p: &Params, throttle: f64, omega_rad_s: f64) -> f64 {
     0.5 * p.gear_ratio * p.final_drive_ratio * p.driveline_efficiency * engine_torque_nm(p, throttle, omega_rad_s)
 }
 
+/// The drive torque per rear wheel at full throttle, N·m, with the wheels spinning at
+/// `wheel_spin_rad_s` (fR, fL, rR, rL; the engine turns with the rear pair's mean): the most the
+/// speed tracker of track mode can ask for.
+pub fn full_throttle_torque_nm(p: &Params, wheel_spin_rad_s: &[f64; 4]) -> f64 {
+    drive_torque_nm(p, 1.0, 0.5 * (wheel_spin_rad_s[2] + wheel_spin_rad_s[3]))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

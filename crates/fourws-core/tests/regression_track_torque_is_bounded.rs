@@ -58,3 +58,19 @@ fn the_tracker_never_asks_more_than_the_engine_or_its_retarding_limit() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+#[test]
+fn outputs_say_when_the_tracker_is_held_at_full_throttle() {
+    // What the page's speed note reads: the flag agrees with the torque against the engine's limit.
+    let p = Params::paper();
+    let at = |u: f64, target: f64| {
+        let inputs = Inputs { steer_front_rad: 0.0, rear_steer: RearSteer::Ratio(0.0), longitudinal: Longitudinal::Track { target_m_s: target } };
+        let out = fourws_core::evaluate(&p, 0.0, &State::straight(u).vector(), &inputs).unwrap().outputs;
+        let limit = drive_torque_nm(&p, 1.0, 0.5 * (out.wheel_spin_rad_s[2] + out.wheel_spin_rad_s[3]));
+        (out.drive_at_full_throttle(&p), out.drive_torque_nm, limit)
+    };
+    let (cruising, t, limit) = at(20.0, 20.0);
+    assert!(!cruising && t < limit, "holding 20 m/s: T {t} of {limit}");
+    let (flat_out, t, limit) = at(55.0, 60.0); // 3 m/s² asked against 1.2 kN of drag
+    assert!(flat_out && (t - limit).abs() <= 1e-9 * limit, "speeding up at 55 m/s: T {t} of {limit}");
+}

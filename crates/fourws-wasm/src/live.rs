@@ -495,6 +495,8 @@ impl Simulator {
     }
 
     fn refresh_latest(&mut self) {
+        // The full-throttle flags: set below for each car that runs and is at full throttle.
+        self.status_codes[MAX_VEHICLES..].fill(0.0);
         for v in 0..self.vehicles {
             if self.status[v] == STOPPED {
                 continue;
@@ -502,42 +504,33 @@ impl Simulator {
             let drive = self.drive(v);
             let mut s = self.states[v];
             s.t_s = self.time_s;
-            let mut full_throttle = false;
             match outputs_at(&self.params, &s, &drive) {
                 Ok(out) => {
                     let sample = channels::sample(&s, &out);
                     match channels::first_non_finite(&sample) {
-                        None => self.latest[v * N_CHANNELS..(v + 1) * N_CHANNELS].copy_from_slice(&sample),
+                        None => {
+                            self.latest[v * N_CHANNELS..(v + 1) * N_CHANNELS].copy_from_slice(&sample);
+                            if out.drive_at_full_throttle(&self.params) {
+                                self.status_codes[MAX_VEHICLES + v] = 1.0;
+                            }
+                        }
                         Some(name) => self.stop(v, &format!("{name} became non-finite at t = {} s", millis(s.t_s))),
                     }
-                    full_throttle = at_full_torque(&self.params, &out);
                 }
                 Err(e) => self.stop(v, &crate::num::error_text(&e)),
             }
-            self.status_codes[MAX_VEHICLES + v] = if full_throttle { 1.0 } else { 0.0 };
         }
         for v in 0..MAX_VEHICLES {
             self.status_codes[v] = self.status[v] as f64;
-            if v >= self.vehicles || self.status[v] == STOPPED {
-                self.status_codes[MAX_VEHICLES + v] = 0.0;
-            }
         }
     }
-}
-
-/// Whether the speed tracker's torque is held at what the drive line gives at full throttle.
-#[inline(never)] // once a frame per car: kept out of the frame loop's code
-fn at_full_torque(p: &Params, out: &Outputs) -> bool {
-    let rear_spin = 0.5 * (out.wheel_spin_rad_s[2] + out.wheel_spin_rad_s[3]);
-    let t_max = fourws_core::engine::drive_torque_nm(p, 1.0, rear_spin);
-    t_max > 0.0 && out.drive_torque_nm >= t_max * (1.0 - 1e-9)
 }
 
 /// Rust-side reads of what the page reads from memory (for the adapter's tests).
 impl Simulator {
     /// Whether vehicle `i`'s drive line gives all the torque it can (the speed tracker asks for
-    /// more): in a hard turn the car then cannot hold the target speed, and the page says why. Not exported: the page reads the flags
-    /// from `statusPtr()`'s block, with no call.
+    /// more): in a hard turn the car then cannot hold the target speed, and the page says why. Not exported:
+    /// the page reads the flags from `statusPtr()`'s block, with no call.
     pub fn at_full_throttle(&self, i: usize) -> bool {
         self.status_codes.get(MAX_VEHICLES + i).is_some_and(|&f| f == 1.0)
     }
