@@ -117,7 +117,7 @@ function start(bridge) {
     steer: (deg) => {
       if (state.preset !== 'manual') setPreset('manual');
       guard(() => bridge.setSteerDeg(deg));
-      inputsShown();
+      showModelNow();
       changed();
     },
     steerGrab: () => {
@@ -126,12 +126,12 @@ function start(bridge) {
     kl: (kl) => {
       if (!state.compare) guard(() => bridge.setKl(kl, 0));
       showPhase(kl);
-      inputsShown();
+      showModelNow();
       changed();
     },
     speed: (mps) => {
       guard(() => bridge.setSpeedTarget(mps));
-      inputsShown();
+      showModelNow();
       compareBar.show(state.compare, state.n, state.kls, state.shown, addTitle());
       changed();
     },
@@ -260,8 +260,7 @@ function start(bridge) {
       sel.options[v].textContent = 'Car ' + (v + 1) + ' · ' + klLabel(state.kls[v]);
     }
     updateScenarioCli();
-    view.dirty = true;
-    state.readoutsDue = true;
+    showModelNow();
   }
 
   /** Sets the number of vehicles for the mode and restarts the run (rare path). */
@@ -302,7 +301,7 @@ function start(bridge) {
     showSteerNote();
     if (!driven) guard(() => bridge.setSteerDeg(sliders.steer.value));
     updateScenarioCli();
-    inputsShown();
+    showModelNow();
     changed();
   }
 
@@ -578,9 +577,9 @@ function start(bridge) {
     if (started) address.schedule();
   }
 
-  /** After an input changed: the readouts and the view show the model's values with it at once
-   *  (the adapter has already re-evaluated them); paused, no step would. */
-  function inputsShown() {
+  /** After an input or the cars changed: the readouts and the view show the model's values as
+   *  they are now (the adapter has already re-evaluated them); paused, no step would. */
+  function showModelNow() {
     state.readoutsDue = true;
     view.dirty = true;
   }
