@@ -16,9 +16,9 @@ const TEXT = {
       'equations have left the range where they describe a car, so the run paused when it happened, and such readouts show their bound. ' +
       'Press Reset to start again (your settings are kept), or Play to watch what the equations do next.'],
   5: ['More grip than a road tyre has: lateral acceleration over 1 g.',
-    'Road tyres hold about 0.8 to 1 g on dry asphalt; the paper\'s tyre law has no friction limit (its force grows ' +
-      'with the slip up to its peak, whatever the load on the tyre, about 3.7 g for this car), so the model turns harder ' +
-      'than a real car could. The numbers are the model\'s: a real car would slide here.'],
+    // Short enough for a phone on its side to keep a usable top view under it (compact-layout.spec).
+    'Road tyres hold about 0.8 to 1 g; the paper\'s tyre law has no friction limit (about 3.7 g for this car, ' +
+      'whatever the load), so the model turns harder than a real car could, which would slide here.'],
 };
 
 /** The page's own code (after the adapter's 0…3): a readout beyond PLAUSIBLE while the model reports 0 or 1. */
