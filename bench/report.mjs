@@ -202,6 +202,9 @@ if (frames) {
       L.push(row('*floor*', fl));
       const fn = frames.floorNumbers;
       if (fn) L.push(row('*floor with the numbers*', fn.idle), row('*the same, a slider dragged*', fn.drag));
+      const f1 = frames.floorNumbersOneText, fd = frames.floorNumbersDrawn;
+      if (f1) L.push(row('*the numbers as one text node*', f1.idle), row('*the same, a slider dragged*', f1.drag));
+      if (fd) L.push(row('*the numbers drawn by the worker*', fd.idle), row('*the same, a role="slider" element dragged*', fd.drag));
       const fw = frames.floorWork;
       if (fw && fw.frameTask) L.push(row('*floor with 1 ms of fixed work*', fw));
       L.push('');
@@ -209,6 +212,10 @@ if (frames) {
       if (fn) {
         L.push('');
         L.push('*floor with the numbers*: the same page with only what any page showing four cars\' values live as text must add: 32 numbers and a time, each in a fixed-size box laid out alone, in a region painted apart on its own layer (as the page\'s readouts), changed every third frame (20 Hz, as the readouts while the cars turn); then the same while a range input on it is dragged, its value shown as text. No wasm, no physics, no plots.');
+      }
+      if (f1 || fd) {
+        L.push('');
+        L.push('*the numbers as one text node*: the same 32 numbers written into one text node (eight lines of a <pre>) instead of 32 boxes. *the numbers drawn by the worker*: the same numbers posted with the frame and drawn by the worker on its canvas, no text on the page; its slider an element with role="slider" whose thumb moves by a transform, instead of a range input. Where the numbers\' cost lies: in the number of text boxes changed, and in the range input\'s own repaint.');
       }
       if (fw && fw.frameTask) {
         L.push('');

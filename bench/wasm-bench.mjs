@@ -18,7 +18,9 @@
 //    tracing (thread CPU time), and, for scale, the floor: a frame that only posts one message to a
 //    drawing worker (FLOOR_HTML), traced the same way; then the floor with the numbers: the same
 //    page with 32 numbers and the time changed at 20 Hz, as the readouts, idle and while a range
-//    input on it is dragged; and the floor with 1 ms of fixed work a frame (the machine's spread).
+//    input on it is dragged, and two variants of it (the numbers as one text node; drawn by the
+//    worker, with a role="slider" element for the range input); and the floor with 1 ms of fixed
+//    work a frame (the machine's spread).
 // 3. paired (with --paired, the path of examples/bench_native built --release): each shared row
 //    timed as pairs (about 1.5 s of them a row: short rows get more, up to 10 N, N = 31 by
 //    default; at least 11) of one native call (bench_native --serve, a process kept
@@ -374,19 +376,28 @@ onmessage = (e) => {
     ctx.save(); ctx.translate(w / 2 + 100 * Math.cos(b[v]), h / 2 + 100 * Math.sin(b[v])); ctx.rotate(b[v]);
     ctx.fillStyle = ctx.strokeStyle; ctx.fillRect(-22, -9, 44, 18); ctx.restore();
   }
+  if (m.nums) {
+    ctx.fillStyle = '#fff'; ctx.font = '14px sans-serif';
+    for (let i = 0; i < m.nums.length; i++) ctx.fillText(m.nums[i].toFixed(2), 16 + (i % 4) * 76, 24 + Math.floor(i / 4) * 20);
+  }
 };`;
 // With ?numbers=1 (the floor with the numbers): also what any page that shows four cars' values
 // live must do, with nothing else: a 4 × 8 table of numbers and the simulated time, each in a
 // fixed-size box the browser lays out alone, in a region painted apart on a layer of its own (as
 // the page's readouts), changed every third frame (20 Hz, as the readouts while the cars turn),
 // and a range input whose value is shown as text while it is dragged (this page's 'drag' run).
+// With ?numbers=one, the same 32 numbers as one text node (a <pre> of 8 lines), and with
+// ?numbers=worker, drawn by the worker on its canvas (the text left to the worker, as the top
+// view's): where the numbers' cost lies. With &slider=custom, the range input is instead an
+// element with role="slider" whose thumb moves by a transform (its value not shown).
 // With ?work=1 (the floor with fixed work): the plain floor, and in each frame callback the same
 // fixed amount of arithmetic, sized at load to take about 1 ms: identical work every frame, so
 // that its p99 over its median is this machine's own spread, the part of any p99 that no page's
 // code can remove.
 const FLOOR_HTML = `<!doctype html><meta charset="utf-8"><title>fourws bench: frame floor</title>
 <style>body { margin: 16px; font: 14px sans-serif; } #numbers { contain: paint; transform: translateZ(0); } .n { display: block; contain: strict; width: 64px; height: 18px; }
-input { display: block; contain: strict; width: 400px; height: 20px; }</style>
+input, .track { display: block; contain: strict; width: 400px; height: 20px; }
+.track { position: relative; background: #ccc; touch-action: none; } .thumb { position: absolute; width: 16px; height: 20px; background: #36c; will-change: transform; }</style>
 <canvas id="c" width="800" height="500" style="width:800px;height:500px"></canvas>
 <div id="numbers"></div>
 <script type="module">
@@ -396,14 +407,36 @@ worker.postMessage({ canvas: off }, [off]);
 const buf = new Float64Array(2048);
 const query = new URLSearchParams(location.search);
 const texts = [];
-if (query.has('numbers')) {
+const numbers = query.get('numbers');
+const nums = numbers === 'worker' ? new Float64Array(32) : null;
+let oneText = null;
+if (numbers) {
   const root = document.getElementById('numbers');
-  root.innerHTML = '<span class="n">0.00</span><input type="range" id="slider" min="-10" max="10" step="0.01" value="0">' +
-    '<span class="n" id="value">0.00</span><table>' +
-    Array.from({ length: 8 }, () => '<tr>' + '<td><span class="n">0.00</span></td>'.repeat(4) + '</tr>').join('') + '</table>';
+  const custom = query.get('slider') === 'custom';
+  root.innerHTML = '<span class="n">0.00</span>' +
+    (custom ? '<div class="track" id="slider" role="slider" tabindex="0" aria-valuemin="-10" aria-valuemax="10" aria-valuenow="0"><div class="thumb"></div></div>'
+      : '<input type="range" id="slider" min="-10" max="10" step="0.01" value="0"><span class="n" id="value">0.00</span>') +
+    (numbers === 'one' ? '<pre style="contain: strict; width: 320px; height: 170px; margin: 0"></pre>'
+      : numbers === 'worker' ? ''
+      : '<table>' + Array.from({ length: 8 }, () => '<tr>' + '<td><span class="n">0.00</span></td>'.repeat(4) + '</tr>').join('') + '</table>');
   for (const n of root.querySelectorAll('span.n:not(#value)')) texts.push(n.firstChild);
-  const slider = document.getElementById('slider'), value = document.getElementById('value').firstChild;
-  slider.addEventListener('input', () => { value.data = Number(slider.value).toFixed(2); });
+  if (numbers === 'one') oneText = root.querySelector('pre').appendChild(document.createTextNode(''));
+  const slider = document.getElementById('slider');
+  if (custom) {
+    const thumb = slider.firstChild;
+    let dragging = false;
+    const set = (x) => {
+      const f = Math.min(1, Math.max(0, (x - slider.getBoundingClientRect().left) / 400));
+      thumb.style.transform = 'translateX(' + f * 384 + 'px)';
+      slider.setAttribute('aria-valuenow', (f * 20 - 10).toFixed(2));
+    };
+    slider.addEventListener('pointerdown', (e) => { dragging = true; slider.setPointerCapture(e.pointerId); set(e.clientX); });
+    slider.addEventListener('pointermove', (e) => { if (dragging) set(e.clientX); });
+    slider.addEventListener('pointerup', () => { dragging = false; });
+  } else {
+    const value = document.getElementById('value').firstChild;
+    slider.addEventListener('input', () => { value.data = Number(slider.value).toFixed(2); });
+  }
 }
 // Fixed work: a loop of \`spins\` multiply-adds, sized once (the median of 9 timings) to ~1 ms.
 let spins = 0, sink = 0;
@@ -422,20 +455,31 @@ function frame(now) {
   requestAnimationFrame(frame);
   if (spins) sink += spin(spins);
   for (let i = 0; i < 64; i++) buf[i] = now / 1000 + i;
-  worker.postMessage({ buf });
-  if (texts.length && frames++ % 3 === 0) texts.forEach((t, i) => { t.data = (Math.sin(now / 700 + i) * 50).toFixed(2); });
+  const change = frames++ % 3 === 0;
+  if (nums && change) {
+    for (let i = 0; i < 32; i++) nums[i] = Math.sin(now / 700 + i) * 50;
+    worker.postMessage({ buf, nums });
+  } else {
+    worker.postMessage({ buf });
+  }
+  if (change) texts.forEach((t, i) => { t.data = (Math.sin(now / 700 + i) * 50).toFixed(2); });
+  if (oneText && change) {
+    let s = '';
+    for (let i = 0; i < 32; i++) s += (Math.sin(now / 700 + i) * 50).toFixed(2) + (i % 4 === 3 ? '\\n' : '  ');
+    oneText.data = s;
+  }
 }
 requestAnimationFrame(frame);
 </script>`;
 
 // The floor page traced idle; `variant` '' (the plain floor), 'numbers' (then also while its
 // range input is dragged) or 'work' (see FLOOR_HTML).
-async function floorTimings(browser, url, variant) {
+async function floorTimings(browser, url, variant, query = variant ? variant + '=1' : '') {
   const context = await isolated(browser, { viewport: { width: 1280, height: 900 } });
   const page = await context.newPage();
   await page.route('**/__fourws-floor.html*', (r) =>
     r.fulfill({ contentType: 'text/html; charset=utf-8', headers: ISOLATION, body: FLOOR_HTML }));
-  await page.goto(url + '__fourws-floor.html' + (variant ? '?' + variant + '=1' : ''));
+  await page.goto(url + '__fourws-floor.html' + (query ? '?' + query : ''));
   await page.waitForTimeout(3000);
   const trace = await traceMainThread(context, page, () => page.waitForTimeout(frameSeconds * 1000));
   if (variant !== 'numbers') {
@@ -457,6 +501,8 @@ try {
     report.frames = await frameTimings(browser, server.url);
     report.frames.floor = await floorTimings(browser, server.url, '');
     report.frames.floorNumbers = await floorTimings(browser, server.url, 'numbers');
+    report.frames.floorNumbersOneText = await floorTimings(browser, server.url, 'numbers', 'numbers=one');
+    report.frames.floorNumbersDrawn = await floorTimings(browser, server.url, 'numbers', 'numbers=worker&slider=custom');
     report.frames.floorWork = await floorTimings(browser, server.url, 'work');
   }
 } finally {
