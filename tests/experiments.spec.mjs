@@ -120,6 +120,16 @@ test('the figures agree with the model\'s claims (MODEL.md §8 e) and with a dir
   for (const s of pitch.series) expect(peakAbs(s), '|θ| < 2e-3 rad').toBeLessThan((2e-3 * 180) / Math.PI);
   const path = await fig('path');
   for (const s of path.series) expect(s.x[0] === 0 && s.y[0] === 0, 'paths start at the origin').toBe(true);
+  // Seen from above, as the live top view: X to the right, Y (right of the heading) downwards, so
+  // the right turn bends clockwise, its end below its start (it was once drawn mirrored, Y up).
+  for (const s of path.series) {
+    const n = s.x.length - 1;
+    const [a, b] = await page.evaluate(([x0, y0, x1, y1]) =>
+      [window.fourwsExperiments.drawnAt('path', x0, y0), window.fourwsExperiments.drawnAt('path', x1, y1)], [s.x[0], s.y[0], s.x[n], s.y[n]]);
+    expect(s.y[n], 'the ramp turns right (Y > 0)').toBeGreaterThan(10);
+    expect(b.top - a.top, `Kl = ${s.kl}: the path's end is drawn below its start`).toBeGreaterThan(50);
+    expect(b.left - a.left, `Kl = ${s.kl}: and to the right of it`).toBeGreaterThan(50);
+  }
 
   // The same numbers straight from the adapter, on the page's main thread.
   const direct = await page.evaluate(async () => {

@@ -2,6 +2,8 @@
 // lost: the WebAssembly model that does not load (blocked, missing, corrupt; on both pages), a bad
 // parameter file, a state that turns non-finite (extreme but valid parameters), and an internal
 // error of the simulator (injected) — after which Reset starts again with a fresh simulator.
+import { dirname, join } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 import { test, expect } from '@playwright/test';
 import { watchPage } from './helpers/page-watch.mjs';
 import {
@@ -263,5 +265,46 @@ test.describe('failures a user can cause', () => {
     expect(yaw[1]).toBeGreaterThan(yaw[2]);
     expect((await bannerState(page)).hidden).toBe(true);
     watch.expectClean('an internal error and its reset');
+  });
+});
+
+// Two ways a teacher's copy of the site can stop its modules from running, which the browser
+// reports only in its console: each page then said "Loading the simulator…" for ever, the way out
+// hidden for 5 s and wrong (it blamed an old browser).
+test.describe('a page whose modules the browser will not run says why at once', () => {
+  const dist = join(dirname(fileURLToPath(import.meta.url)), '..', 'dist');
+  for (const [file, failClass] of [['index.html', 'sim-unavailable'], ['experiments.html', 'exp-unavailable']]) {
+    test(`${file} opened from a file:// address`, async ({ page }) => {
+      await page.goto(pathToFileURL(join(dist, file)).href);
+      await expect(page.locator('#boot')).toHaveClass(/boot-error/, { timeout: 2000 });
+      await expect(page.locator('#boot-title')).toHaveText('Open this page from a web server.');
+      await expect(page.locator('#boot-detail')).toContainText('npm start');
+      await expect(page.locator('#boot-detail')).toContainText('dist/');
+      await expect(page.locator('body')).toHaveClass(new RegExp(failClass));
+    });
+  }
+
+  test('the live page in a sandboxed frame without allow-same-origin', async ({ page }) => {
+    await page.route('**/__host.html', (r) => r.fulfill({
+      contentType: 'text/html; charset=utf-8',
+      body: '<!doctype html><title>course</title><iframe sandbox="allow-scripts" src="./" style="width:900px;height:700px"></iframe>',
+    }));
+    await page.goto('./__host.html');
+    const frame = page.frameLocator('iframe');
+    await expect(frame.locator('#boot')).toHaveClass(/boot-error/, { timeout: 5000 });
+    await expect(frame.locator('#boot-title')).toHaveText('The frame this page is in blocks its scripts.');
+    await expect(frame.locator('#boot-detail')).toContainText('allow-scripts allow-same-origin');
+  });
+
+  test('the live page in a frame sandboxed with allow-same-origin runs', async ({ page }) => {
+    await page.route('**/__host.html', (r) => r.fulfill({
+      contentType: 'text/html; charset=utf-8',
+      body: '<!doctype html><title>course</title><iframe sandbox="allow-scripts allow-same-origin" src="./" style="width:900px;height:700px"></iframe>',
+    }));
+    await page.goto('./__host.html');
+    const frame = page.frameLocator('iframe');
+    await expect(frame.getByTestId('play')).toBeEnabled({ timeout: 15_000 });
+    await expect(frame.locator('#boot')).toBeHidden();
+    await expect(frame.locator('body')).not.toHaveClass(/sim-unavailable/);
   });
 });

@@ -298,6 +298,24 @@ test.describe('the simulator page', () => {
     expect(steer).toBeGreaterThan(1.8);
   });
 
+  test('in manual mode the amplitude field says it waits for a preset', async ({ page }) => {
+    // Regression: a student told to "set a steering angle of 2°" typed 2 into the amplitude, which
+    // looked like any other field and did nothing in manual mode, without a word.
+    await open(page);
+    const amp = page.getByTestId('preset-amplitude');
+    const field = amp.locator('xpath=ancestor::label[contains(@class, "field")]');
+    await expect(field).toHaveClass(/field-idle/);
+    await expect(amp).toHaveAttribute('title', /In manual mode the steering slider sets the angle/);
+    await expect(page.locator('details.explain').first()).toContainText('drag the Steering slider to 2°');
+    await page.getByTestId('preset').selectOption('saw');
+    await expect(field).not.toHaveClass(/field-idle/);
+    await expect(amp).toHaveAttribute('title', /Amplitude of the steering input/);
+    await page.getByTestId('steer').focus();
+    await page.keyboard.press('ArrowLeft'); // grabbing the slider: manual again
+    await expect(page.getByTestId('preset')).toHaveValue('manual');
+    await expect(field).toHaveClass(/field-idle/);
+  });
+
   test('the amplitude field shows the amplitude in force and says what it corrected', async ({ page }) => {
     // Regression: 100 stayed in the field while the model used 10°, and an emptied field meant 0.1°.
     await open(page);

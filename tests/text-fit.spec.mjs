@@ -19,9 +19,9 @@ const SIZES = [...WIDTHS.map((w) => [w, w < 861 ? 900 : 800]), [667, 375], [844,
 
 /** The visible texts whose box is smaller than their content: ["testid or class: text"]. */
 function cutOff(page) {
-  return page.evaluate(() => [...document.querySelectorAll('.live-text, .readout-label, .compare-table td, .compare-table th')]
+  return page.evaluate(() => [...document.querySelectorAll('.live-text, .readout-label, .compare-table td, .compare-table th, .vehicle input[type="number"]')]
     .filter((e) => e.offsetParent !== null && (e.scrollWidth > e.clientWidth + 0.5 || e.scrollHeight > e.clientHeight + 0.5))
-    .map((e) => (e.closest('[data-testid]')?.dataset.testid || e.className) + ` ${e.scrollWidth}×${e.scrollHeight} in ${e.clientWidth}×${e.clientHeight}: ` + JSON.stringify(e.textContent)));
+    .map((e) => (e.closest('[data-testid]')?.dataset.testid || e.className) + ` ${e.scrollWidth}×${e.scrollHeight} in ${e.clientWidth}×${e.clientHeight}: ` + JSON.stringify(e.value ?? e.textContent)));
 }
 
 // After the saw the cars drive nearly straight: turn radii of hundreds to thousands of km, which
@@ -38,7 +38,8 @@ const NEARLY_STRAIGHT = async (page) => {
 
 for (const [what, query, settle] of [
   ['one car, wide range', '?steer=-10&kl=-0.5&speed=25&wide=1'],
-  ['compare mode, four cars', '?steer=9&compare=1&kls=-0.5,0,0.5,0.25&speed=25'],
+  // (Kl boxes of five characters: "−0.43" showed as "-0.4" in a box 7 px too narrow.)
+  ['compare mode, four cars', '?steer=9&compare=1&kls=-0.55,0,0.45,-0.43&speed=25'],
   ['one car nearly straight after the saw', '?kl=0.25&preset=saw', NEARLY_STRAIGHT],
   ['compare mode, four cars nearly straight after the saw', '?compare=1&kls=-0.5,0,0.5,0.25&preset=saw', NEARLY_STRAIGHT],
 ]) {

@@ -111,6 +111,9 @@ export async function boot({ what, load, start, hint = '', bodyClass = '', onErr
   try {
     start(loaded, await uPlotPromise);
     document.getElementById('boot').hidden = true;
+    // boot-check.js may have feared the modules would not run (an opaque origin whose host sends
+    // CORS headers runs them after all): they did.
+    if (bodyClass) document.body.classList.remove(bodyClass);
   } catch (e) {
     console.warn('fourws: start failed:', e);
     fail(what + ' could not start.', message(e) +

@@ -32,6 +32,8 @@ export class Controls {
     this.timeScale = byId('time-scale');
     this.preset = byId('preset');
     this.amplitude = byId('preset-amplitude');
+    this.amplitudeField = this.amplitude.closest('.field');
+    this._amplitudeIdle(true);
     this.camFollow = byId('cam-follow');
     this.camFit = byId('cam-fit');
     this.zoomIn = byId('zoom-in');
@@ -124,7 +126,17 @@ export class Controls {
     this.playLabel.textContent = running ? 'Pause' : 'Play';
   }
 
+  /** In manual mode the amplitude waits for a preset (the slider sets the angle): dimmed, and its
+   * tooltip says so. (A student told to "set a steering angle of 2°" typed it there, to no effect.) */
+  _amplitudeIdle(manual) {
+    this.amplitudeField.classList.toggle('field-idle', manual);
+    this.amplitude.title = manual
+      ? 'Amplitude of the steering-input presets (ramp, saw, …), used once you pick one. In manual mode the steering slider sets the angle.'
+      : 'Amplitude of the steering input, in degrees of front-wheel angle (0.1 to 10°).';
+  }
+
   showPreset(name) {
+    this._amplitudeIdle(name === 'manual');
     if (this.preset.value !== name) this.preset.value = name;
   }
 

@@ -46,6 +46,7 @@ function wrapAngle(a) {
 }
 
 const BEYOND = 'beyond the model\'s range';
+const SHOWN_ZERO = /^[+\u2212-]?0(\.0*)?$/; // a readout's number that reads as zero ("0.00", "0.0")
 const STRAIGHT_M = 10000; // a turn radius from which the readouts say "> 10 km"
 
 const phaseWord = (kl) => side(kl, 1e-9, 'same phase as front', 'opposite to front', '2WS: rear fixed');
@@ -60,7 +61,7 @@ const DEFS = [
   {
     testid: 'yaw-rate', ch: 'r', label: 'Yaw rate r', si: 'rad/s',
     main: (v) => signedAdaptive(v * DEG_PER_RAD, 2), unit: 'deg/s',
-    sub: (v) => fixed(v, 4) + ' rad/s · ' + side(v, 1e-5, 'right', 'left', 'straight'),
+    sub: (v, z) => fixed(v, 4) + ' rad/s · ' + side(z ? 0 : v, 1e-5, 'right', 'left', 'straight'),
     tone: (v) => side(v, 1e-5, 'tone-right', 'tone-left', ''),
   },
   {
@@ -72,7 +73,7 @@ const DEFS = [
   {
     testid: 'sideslip', ch: 'beta', label: 'Sideslip β', si: 'rad',
     main: (v) => signedAdaptive(v * DEG_PER_RAD, 2), unit: '°',
-    sub: (v) => side(v, 1e-6, 'moves right of nose', 'moves left of nose', 'moves where it points'),
+    sub: (v, z) => side(z ? 0 : v, 1e-6, 'moves right of nose', 'moves left of nose', 'moves where it points'),
   },
   {
     // From 10 km up (a yaw rate of 0.1 deg/s at 20 m/s) the car drives nearly straight: the readout
@@ -94,15 +95,15 @@ const DEFS = [
   {
     testid: 'roll', ch: 'phi', label: 'Roll φ', si: 'rad',
     main: (v) => signedAdaptive(v * DEG_PER_RAD, 2), unit: '°',
-    sub: (v) => side(v, 1e-6, 'leans right', 'leans left', 'level'),
+    sub: (v, z) => side(z ? 0 : v, 1e-6, 'leans right', 'leans left', 'level'),
   },
   {
     // Shown within ±180° (where the car points), with how far it has turned once that is past
     // 180° (a right turn then points "left of start": said why); data-value keeps ψ itself.
     testid: 'heading', ch: 'psi', label: 'Heading ψ', si: 'rad',
     main: (v) => signed(wrapAngle(v) * DEG_PER_RAD, 1), unit: '°',
-    sub: (v) => {
-      const where = side(wrapAngle(v), 1e-6, 'right of start', 'left of start', 'as at start');
+    sub: (v, z) => {
+      const where = side(z ? 0 : wrapAngle(v), 1e-6, 'right of start', 'left of start', 'as at start');
       if (!(Math.abs(v) > Math.PI)) return where;
       return where + ' · turned ' + fixed(Math.abs(v) * DEG_PER_RAD, 0) + '° ' + (v > 0 ? 'right' : 'left');
     },
@@ -150,15 +151,18 @@ export class Readouts {
       this._text(it, 'value', 'main', main);
       const unit = ' ' + (typeof d.unit === 'function' ? d.unit(v) : d.unit);
       this._text(it, 'unit', 'unit', unit);
+      // A value shown as zero gets no side word and no side colour: "0.00 deg/s · right" read as
+      // a contradiction (the words' thresholds lay below the shown digits).
+      const zero = !beyond && SHOWN_ZERO.test(main);
       let sub;
-      let tone = d.tone && !beyond ? d.tone(v) : '';
+      let tone = d.tone && !beyond && !zero ? d.tone(v) : '';
       if (d.testid === 'rear-steer') {
         sub = phaseWord(kl);
         tone = side(kl, 1e-9, 'tone-pos', 'tone-neg', '');
       } else if (beyond) {
         sub = BEYOND;
       } else {
-        sub = Number.isFinite(v) || v === Infinity || v === -Infinity ? d.sub(v) : '';
+        sub = Number.isFinite(v) || v === Infinity || v === -Infinity ? d.sub(v, zero) : '';
       }
       this._text(it, 'sub', 'sub', sub);
       if (tone !== it.last.tone) {

@@ -75,6 +75,8 @@ struct Line {
 /// An SVG file: parsed, root checked; its texts and lines.
 struct Svg {
     texts: Vec<String>,
+    /// The right-aligned texts (the y axis's tick labels) with their screen y.
+    right_aligned: Vec<(f64, String)>,
     lines: Vec<Line>,
 }
 
@@ -98,6 +100,14 @@ fn read_svg(path: &Path) -> Svg {
         .filter(|n| n.has_tag_name("text"))
         .map(|n| n.text().unwrap_or("").trim().to_string())
         .collect();
+    let right_aligned = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text") && n.attribute("text-anchor") == Some("end"))
+        .map(|n| {
+            let y = n.attribute("y").and_then(|y| y.parse().ok()).expect("text y");
+            (y, n.text().unwrap_or("").trim().to_string())
+        })
+        .collect();
     let lines = doc
         .descendants()
         .filter(|n| n.has_tag_name("polyline"))
@@ -114,7 +124,7 @@ fn read_svg(path: &Path) -> Svg {
                 .collect(),
         })
         .collect();
-    Svg { texts, lines }
+    Svg { texts, right_aligned, lines }
 }
 
 impl Svg {
@@ -135,6 +145,17 @@ impl Svg {
 
     fn has_text(&self, t: &str) -> bool {
         self.texts.iter().any(|x| x == t)
+    }
+
+    /// The y axis's numeric tick labels as (screen y, value), top to bottom.
+    fn y_tick_labels(&self) -> Vec<(f64, f64)> {
+        let mut v: Vec<(f64, f64)> = self
+            .right_aligned
+            .iter()
+            .filter_map(|(y, t)| t.replace('−', "-").parse().ok().map(|v| (*y, v)))
+            .collect();
+        v.sort_by(|a, b| a.0.total_cmp(&b.0));
+        v
     }
 }
 
@@ -227,7 +248,8 @@ fn model_runs(input: &Input) -> Vec<Vec<Sample>> {
         .collect()
 }
 
-/// Screen y is an affine, decreasing function of the data: check it on the three series.
+/// Screen y is an affine function of the data, decreasing (rising up the screen) but for a
+/// downward axis (the path's Y): check it on the three series.
 fn check_screen_matches_data(svg: &Svg, fig: &Figure, runs: &[Vec<Sample>], what: &str) {
     for i in [100, 400, 1000] {
         let data: Vec<f64> = runs.iter().map(|r| fig.y.value(&r[i])).collect();
@@ -236,7 +258,11 @@ fn check_screen_matches_data(svg: &Svg, fig: &Figure, runs: &[Vec<Sample>], what
             .map(|k| svg.line(k.colour).points[i].1)
             .collect();
         let scale = (screen[0] - screen[2]) / (data[0] - data[2]);
-        assert!(scale < 0.0, "{what}: screen y must fall as the data rises");
+        if fig.y.downward {
+            assert!(scale > 0.0, "{what}: screen y must grow with the data (a downward axis)");
+        } else {
+            assert!(scale < 0.0, "{what}: screen y must fall as the data rises");
+        }
         let predicted = screen[2] + scale * (data[1] - data[2]);
         assert!(
             (predicted - screen[1]).abs() <= 1.5,
@@ -307,13 +333,27 @@ fn every_figure_of_every_input_with_index() {
         &runs,
         "ramp-roll",
     );
-    // Saw path: the lane change ends furthest right (smallest screen y) for Kl = −0.3.
+    // Paths are seen from above, as in the live top view, Y (right of the heading) downwards:
+    // the saw's lane change ends furthest right, lowest on screen, for Kl = −0.3 (the figure
+    // once drew Y upwards, a mirror image in which a right turn looked like a left one).
     let saw = read_svg(&dir.path().join("saw-path.svg"));
     let ends = KL_CASES.map(|k| saw.line(k.colour).points.last().expect("points").1);
     assert!(
-        ends[0] < ends[1] && ends[1] < ends[2],
+        ends[0] > ends[1] && ends[1] > ends[2],
         "saw lane offsets on screen: {ends:?}"
     );
+    let saw_runs = model_runs(Input::from_id("saw").expect("saw"));
+    check_screen_matches_data(&saw, Figure::from_id("path").expect("path"), &saw_runs, "saw-path");
+    // The ramp's right turn: X to the right, Y down, so the path bends clockwise: its end lies
+    // below its start on screen.
+    let ramp_path = read_svg(&dir.path().join("ramp-path.svg"));
+    for k in &KL_CASES {
+        let p = &ramp_path.line(k.colour).points;
+        assert!(p[p.len() - 1].1 > p[0].1 + 100.0, "ramp path of {}: {:?} → {:?}", k.label, p[0], p[p.len() - 1]);
+    }
+    // Its tick labels grow downwards: the lowest label on screen is the largest Y.
+    let labels = ramp_path.y_tick_labels();
+    assert!(labels.len() >= 3 && labels.windows(2).all(|w| w[1].1 > w[0].1), "ramp-path y ticks, top to bottom: {labels:?}");
     // Steering: the front angle (reference) is drawn above every rear angle once steered.
     let steer = read_svg(&dir.path().join("ramp-steer.svg"));
     let front = steer.line(REFERENCE_COLOUR).points[500].1;

@@ -159,6 +159,10 @@ pub struct Axis {
     pub unit: &'static str,
     /// Display value = channel value (SI) × scale.
     pub scale: f64,
+    /// Whether the axis is drawn with its values growing downwards: the path's Y (to the right
+    /// of the initial heading), so that the path is seen from above as in the live top view and
+    /// a right turn curves clockwise.
+    pub downward: bool,
 }
 
 impl Axis {
@@ -234,7 +238,7 @@ impl Figure {
 }
 
 const fn axis(channel: &'static str, label: &'static str, unit: &'static str, scale: f64) -> Axis {
-    Axis { channel, label, unit, scale }
+    Axis { channel, label, unit, scale, downward: false }
 }
 
 const fn note(paper_figure: Option<u8>, paper: &'static str, model: &'static str) -> FigureNote {
@@ -279,7 +283,7 @@ pub const FIGURES: [Figure; 10] = [
         id: "path",
         title: "Path",
         x: axis("x", "X, along the initial heading (m)", "m", 1.0),
-        y: axis("y", "Y, right of the initial heading (m)", "m", 1.0),
+        y: Axis { downward: true, ..axis("y", "Y, right of the initial heading (m)", "m", 1.0) },
         reference: None,
         notes: [
             note(
@@ -289,7 +293,7 @@ pub const FIGURES: [Figure; 10] = [
                  \"proportional to the travelling speed\".",
                 "Same order at every speed: steady radii 114 m, 149 m and 214 m at 20 m/s. The radius grows \
                  with speed but not in proportion: 93 m, 149 m and 242 m for 2WS at 10, 20 and 30 m/s, \
-                 roughly as 1 + K·u², K being the car's stability factor.",
+                 roughly as 1 + K·u², K being the car's stability factor (0.0024 s²/m²).",
             ),
             note(
                 Some(17),
@@ -610,12 +614,12 @@ pub fn experiment_run_dense<F: FnMut(&Sample)>(
 /// experiment_catalog.rs), so that the text stays out of the wasm the main page loads. Keys are
 /// camelCase: `{speedMps, amplitudeDeg, durationS, dtS, plotEvery, pageMethod, notesCheckedFor,
 /// kls: [{kl, label, colour}], referenceColour, inputs: [{id, title, paper, note}], figures: [{id,
-/// title, x: {channel, label, unit, scale}, y: {…}, reference: {channel, label} | null, notes:
+/// title, x: {channel, label, unit, scale, downward}, y: {…}, reference: {channel, label} | null, notes:
 /// [{paperFigure, paper, model}] (one per input, in inputs order)}]}`; display value = channel
 /// value × scale.
 pub fn write_catalog_json<W: core::fmt::Write>(w: &mut W) -> core::fmt::Result {
     fn axis<W: core::fmt::Write>(w: &mut W, a: &Axis) -> core::fmt::Result {
-        JsonObj::new(w)?.str("channel", a.channel)?.str("label", a.label)?.str("unit", a.unit)?.num("scale", a.scale)?.end()
+        JsonObj::new(w)?.str("channel", a.channel)?.str("label", a.label)?.str("unit", a.unit)?.num("scale", a.scale)?.num("downward", a.downward)?.end()
     }
     fn or_null<W: core::fmt::Write>(w: &mut W, x: Option<impl core::fmt::Display>) -> core::fmt::Result {
         match x {

@@ -207,6 +207,7 @@ fn ramp_path_radius_ordering_and_growth_with_speed() {
     shows(note, "242 m for 2WS", radii[2][TWS]);
     // Grows with speed, not in proportion, roughly as 1 + K·u².
     let k = stability_factor_s2_per_m2(&Params::paper());
+    shows(note, "0.0024 s²/m²", k);
     for j in 0..3 {
         assert!(radii[0][j] < radii[1][j] && radii[1][j] < radii[2][j], "Kl {}: R* does not grow", KL_CASES[j].kl);
         for u in 1..3 {

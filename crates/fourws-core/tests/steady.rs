@@ -86,16 +86,44 @@ fn the_steady_turn_reports_its_slip_angles_and_whether_a_tyre_is_past_its_peak()
 
 #[test]
 fn positive_phase_lines_the_body_up_with_its_path_at_speed_and_crabs_when_slow() {
-    // What the page's "What am I looking at?" says of Kl > 0 (it once said "moves sideways
-    // more … at speed", the opposite of the model above ~15 m/s): |β| against 2WS, 2° of steer.
+    // What the page's "What am I looking at?" says of Kl > 0, each clause checked on the steady
+    // solver, 2° of steer. (It once said "moves sideways more … at speed", the opposite of the
+    // model above ~15 m/s; then "at speed it lines up with its path" for any Kl > 0, false for
+    // Kl well past the zero-sideslip ratio, e.g. +0.6 at 72 km/h.)
     let p = Params::paper();
+    let steady = |u: f64, kl: f64| steady_state(&p, u, 2.0 * DEG, kl).unwrap();
     let beta = |u: f64, kl: f64| {
-        let ss = steady_state(&p, u, 2.0 * DEG, kl).unwrap();
+        let ss = steady(u, kl);
         ss.v_m_s.atan2(u).abs()
     };
-    assert!(beta(10.0, 0.3) > beta(10.0, 0.0), "at 10 m/s positive phase slides more");
+    // "At speed a moderate Kl lines its body up with its path (less sideslip)".
     for u in [20.0, 30.0] {
         assert!(beta(u, 0.3) < 0.7 * beta(u, 0.0), "at {u} m/s positive phase slides less");
         assert!(beta(u, 0.3) < beta(u, -0.3));
+    }
+    // "the sideslip vanishes at the zero-sideslip ratio, +0.19 at 72 km/h and +0.37 at 108 km/h".
+    for (u, shown) in [(20.0, 0.19), (30.0, 0.37)] {
+        let kl0 = fourws_core::bicycle::zero_sideslip_kl(&p, u);
+        assert!((kl0 - shown).abs() <= 0.005, "Kl0({u}) = {kl0}, the page says {shown}");
+        // (zero in the linear model; the full model keeps under a tenth of 2WS's: 0.02° at 72 km/h)
+        assert!(beta(u, kl0) < 0.1 * beta(u, 0.0), "at {u} m/s, Kl0 = {kl0}: β {}", beta(u, kl0));
+    }
+    // "and grows again well past it".
+    assert!(beta(20.0, 0.6) > beta(20.0, 0.0));
+    assert!(beta(30.0, 0.9) > beta(30.0, 0.0));
+    // "Below about 55 km/h … it moves sideways more": Kl0 changes sign near 15.3 m/s.
+    assert!(fourws_core::bicycle::zero_sideslip_kl(&p, 55.0 / 3.6 - 0.5) < 0.0);
+    assert!(fourws_core::bicycle::zero_sideslip_kl(&p, 55.0 / 3.6 + 0.5) > 0.0);
+    for u in [5.0, 10.0, 15.0] {
+        for kl in [0.05, 0.3, 0.6, 1.0] {
+            assert!(beta(u, kl) > beta(u, 0.0), "at {u} m/s, Kl {kl}: β {} vs 2WS {}", beta(u, kl), beta(u, 0.0));
+        }
+    }
+    // "Near Kl = +1 … slides sideways and hardly yaws at all (a little the wrong way, even)".
+    for u in [10.0, 20.0, 30.0] {
+        let (one, tws) = (steady(u, 1.0), steady(u, 0.0));
+        assert!(one.r_rad_s.abs() < 0.03 * tws.r_rad_s, "at {u} m/s: r {} vs 2WS {}", one.r_rad_s, tws.r_rad_s);
+        assert!(one.r_rad_s <= 0.0, "at {u} m/s Kl = +1 yaws the wrong way a little: r {}", one.r_rad_s);
+        assert!(beta(u, 1.0) > 1.5 * DEG, "at {u} m/s Kl = +1 moves sideways: β {}", beta(u, 1.0));
     }
 }

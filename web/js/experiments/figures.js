@@ -298,7 +298,9 @@ export class FigureView {
       cursor: { show: false },
       scales: {
         x: { time: false, auto: false, range: () => xRange },
-        y: { auto: false, range: () => yRange },
+        // The path's Y (right of the initial heading) grows downwards: seen from above, as in the
+        // live top view, a right turn curves clockwise.
+        y: { auto: false, range: () => yRange, dir: this.fig.y.downward ? -1 : 1 },
       },
       series: [
         {},

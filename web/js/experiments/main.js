@@ -515,6 +515,12 @@ function start(engine, uPlot) {
         reference: f.reference ? { label: f.reference.label, colour: f.reference.colour, y: [...f.reference.y] } : null,
       };
     },
+    /** Where figure `id` draws the data point (x, y): CSS px from the plot area's top left, or null. */
+    drawnAt(id, x, y) {
+      const v = views.find((view) => view.fig.id === id);
+      if (!v || !v.plot) return null;
+      return { left: v.plot.valToPos(x, 'x'), top: v.plot.valToPos(y, 'y') };
+    },
   });
 
   changed(0);

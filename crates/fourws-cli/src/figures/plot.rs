@@ -32,7 +32,14 @@ fn colour(hex: &str) -> RGBColor {
     RGBColor(byte(1), byte(3), byte(5))
 }
 
+/// The y of a point as plotted: a downward axis (the path's Y) is drawn as its negative, and
+/// its tick labels negated back, so that larger values sit lower.
+fn plotted_y_sign(fig: &Figure) -> f64 {
+    if fig.y.downward { -1.0 } else { 1.0 }
+}
+
 fn series(fig: &Figure, runs: &InputRuns) -> Vec<Series> {
+    let sign = plotted_y_sign(fig);
     let mut out: Vec<Series> = KL_CASES
         .iter()
         .zip(&runs.runs)
@@ -41,7 +48,7 @@ fn series(fig: &Figure, runs: &InputRuns) -> Vec<Series> {
             colour: colour(case.colour),
             points: run
                 .iter()
-                .map(|s| (fig.x.value(s), fig.y.value(s)))
+                .map(|s| (fig.x.value(s), sign * fig.y.value(s)))
                 .collect(),
         })
         .collect();
@@ -51,7 +58,7 @@ fn series(fig: &Figure, runs: &InputRuns) -> Vec<Series> {
             colour: colour(REFERENCE_COLOUR),
             points: run
                 .iter()
-                .map(|s| (fig.x.value(s), reference.value(&fig.y, s)))
+                .map(|s| (fig.x.value(s), sign * reference.value(&fig.y, s)))
                 .collect(),
         });
     }
@@ -173,7 +180,8 @@ pub fn render(fig: &Figure, runs: &InputRuns, settings: &Settings) -> Result<Str
             .build_cartesian_2d(x.0..x.1, y.0..y.1)
             .map_err(|e| e.to_string())?;
         let x_label = |v: &f64| tick_label(*v, x.1 - x.0, nx);
-        let y_label = |v: &f64| tick_label(*v, y.1 - y.0, ny);
+        let sign = plotted_y_sign(fig);
+        let y_label = |v: &f64| tick_label(sign * *v, y.1 - y.0, ny);
         chart
             .configure_mesh()
             .x_labels(nx)
