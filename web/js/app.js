@@ -33,6 +33,7 @@ import { setLiveText } from './live-text.js';
 import { Prediction, DT_S, HORIZON_S, HORIZON_MIN_S, HORIZON_MAX_S } from './prediction.js';
 import { compactLayout } from './compact-layout.js';
 import { parseQuery, buildQuery, AddressWriter, beforeAddressRead, errorText } from './url-state.js';
+import { rememberSettings, linkWithSettings } from './page-links.js';
 import { download, composePng, scenarioConfig, fileNum } from './export.js';
 import { acceptDecimalComma } from './decimal-comma.js';
 import {
@@ -49,6 +50,8 @@ const GRIP_G = 1; // |ay| in g past which the page says a road tyre could not ho
 function $(id) {
   return document.getElementById(id);
 }
+
+linkWithSettings('experiments', 'experiments.html'); // to the experiments as this tab left them
 
 /** The title of the notice that says a typed setting was corrected. */
 const CORRECTED = 'A setting was corrected:';
@@ -570,7 +573,9 @@ function start(bridge) {
       horizon: prediction.horizon,
     };
   }
-  const address = new AddressWriter(() => buildQuery(settings(), urlCtx));
+  const address = new AddressWriter(() => buildQuery(settings(), urlCtx), {
+    written: (search) => rememberSettings('live', search),
+  });
   beforeAddressRead(() => address.flushPending());
   let started = false;
   function changed() {

@@ -271,11 +271,13 @@ export function beforeAddressRead(fn) {
  * still for `quietMs`, and at least every `maxWaitMs` while they keep changing (a long drag).
  * Each replaceState costs the page milliseconds (Chromium loads and renders the SVG favicon again
  * for it), so a dragged slider should not write four times a second. `flush()` writes at once
- * (copy link); `flushPending()` only if a change is waiting (beforeAddressRead).
+ * (copy link); `flushPending()` only if a change is waiting (beforeAddressRead). `written`
+ * hears each write (page-links.js remembers it).
  */
 export class AddressWriter {
-  constructor(build, { quietMs = 300, maxWaitMs = 2000 } = {}) {
+  constructor(build, { quietMs = 300, maxWaitMs = 2000, written = () => {} } = {}) {
     this.build = build;
+    this.written = written; // called with location.search after each write
     this.quietMs = quietMs;
     this.maxWaitMs = maxWaitMs;
     this.timer = 0;
@@ -317,5 +319,6 @@ export class AddressWriter {
         console.warn('fourws: could not update the address:', e);
       }
     }
+    this.written(location.search);
   }
 }

@@ -11,6 +11,9 @@ import { boot } from '../boot.js';
 import { FigureView } from './figures.js';
 import { beforeAddressRead } from '../url-state.js';
 import { acceptDecimalComma } from '../decimal-comma.js';
+import { rememberSettings, linkWithSettings } from '../page-links.js';
+
+linkWithSettings('live', 'index.html'); // back to the live simulator as this tab left it
 
 const DEBOUNCE_MS = { select: 50, slider: 220, number: 450 };
 const CUSTOM_COLOURS = ['#6a4c93', '#2b9348', '#e36414', '#3a86ff', '#8d6e63'];
@@ -344,6 +347,7 @@ function start(engine, uPlot) {
     } catch (e) {
       // file:// or a sandboxed frame: the settings just stay out of the address bar.
     }
+    rememberSettings('experiments', location.search);
   }
 
   // ---------- status ----------
