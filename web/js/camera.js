@@ -144,15 +144,41 @@ export class Camera {
   }
 }
 
+/** Whether the page is shown inside a frame of another page (a course page's iframe). */
+export function inFrame() {
+  try {
+    return window.self !== window.top;
+  } catch {
+    return true;
+  }
+}
+
 /**
  * The canvas's gestures: mouse wheel, drag or the arrow keys to pan, two-finger pinch to zoom;
  * double-click: follow the car again. `camera` is a Camera, or the page's stand-in for the one in
  * the top view's worker (top-view-host.js): anything with `mode`, zoomBy(factor, x, y),
  * panBy(dx, dy) and setMode(mode).
+ *
+ * `cooperative` (the page in a frame): the wheel alone scrolls the page around the frame and only
+ * Ctrl or ⌘ + wheel (a trackpad's pinch too) zooms, and one finger's vertical swipe scrolls
+ * (style.css); `hint` is the element that says so, flashed when a plain wheel passes by. Before,
+ * a student scrolling a course page over the view zoomed it out to a dot, and the page stuck.
  */
-export function attachGestures(canvas, camera) {
+export function attachGestures(canvas, camera, { cooperative = false, hint = null } = {}) {
   const pointers = new Map();
   let pinch = 0;
+  let hintTimer = 0;
+  canvas.classList.toggle('is-cooperative', cooperative);
+  if (cooperative && hint) {
+    const mac = /Mac|iPhone|iPad/.test(navigator.platform || navigator.userAgent);
+    hint.textContent = (mac ? '⌘' : 'Ctrl') + ' + wheel or pinch to zoom, drag to pan';
+  }
+  const flashHint = () => {
+    if (!hint) return;
+    hint.classList.add('is-flashing');
+    clearTimeout(hintTimer);
+    hintTimer = setTimeout(() => hint.classList.remove('is-flashing'), 1500);
+  };
   const spread = () => {
     const [a, b] = pointers.values();
     return a && b ? Math.hypot(a.x - b.x, a.y - b.y) : 0;
@@ -164,6 +190,10 @@ export function attachGestures(canvas, camera) {
   canvas.addEventListener(
     'wheel',
     (e) => {
+      if (cooperative && !e.ctrlKey && !e.metaKey) {
+        flashHint();
+        return; // the page scrolls
+      }
       e.preventDefault();
       const unit = e.deltaMode === 1 ? 16 : e.deltaMode === 2 ? 400 : 1;
       const rect = canvas.getBoundingClientRect();

@@ -8,7 +8,7 @@
 // data-camera (follow | fit | free), data-camera-moving, data-prediction-paths.
 
 import { TopView, viewStyle } from './top-view.js';
-import { attachGestures } from './camera.js';
+import { attachGestures, inFrame } from './camera.js';
 import { CAR_FIELDS, MAX_CARS, frameLength, packFrame, newTrailMarks, readCars } from './top-view-frame.js';
 import {
   PostBuffer, canDrawInWorker, endWorker, measureCanvas, observeSize, replaceCanvas, Snapshots, startCanvasWorker,
@@ -136,7 +136,7 @@ export class TopViewHost {
     }
     this._local = view;
     this.camera = view.camera;
-    attachGestures(this.canvas, this.camera);
+    attachGestures(this.canvas, this.camera, this._gestureOptions());
     this._ready();
   }
 
@@ -152,7 +152,12 @@ export class TopViewHost {
       });
     if (!this._worker) return;
     this.camera = new RemoteCamera(this);
-    attachGestures(this.canvas, this.camera);
+    attachGestures(this.canvas, this.camera, this._gestureOptions());
+  }
+
+  /** In a frame, the wheel and a vertical swipe scroll the page around it (camera.js). */
+  _gestureOptions() {
+    return { cooperative: inFrame(), hint: this.canvas.parentElement.querySelector('.view-hint') };
   }
 
   /** The worker's 'status': the camera's state and the paths drawn, when they changed. */
