@@ -67,3 +67,26 @@ test('alone, the page zooms its view with the plain wheel', async ({ page }) => 
   await page.mouse.wheel(0, -300);
   expect(await carPixels(page), 'the wheel zooms in').toBeGreaterThan(1.2 * start);
 });
+
+test.describe('on a phone', () => {
+  test.use({ viewport: { width: 390, height: 844 }, hasTouch: true });
+
+  test('in a frame a one-finger vertical swipe over the view scrolls, not pans', async ({ page }) => {
+    await page.route('**/__course.html', (r) => r.fulfill({ contentType: 'text/html; charset=utf-8', body: HOST.replace('width:760px;height:600px', 'width:358px;height:700px') }));
+    await page.goto('./__course.html');
+    const frame = page.frames().find((f) => f !== page.mainFrame());
+    await expect(frame.getByTestId('play')).toHaveAttribute('aria-pressed', 'true', { timeout: 30_000 });
+    await setRunning(frame, false);
+    const canvas = frame.getByTestId('top-view');
+    await expect(canvas).toHaveAttribute('data-camera', 'follow');
+    const box = await canvas.boundingBox();
+    const x = box.x + box.width / 2, y0 = box.y + box.height * 0.7;
+    const cdp = await page.context().newCDPSession(page);
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y: y0, id: 1 }] });
+    for (let k = 1; k <= 10; k++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y: y0 - 15 * k, id: 1 }] });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await expect.poll(async () => (await page.evaluate(() => scrollY)) + (await frame.evaluate(() => scrollY)),
+      'the swipe scrolled the frame or the course page').toBeGreaterThan(0);
+    await expect(canvas, 'and did not pan the view').toHaveAttribute('data-camera', 'follow');
+  });
+});
