@@ -79,7 +79,11 @@ test.describe('on a phone', () => {
     await setRunning(frame, false);
     const canvas = frame.getByTestId('top-view');
     await expect(canvas).toHaveAttribute('data-camera', 'follow');
+    await expect(frame.locator('.view-hint')).toHaveText('Pinch to zoom, two fingers to pan');
+    await page.evaluate(() => scrollTo(0, 0));
+    await frame.evaluate(() => scrollTo(0, 0));
     const box = await canvas.boundingBox();
+    expect(box.y, 'the view is in sight').toBeGreaterThan(0);
     const x = box.x + box.width / 2, y0 = box.y + box.height * 0.7;
     const cdp = await page.context().newCDPSession(page);
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y: y0, id: 1 }] });
@@ -88,5 +92,14 @@ test.describe('on a phone', () => {
     await expect.poll(async () => (await page.evaluate(() => scrollY)) + (await frame.evaluate(() => scrollY)),
       'the swipe scrolled the frame or the course page').toBeGreaterThan(0);
     await expect(canvas, 'and did not pan the view').toHaveAttribute('data-camera', 'follow');
+    // Two fingers still zoom it (touch.spec: the same on the page alone).
+    const b2 = await canvas.boundingBox();
+    const cx = b2.x + b2.width / 2, cy = b2.y + b2.height / 2;
+    const before = await carPixels(frame);
+    const at = (gap) => [{ x: cx - gap / 2, y: cy, id: 1 }, { x: cx + gap / 2, y: cy, id: 2 }];
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(40) });
+    for (let k = 1; k <= 10; k++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(40 + 12 * k) });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    expect(await carPixels(frame), 'spreading two fingers zooms in').toBeGreaterThan(1.2 * before);
   });
 });

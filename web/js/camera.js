@@ -160,8 +160,8 @@ export function inFrame() {
  * panBy(dx, dy) and setMode(mode).
  *
  * `cooperative` (the page in a frame): the wheel alone scrolls the page around the frame and only
- * Ctrl or ⌘ + wheel (a trackpad's pinch too) zooms, and one finger's vertical swipe scrolls
- * (style.css); `hint` is the element that says so, flashed when a plain wheel passes by. Before,
+ * Ctrl or ⌘ + wheel (a trackpad's pinch too) zooms; one finger's vertical swipe scrolls
+ * (style.css) and one finger no longer pans (two do); `hint` is the element that says so, flashed when a plain wheel passes by. Before,
  * a student scrolling a course page over the view zoomed it out to a dot, and the page stuck.
  */
 export function attachGestures(canvas, camera, { cooperative = false, hint = null } = {}) {
@@ -171,7 +171,8 @@ export function attachGestures(canvas, camera, { cooperative = false, hint = nul
   canvas.classList.toggle('is-cooperative', cooperative);
   if (cooperative && hint) {
     const mac = /Mac|iPhone|iPad/.test(navigator.platform || navigator.userAgent);
-    hint.textContent = (mac ? '⌘' : 'Ctrl') + ' + wheel or pinch to zoom, drag to pan';
+    const touch = matchMedia('(pointer: coarse)').matches;
+    hint.textContent = touch ? 'Pinch to zoom, two fingers to pan' : (mac ? '⌘' : 'Ctrl') + ' + wheel or pinch to zoom, drag to pan';
   }
   const flashHint = () => {
     if (!hint) return;
@@ -211,6 +212,7 @@ export function attachGestures(canvas, camera, { cooperative = false, hint = nul
     const p = pointers.get(e.pointerId);
     if (!p) return;
     if (pointers.size === 1) {
+      if (cooperative && e.pointerType === 'touch') return; // one finger scrolls the page; two pan
       const dx = e.clientX - p.x, dy = e.clientY - p.y;
       if (dx !== 0 || dy !== 0) camera.panBy(dx, dy);
       p.x = e.clientX;
