@@ -42,5 +42,24 @@ test('a preset says how far it steers, one way or both, and since when', async (
   await page.getByTestId('reset').click();
   await expect(note).toHaveText('Following the saw input (±2.0°). Grab the slider to steer by hand.');
   await page.getByTestId('preset').selectOption('manual');
+  // By hand at 0° (the saw starts there), as on first load: the note says what to do.
+  expect(Number(await page.getByTestId('steer').inputValue())).toBe(0);
+  await expect(note).toHaveText('Drag the slider to steer: the car turns, and the readouts and plots follow.');
+  await page.getByTestId('steer').focus();
+  await page.keyboard.press('ArrowRight');
+  await expect(note).toHaveText('');
+  await page.keyboard.press('ArrowLeft'); // back at 0°, by a hand that knows how: no prompt again
+  expect(Number(await page.getByTestId('steer').inputValue())).toBe(0);
+  await expect(note).toHaveText('');
+});
+
+test('on first load, with nothing steering, the steering slider says what to do', async ({ page }) => {
+  // Regression: the car drove straight and nothing on screen said what to do.
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await openPage(page);
+  const note = page.locator('#sliders .slider-note').first();
+  await expect(note).toHaveText('Drag the slider to steer: the car turns, and the readouts and plots follow.');
+  await expect(note).toBeInViewport();
+  await openPage(page, '?steer=2');
   await expect(note).toHaveText('');
 });

@@ -45,6 +45,7 @@ const MAX_WALL_DT_S = 0.1; // a stalled frame or a background tab does not jump 
 const STEP_DT_S = 1 / 60; // one frame's worth, for the Step button
 const STATUS_EVERY_FRAMES = 6;
 const READOUT_EVERY_FRAMES = 3; // 20 Hz: legible numbers
+const STEER_PROMPT = 'Drag the slider to steer: the car turns, and the readouts and plots follow.';
 const GRIP_G = 1; // |ay| in g past which the page says a road tyre could not hold the turn
 
 function $(id) {
@@ -71,6 +72,7 @@ function start(bridge) {
 
   const state = {
     running: false,
+    steeredByHand: false, // the steering slider moved by the user: its first-load prompt is gone
     timeScale: 1,
     preset: 'manual',
     frame: 0,
@@ -120,6 +122,10 @@ function start(bridge) {
     steer: (deg) => {
       if (state.preset !== 'manual') setPreset('manual');
       guard(() => bridge.setSteerDeg(deg));
+      if (!state.steeredByHand) {
+        state.steeredByHand = true; // the prompt has done its work: not shown again (nor relaid out while dragged)
+        showSteerNote();
+      }
       showModelNow();
       changed();
     },
@@ -286,7 +292,8 @@ function start(bridge) {
   /** The steering slider's note: which preset drives it, how far, and since when. */
   function showSteerNote() {
     const name = state.preset;
-    if (name === 'manual') return sliders.steer.note('');
+    // Straight ahead by hand (as on first load): what to do, since nothing moves until the slider does.
+    if (name === 'manual') return sliders.steer.note(!state.steeredByHand && sliders.steer.value === 0 ? STEER_PROMPT : '');
     // A preset starts when it is picked: said, since the plots and the paper count from t = 0.
     const t = bridge.latest(ch.t);
     const when = t > 0 ? ', started at t = ' + fixed(t, 2) + ' s; Reset starts it over at t = 0' : '';
