@@ -2,6 +2,7 @@
 // lost: the WebAssembly model that does not load (blocked, missing, corrupt; on both pages), a bad
 // parameter file, a state that turns non-finite (extreme but valid parameters), and an internal
 // error of the simulator (injected) — after which Reset starts again with a fresh simulator.
+import { readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { test, expect } from '@playwright/test';
@@ -283,6 +284,18 @@ test.describe('a page whose modules the browser will not run says why at once', 
       await expect(page.locator('body')).toHaveClass(new RegExp(failClass));
     });
   }
+
+  test('served at its folder without the trailing slash: the unstyled page says what to fix', async ({ page }) => {
+    // Every relative URL then points one folder up: no styles, no scripts, and (before) only a hint
+    // about file:// and old browsers.
+    const html = readFileSync(join(dist, 'index.html'), 'utf8');
+    await page.route('**/course/sim', (r) => r.fulfill({ contentType: 'text/html; charset=utf-8', body: html }));
+    await page.goto('./course/sim');
+    const hint = page.locator('#boot-hint');
+    await expect(hint).toBeVisible();
+    await expect(hint).toContainText('trailing slash');
+    await expect(hint).toContainText('…/sim/');
+  });
 
   test('the live page in a sandboxed frame without allow-same-origin', async ({ page }) => {
     await page.route('**/__host.html', (r) => r.fulfill({
