@@ -297,25 +297,25 @@ test.describe('a page whose modules the browser will not run says why at once', 
     await expect(hint).toContainText('…/sim/');
   });
 
-  test('the live page in a sandboxed frame without allow-same-origin', async ({ page }) => {
+  /** The live page in a course page's frame with this `sandbox` attribute. */
+  async function inSandbox(page, sandbox) {
     await page.route('**/__host.html', (r) => r.fulfill({
       contentType: 'text/html; charset=utf-8',
-      body: '<!doctype html><title>course</title><iframe sandbox="allow-scripts" src="./" style="width:900px;height:700px"></iframe>',
+      body: `<!doctype html><title>course</title><iframe sandbox="${sandbox}" src="./" style="width:900px;height:700px"></iframe>`,
     }));
     await page.goto('./__host.html');
-    const frame = page.frameLocator('iframe');
+    return page.frameLocator('iframe');
+  }
+
+  test('the live page in a sandboxed frame without allow-same-origin', async ({ page }) => {
+    const frame = await inSandbox(page, 'allow-scripts');
     await expect(frame.locator('#boot')).toHaveClass(/boot-error/, { timeout: 5000 });
     await expect(frame.locator('#boot-title')).toHaveText('The frame this page is in blocks its scripts.');
     await expect(frame.locator('#boot-detail')).toContainText('allow-scripts allow-same-origin');
   });
 
   test('the live page in a frame sandboxed with allow-same-origin runs', async ({ page }) => {
-    await page.route('**/__host.html', (r) => r.fulfill({
-      contentType: 'text/html; charset=utf-8',
-      body: '<!doctype html><title>course</title><iframe sandbox="allow-scripts allow-same-origin" src="./" style="width:900px;height:700px"></iframe>',
-    }));
-    await page.goto('./__host.html');
-    const frame = page.frameLocator('iframe');
+    const frame = await inSandbox(page, 'allow-scripts allow-same-origin');
     await expect(frame.getByTestId('play')).toBeEnabled({ timeout: 15_000 });
     await expect(frame.locator('#boot')).toBeHidden();
     await expect(frame.locator('body')).not.toHaveClass(/sim-unavailable/);
