@@ -101,5 +101,11 @@ test.describe('on a phone', () => {
     for (let k = 1; k <= 10; k++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(40 + 12 * k) });
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
     expect(await carPixels(frame), 'spreading two fingers zooms in').toBeGreaterThan(1.2 * before);
+    // And two fingers moved together pan it (from "Follow car"; one finger cannot here).
+    const pair = (dx) => [{ x: cx - 30 + dx, y: cy, id: 1 }, { x: cx + 30 + dx, y: cy, id: 2 }];
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: pair(0) });
+    for (let k = 1; k <= 10; k++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: pair(-8 * k) });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await expect(canvas, 'two fingers pan the view').toHaveAttribute('data-camera', 'free');
   });
 });

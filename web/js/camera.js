@@ -212,7 +212,13 @@ export function attachGestures(canvas, camera, { cooperative = false, hint = nul
     const p = pointers.get(e.pointerId);
     if (!p) return;
     if (pointers.size === 1) {
-      if (cooperative && e.pointerType === 'touch') return; // one finger scrolls the page; two pan
+      if (cooperative && e.pointerType === 'touch') {
+        // One finger scrolls the page; two pan. (Kept up to date, so a second finger's pinch
+        // starts from where this one is, not from where it landed.)
+        p.x = e.clientX;
+        p.y = e.clientY;
+        return;
+      }
       const dx = e.clientX - p.x, dy = e.clientY - p.y;
       if (dx !== 0 || dy !== 0) camera.panBy(dx, dy);
       p.x = e.clientX;
@@ -225,7 +231,9 @@ export function attachGestures(canvas, camera, { cooperative = false, hint = nul
       const after = mid();
       const rect = canvas.getBoundingClientRect();
       if (pinch > 0 && now > 0) camera.zoomBy(now / pinch, after.x - rect.left, after.y - rect.top);
-      if (camera.mode !== 'follow') camera.panBy(after.x - before.x, after.y - before.y);
+      // Two fingers pan as well as zoom; following the car, only a frame's touch pans (there one
+      // finger scrolls the page, so two are the only way to move the view).
+      if (camera.mode !== 'follow' || (cooperative && e.pointerType === 'touch')) camera.panBy(after.x - before.x, after.y - before.y);
       pinch = now;
     }
   });

@@ -5,10 +5,21 @@
 
 const KEY = 'fourws:settings:';
 
+/**
+ * The storage key of `page`'s settings in this browsing context. Every same-origin frame of a tab
+ * shares one sessionStorage, so two simulators on one course page would take each other's
+ * set-up: the key carries the frame's name, which lasts while the frame navigates (a name the
+ * embedding page gave is kept; a nameless frame or tab gets one).
+ */
+function keyOf(page) {
+  if (!window.name) window.name = 'fourws-' + Math.random().toString(36).slice(2, 12);
+  return KEY + window.name + ':' + page;
+}
+
 /** Remembers `search` (a location.search) as the settings of `page` ('live' or 'experiments'). */
 export function rememberSettings(page, search) {
   try {
-    sessionStorage.setItem(KEY + page, search);
+    sessionStorage.setItem(keyOf(page), search);
   } catch {
     // Storage switched off: the links stay plain.
   }
@@ -20,9 +31,17 @@ export function rememberSettings(page, search) {
  * the page that opens it checks every value as it does any address.
  */
 export function linkWithSettings(page, file) {
+  pointLinks(page, file);
+  // A page back from the back/forward cache runs no module again: its links would be as it left.
+  addEventListener('pageshow', (e) => {
+    if (e.persisted) pointLinks(page, file);
+  });
+}
+
+function pointLinks(page, file) {
   let search = '';
   try {
-    search = sessionStorage.getItem(KEY + page) || '';
+    search = sessionStorage.getItem(keyOf(page)) || '';
   } catch {
     return;
   }
