@@ -394,11 +394,13 @@ function start(bridge) {
         break;
       }
     }
-    const key = who < 0 ? -1 : who * 1e4 + Math.round(u * 10) + (state.compare ? 5e4 : 0);
+    // No speed in the text: the note is a live region, and a number changing every 0.1 m/s had a
+    // screen reader read the sentence five times a second (the speed readout shows it).
+    const key = who < 0 ? -1 : who + (state.compare ? 10 : 0);
     if (key === speedNoteKey) return;
     speedNoteKey = key;
-    sliders.speed.note(who < 0 ? '' : (state.compare ? 'Car ' + (who + 1) : 'The car') + ' is below the target, at ' +
-      fixed(u, 1) + ' m/s: its engine gives all the torque it has (a turn takes power too).');
+    sliders.speed.note(who < 0 ? '' : (state.compare ? 'Car ' + (who + 1) : 'The car') +
+      ' is below the target speed: its engine gives all the torque it has (a turn takes power too).');
   }
 
   function afterStateChange() {
@@ -610,6 +612,7 @@ function start(bridge) {
   }
   $('notices-close').addEventListener('click', () => {
     $('notices').hidden = true;
+    $('play').focus(); // the notice's button is gone: on to the first control, not the page's body
   });
 
   /** Applies the settings found in the address (start-up). */
@@ -677,6 +680,10 @@ function start(bridge) {
   document.addEventListener('click', (e) => {
     // Trusted clicks only: a download's own synthetic click on its link (outside the menu) must not close it.
     if (menu.open && e.isTrusted && !menu.contains(e.target)) menu.open = false;
+  });
+  // Tab out of the open menu closes it: it stayed open over what the focus went on to.
+  menu.addEventListener('focusout', (e) => {
+    if (menu.open && e.relatedTarget instanceof Node && !menu.contains(e.relatedTarget)) menu.open = false;
   });
   menu.addEventListener('keydown', (e) => {
     if (e.key === 'Escape' && menu.open) {

@@ -59,6 +59,7 @@ export class CompareBar {
       input.step = '0.05';
       input.inputMode = 'decimal';
       input.title = 'Rear/front steer ratio of car ' + (v + 1) + ': δr = Kl·δf, from ' + this.min + ' to ' + this.max;
+      input.setAttribute('aria-label', 'Kl of car ' + (v + 1)); // four boxes all named "Kl" before
       const msg = el('span', 'vehicle-msg', '');
       msg.id = 'kl-msg-' + v;
       msg.dataset.testid = 'kl-msg-' + v;
@@ -72,7 +73,10 @@ export class CompareBar {
         remove.dataset.testid = 'vehicle-remove';
         remove.title = 'Remove the 4th car';
         remove.setAttribute('aria-label', 'Remove the 4th car');
-        remove.addEventListener('click', () => on.remove());
+        remove.addEventListener('click', () => {
+          on.remove();
+          if (!this.add.hidden) this.add.focus(); // this button is hidden now: not to the page's body
+        });
         item.append(remove);
       }
 
@@ -89,7 +93,11 @@ export class CompareBar {
     this.add = el('button', 'btn btn-small vehicle-add', '+ 4th car');
     this.add.type = 'button';
     this.add.dataset.testid = 'vehicle-add';
-    this.add.addEventListener('click', () => on.add());
+    this.add.addEventListener('click', () => {
+      on.add();
+      const last = this.items[MAX_VEHICLES - 1];
+      if (!last.item.hidden) last.input.focus(); // the new car's Kl: this button is hidden now
+    });
     this.list.append(this.add);
   }
 

@@ -122,6 +122,8 @@ export class ParamsPanel {
     this.undoButton.addEventListener('click', () => {
       const back = this._undoTo;
       if (back) this._load(back, 'the values from before');
+      // Undo hides itself: focus goes to the drawer's first button, not to the page's body.
+      if (this.undoButton.hidden) root.querySelector('#params-reset').focus();
     });
     const file = root.querySelector('#params-file');
     file.addEventListener('change', () => {
@@ -173,7 +175,7 @@ export class ParamsPanel {
   /**
    * A field's row: the label (symbol and headline) for `input`, `shown` (the input, with its unit
    * if any), a line of detail and the field's message line, which the input names as its
-   * description (and which is read out when it changes). Registers the field; returns it.
+   * description with the detail (the message is read out when it changes). Registers the field; returns it.
    */
   _field(name, kind, spec, input, shown, sym, head, meta) {
     const row = el('div', 'param');
@@ -188,8 +190,12 @@ export class ParamsPanel {
     msg.id = 'param-msg-' + name;
     msg.dataset.testid = msg.id;
     msg.setAttribute('aria-live', 'polite');
-    input.setAttribute('aria-describedby', msg.id);
-    row.append(label, shown, el('div', 'param-meta', meta), msg);
+    // Described by its message, then by its detail line (unit, allowed range, the paper's value):
+    // a screen reader read about 50 values without a unit.
+    const detail = el('div', 'param-meta', meta);
+    detail.id = 'param-meta-' + name;
+    input.setAttribute('aria-describedby', msg.id + ' ' + detail.id);
+    row.append(label, shown, detail, msg);
     const f = { name, kind, spec, row, input, msg, group: null };
     this.fields.set(name, f);
     return f;

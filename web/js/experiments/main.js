@@ -161,6 +161,7 @@ function start(engine, uPlot) {
   }
   $('exp-notices-close').addEventListener('click', () => {
     $('exp-notices').hidden = true;
+    ui.input.focus(); // the notice's button is gone: on to the first control, not the page's body
   });
   const views = catalog.figures.map((f) => new FigureView(uPlot, f, ui.figures));
   let last = null; // {job, out, figures: Map id -> {series, reference}}
@@ -236,6 +237,7 @@ function start(engine, uPlot) {
     else if (items.some((k) => Math.abs(k.kl - kl) < 1e-9)) msg = 'Kl = ' + signedKl(kl) + ' is already in the set.';
     else if (items.length >= MAX_KLS) msg = 'At most ' + MAX_KLS + ' ratios at once: remove one first.';
     ui.klMsg.classList.toggle('is-error', msg !== '');
+    ui.klCustom.setAttribute('aria-invalid', String(msg !== ''));
     if (msg) {
       ui.klMsg.textContent = msg;
       return;
@@ -356,6 +358,12 @@ function start(engine, uPlot) {
     ui.status.textContent = text;
     ui.timing.textContent = detail || '';
     const busy = kind === 'computing';
+    // The one live region: its result, not "computing…" and each "2 of 3 runs done" (a change of
+    // speed was read out 6 to 10 times, twice over by two nested live regions).
+    if (!busy) {
+      const what = kind === 'ready' ? 'Figures ready' : kind === 'error' ? 'The figures could not be computed' : text;
+      $('exp-announce').textContent = what + (detail ? ': ' + detail : '');
+    }
     ui.figures.classList.toggle('is-stale', busy && last !== null);
     ui.figures.setAttribute('aria-busy', String(busy));
     if (!busy) ui.progress.style.width = '0%';
