@@ -394,7 +394,7 @@ test.describe('compare 2WS and 4WS', () => {
     for (const name of schema) {
       // Each field, number or option, is described by its own message line (read out when it changes).
       await expect(page.getByTestId(`param-${name}`)).toHaveCount(1);
-      await expect(page.getByTestId(`param-${name}`)).toHaveAttribute('aria-describedby', `param-msg-${name}`);
+      await expect(page.getByTestId(`param-${name}`)).toHaveAttribute('aria-describedby', `param-msg-${name} param-meta-${name}`);
       await expect(page.getByTestId(`param-msg-${name}`)).toHaveAttribute('aria-live', 'polite');
     }
     await expect(panel).toContainText('kg·m²');

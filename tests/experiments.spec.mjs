@@ -283,7 +283,7 @@ test('controls: speed, amplitude, car preset and an added Kl, by keyboard too; s
   await waitReady(page, watch, 'saw');
   const job = () => page.evaluate(() => window.fourwsExperiments.job);
 
-  await page.getByRole('button', { name: '30', exact: true }).click();
+  await page.getByRole('button', { name: '30 m/s', exact: true }).click();
   await waitReady(page, watch, 'saw');
   expect((await job()).speed).toBe(30);
   await page.getByTestId('exp-speed').focus();

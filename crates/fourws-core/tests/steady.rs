@@ -101,17 +101,18 @@ fn positive_phase_lines_the_body_up_with_its_path_at_speed_and_crabs_when_slow()
         assert!(beta(u, 0.3) < 0.7 * beta(u, 0.0), "at {u} m/s positive phase slides less");
         assert!(beta(u, 0.3) < beta(u, -0.3));
     }
-    // "the sideslip vanishes at the zero-sideslip ratio, +0.19 at 72 km/h and +0.37 at 108 km/h".
+    // "exactly at the zero-sideslip ratio (+0.19 at 72 km/h …)", and as much at 108 km/h (+0.37).
     for (u, shown) in [(20.0, 0.19), (30.0, 0.37)] {
         let kl0 = fourws_core::bicycle::zero_sideslip_kl(&p, u);
         assert!((kl0 - shown).abs() <= 0.005, "Kl0({u}) = {kl0}, the page says {shown}");
         // (zero in the linear model; the full model keeps under a tenth of 2WS's: 0.02° at 72 km/h)
         assert!(beta(u, kl0) < 0.1 * beta(u, 0.0), "at {u} m/s, Kl0 = {kl0}: β {}", beta(u, kl0));
     }
-    // "and grows again well past it".
+    // Well past the ratio, more sideslip than 2WS again.
     assert!(beta(20.0, 0.6) > beta(20.0, 0.0));
     assert!(beta(30.0, 0.9) > beta(30.0, 0.0));
-    // "Below about 55 km/h … it moves sideways more": Kl0 changes sign near 15.3 m/s.
+    // "Below about 55 km/h, or well past that ratio, it moves sideways more": Kl0 changes sign
+    // near 15.3 m/s.
     assert!(fourws_core::bicycle::zero_sideslip_kl(&p, 55.0 / 3.6 - 0.5) < 0.0);
     assert!(fourws_core::bicycle::zero_sideslip_kl(&p, 55.0 / 3.6 + 0.5) > 0.0);
     for u in [5.0, 10.0, 15.0] {
@@ -119,7 +120,7 @@ fn positive_phase_lines_the_body_up_with_its_path_at_speed_and_crabs_when_slow()
             assert!(beta(u, kl) > beta(u, 0.0), "at {u} m/s, Kl {kl}: β {} vs 2WS {}", beta(u, kl), beta(u, 0.0));
         }
     }
-    // "Near Kl = +1 … slides sideways and hardly yaws at all (a little the wrong way, even)".
+    // "it slides sideways more …; near Kl = +1 it hardly yaws (a little the wrong way, even)".
     for u in [10.0, 20.0, 30.0] {
         let (one, tws) = (steady(u, 1.0), steady(u, 0.0));
         assert!(one.r_rad_s.abs() < 0.03 * tws.r_rad_s, "at {u} m/s: r {} vs 2WS {}", one.r_rad_s, tws.r_rad_s);
