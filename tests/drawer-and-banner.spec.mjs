@@ -57,8 +57,9 @@ test('the banner names a car by its Kl as it is now, and follows the cars shown 
 
 test('after a spin, Play goes on under a banner that says the run paused when it happened', async ({ page }) => {
   await page.setViewportSize({ width: 1280, height: 800 });
-  await openPage(page, '?compare=1&speed=30&wide=1&kls=-1,0,0.3&steer=20');
-  await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '2', { timeout: 15_000 });
+  // Not openPage: it waits to see the run playing, and under load the spin can pause it first.
+  await page.goto('./?compare=1&speed=30&wide=1&kls=-1,0,0.3&steer=20');
+  await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '2', { timeout: 30_000 });
   await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
   await setRunning(page, true, { strict: false });
   await expect(page.locator('#status-detail')).toContainText('the run paused when it happened');
