@@ -161,8 +161,9 @@ export function inFrame() {
  *
  * `cooperative` (the page in a frame): the wheel alone scrolls the page around the frame and only
  * Ctrl or ⌘ + wheel (a trackpad's pinch too) zooms; one finger's vertical swipe scrolls
- * (style.css) and one finger no longer pans (two do); `hint` is the element that says so, flashed when a plain wheel passes by. Before,
- * a student scrolling a course page over the view zoomed it out to a dot, and the page stuck.
+ * (style.css) and one finger no longer pans (two do); `hint` is the element that says so,
+ * flashed when a plain wheel passes by. Before, a student scrolling a course page over the view
+ * zoomed it out to a dot, and the page stuck.
  */
 export function attachGestures(canvas, camera, { cooperative = false, hint = null } = {}) {
   const pointers = new Map();

@@ -132,7 +132,7 @@ export class Controls {
     this.amplitudeField.classList.toggle('field-idle', manual);
     this.amplitude.title = manual
       ? 'Amplitude of the steering-input presets (ramp, saw, …), used once you pick one. In manual mode the steering slider sets the angle.'
-      : 'Amplitude of the steering input, in degrees of front-wheel angle (0.1 to 10°).';
+      : 'Amplitude of the steering input, in degrees of front-wheel angle (' + this.amplitude.min + ' to ' + this.amplitude.max + '°).';
   }
 
   showPreset(name) {
