@@ -333,6 +333,10 @@ fn bad_command_lines_are_one_line_naming_the_option() {
             &["simulate", "--kl", "3"],
             "--kl 3 is outside the allowed range [-1, 1]",
         ),
+        (
+            &["simulate", "--progress", "sometimes"],
+            "--progress sometimes is not one of: auto, always, never",
+        ),
         (&["simulate", "--kl"], "--kl needs a value"),
         (&["simulate", "--kl", "--speed", "20"], "--kl needs a value"),
         (&["simulate", "--kl", "abc"], "--kl abc is not a number"),
@@ -1075,4 +1079,57 @@ fn stdin_is_not_read_and_options_accept_equals() {
     assert!(o.status.success());
     let t = Table::parse(&stdout(&o));
     assert_eq!(t.rows.len(), 11);
+}
+
+#[test]
+fn a_long_run_reports_its_progress_on_stderr_when_asked() {
+    // 2000 s at 1 ms: 2 million steps, seconds of wall time, past the first report's second.
+    let o = fourws(&["simulate", "--duration", "2000", "--every", "100000", "--progress", "always"]);
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    let rows = stdout(&o).lines().count();
+    assert_eq!(rows, 1 + 21, "the CSV is untouched by the reports");
+    let lines: Vec<&str> = err.lines().collect();
+    assert!(!lines.is_empty(), "no progress line on a run of seconds");
+    let mut last = -1.0;
+    for l in &lines {
+        // "progress: t = 512.3 s of 2000 s (25.6 %), 2 s so far, about 6 s left"
+        assert!(l.starts_with("progress: t = ") && l.contains(" s of 2000 s ("), "{l}");
+        assert!(l.contains(" left") || l.ends_with("not known yet"), "{l}");
+        let pct: f64 = l.split('(').nth(1).and_then(|r| r.split(' ').next()).and_then(|p| p.parse().ok()).expect(l);
+        assert!(pct > last && pct <= 100.0, "{l}");
+        last = pct;
+    }
+    // Not asked for, and stderr not a terminal: nothing.
+    let o = fourws(&["simulate", "--duration", "2000", "--every", "100000"]);
+    assert!(o.status.success() && o.stderr.is_empty(), "{}", stderr(&o));
+    let o = fourws(&["simulate", "--duration", "2000", "--every", "100000", "--progress", "never"]);
+    assert!(o.status.success() && o.stderr.is_empty(), "{}", stderr(&o));
+}
+
+#[test]
+fn on_a_terminal_the_progress_line_is_rewritten_and_cleared_and_kept_off_rows_on_screen() {
+    // `script` gives the run a terminal (util-linux; every Debian has it).
+    let script = std::path::Path::new("/usr/bin/script");
+    if !script.exists() {
+        eprintln!("skipped: no /usr/bin/script to give the run a terminal");
+        return;
+    }
+    let bin = env!("CARGO_BIN_EXE_fourws");
+    let csv = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("fourws-cli-tests").join("progress-tty.csv");
+    std::fs::create_dir_all(csv.parent().expect("dir")).expect("scratch dir");
+    let on_tty = |cmd: String| {
+        let o = Command::new(script).args(["-qec", &cmd, "/dev/null"]).output().expect("script runs");
+        assert!(o.status.success(), "{cmd}: {}", stderr(&o));
+        stdout(&o)
+    };
+    let screen = on_tty(format!("{bin} simulate --duration 2000 --every 100000 --out {}", path_str(&csv)));
+    assert!(screen.starts_with("\rprogress: t = "), "{screen:?}");
+    assert!(screen.ends_with("\r\x1b[K"), "the line is cleared at the end: {screen:?}");
+    assert!(!screen.contains('\n'), "one line, rewritten in place: {screen:?}");
+    assert_eq!(std::fs::read_to_string(&csv).expect("the CSV").lines().count(), 1 + 21);
+    // The rows on the same screen: no line to tear them.
+    let screen = on_tty(format!("{bin} simulate --duration 2000 --every 100000"));
+    assert!(!screen.contains("progress"), "{screen:?}");
+    assert_eq!(screen.lines().count(), 1 + 21);
 }

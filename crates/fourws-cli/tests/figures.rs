@@ -514,6 +514,21 @@ fn bad_options_name_the_option() {
 }
 
 #[test]
+fn out_dash_is_refused_rather_than_made_a_directory_named_dash() {
+    let dir = TempDir::new("dash");
+    let o = Command::new(env!("CARGO_BIN_EXE_fourws"))
+        .args(["figures", "--out", "-", "--input", "ramp"])
+        .current_dir(dir.path())
+        .output()
+        .expect("the binary runs");
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.starts_with("error: ") && err.contains("--out -") && err.contains("directory"), "{err}");
+    assert!(o.stdout.is_empty());
+    assert_eq!(std::fs::read_dir(dir.path()).expect("dir").count(), 0, "nothing written");
+}
+
+#[test]
 fn an_unwritable_out_directory_fails_with_status_1() {
     let dir = TempDir::new("unwritable");
     let file = dir.path().join("a-file");

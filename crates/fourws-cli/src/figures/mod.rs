@@ -90,6 +90,12 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
             "--out DIR is required: the directory to write the figures and index.html to",
         ));
     };
+    // `-` means standard output elsewhere in the CLI; a directory named "-" would surprise.
+    if out == "-" {
+        return Err(usage(
+            "--out -: figures writes a directory (the SVG figures and index.html), not one stream to standard output; give a directory path",
+        ));
+    }
     let dir = PathBuf::from(out);
     std::fs::create_dir_all(&dir).map_err(|e| {
         Failure::Run(format!(

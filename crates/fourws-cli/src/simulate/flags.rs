@@ -193,6 +193,11 @@ pub fn flags() -> Vec<Flag> {
             .allowed(format!("one of {}", names(&FORMATS)))
             .default("csv, or json when --out ends in .json"),
     );
+    f.push(
+        Flag::new(O, "--progress", "WHEN", "report how far the run has got on stderr, once it has taken over a second: auto = when stderr is a terminal and the samples go elsewhere (one line, rewritten), always = also into a pipe or a log (a line every 5 s), never")
+            .allowed(format!("one of {}", names(&super::progress::WHENS)))
+            .default("auto"),
+    );
     f.push(Flag::new(O, "--out", "FILE", "write to FILE instead of standard output (- is standard output); on a failed run the samples up to the failure stay in it").allowed("a file path"));
     f
 }

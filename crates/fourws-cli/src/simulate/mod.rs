@@ -4,6 +4,7 @@
 //! writes ([`crate::output`]).
 
 mod flags;
+mod progress;
 mod setup;
 mod step_check;
 mod summary;
@@ -56,6 +57,7 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
     // `--every`-th sample is written.
     let every = setup.config.every as u64;
     let mut index = 0u64;
+    let mut progress = progress::Progress::new(setup.progress, setup.config.duration_s, setup.out.as_deref().is_some_and(|o| o != "-"));
     let result = run(
         &setup.vehicle.params,
         &State::straight(setup.speed),
@@ -69,16 +71,19 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
                 }
             }
             index += 1;
+            progress.sample(s[t_col]);
             watch.sample(s);
             if let Some(check) = &mut step_check {
                 if let Err(f) = check.during_run(s[t_col], s[u_col]) {
                     // As above: the run stops here, with what it wrote so far.
+                    progress.clear();
                     print_warnings(&watch.warnings());
                     stop_run(&mut sink, f, setup.out.as_deref())
                 }
             }
         },
     );
+    progress.clear();
     match result {
         Ok(summary) => {
             let warnings = watch.warnings();

@@ -34,6 +34,8 @@ pub struct Setup {
     pub format: Format,
     /// `--out` path; `None` for stdout.
     pub out: Option<String>,
+    /// When to report the run's progress on stderr.
+    pub progress: super::progress::When,
 }
 
 impl Setup {
@@ -86,6 +88,7 @@ impl Setup {
             config,
             format,
             out,
+            progress: args.choice("--progress", &super::progress::WHENS)?.unwrap_or(super::progress::When::Auto),
         })
     }
 }
