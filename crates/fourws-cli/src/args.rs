@@ -24,6 +24,8 @@ pub struct Flag {
     pub default: String,
     /// May be given more than once.
     pub repeatable: bool,
+    /// Parsed (so that its message can say where it applies) but left out of the help.
+    pub hidden: bool,
 }
 
 impl Flag {
@@ -42,6 +44,7 @@ impl Flag {
             allowed: String::new(),
             default: String::new(),
             repeatable: false,
+            hidden: false,
         }
     }
 
@@ -60,6 +63,12 @@ impl Flag {
     /// Allows the option more than once.
     pub fn repeatable(mut self) -> Flag {
         self.repeatable = true;
+        self
+    }
+
+    /// Leaves the option out of the help: it never applies to this command.
+    pub fn hidden(mut self) -> Flag {
+        self.hidden = true;
         self
     }
 }

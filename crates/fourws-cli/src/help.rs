@@ -23,6 +23,7 @@ Commands:
   params       print the vehicle parameters as JSON (the input of --params) or as a table
   scenarios    list the steering scenarios, longitudinal modes and their defaults
   channels     list the output columns with units and meaning
+  version      print the version (also: fourws --version)
   help [CMD]   print this help, or the help of a command (also: fourws CMD --help)
 
 Options:
@@ -88,9 +89,11 @@ fn about(command: &str) -> (&'static str, &'static str, &'static str) {
              v̇ = ṙ = ṗ = q̇ = 0 over (v, r, φ, θ) with u fixed and p = q = 0, started from the \
              extended linear limit (MODEL.md §8 c2). Prints yaw rate, turning radius, lateral \
              acceleration, sideslip, roll, pitch and drive torque, how they were found, and the \
-             linear bicycle model's yaw rate for comparison. Agrees with `fourws simulate` (ramp, \
-             r at 10 s) to well under 1 %. Fails (exit status 1) when Newton does not converge or \
-             ends at an implausible turn (|roll| or |pitch| above 0.5 rad, |v| above u).",
+             linear bicycle model's yaw rate for comparison. A stable turn agrees with `fourws \
+             simulate` (ramp, r at 10 s) to well under 1 %; an unstable one (a disturbance of it \
+             grows, so no run settles there: a car past its critical speed) is printed with a \
+             warning, and `unstable: true` in the JSON. Fails (exit status 1) when Newton does not \
+             converge or ends at an implausible turn (|roll| or |pitch| above 0.5 rad, |v| above u).",
             "fourws steady [options]",
             "  fourws steady
   fourws steady --kl -0.3 --speed 20 --amplitude-deg 2
@@ -126,7 +129,8 @@ pub fn command_help(command: &str, flags: &[Flag]) -> String {
     s.push_str(&wrap(&format!("fourws {command} — {summary}"), 0, 0));
     s.push_str(&format!("\nUsage: {usage}\n"));
     let mut groups: Vec<&str> = Vec::new();
-    for f in flags {
+    let flags: Vec<&Flag> = flags.iter().filter(|f| !f.hidden).collect();
+    for f in &flags {
         if !groups.contains(&f.group) {
             groups.push(f.group);
         }

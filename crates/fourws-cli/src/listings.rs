@@ -41,7 +41,7 @@ pub fn scenarios(argv: &[String]) -> Result<(), Failure> {
         "\nLongitudinal modes (--mode NAME), one per run; the drive is at the rear wheels:\n\
          \x20 hold       u̇ ≡ 0: the rear drive torque that holds the speed is solved for (default; the paper's manoeuvres)\n\
          \x20 throttle   engine torque from --throttle X in [0, 1]; --throttle 0 is coast-down with the clutch open\n\
-         \x20 brake      no drive; total brake torque --brake-torque NM, split front/rear by brake_front_share\n\
+         \x20 brake      no drive; brake torque Tbrk = --brake-torque NM per axle pair, as eq. (28) splits it: Kbf·Tbrk on each front wheel, (1 − Kbf)·Tbrk on each rear one (Kbf = brake_front_share; 2·Tbrk in all)\n\
          \x20 track      u̇ = clamp((U_set − u)/τ_u, −a_brake, a_drive) with U_set = --target-speed U, torque solved for (MODEL.md §9)\n\
          \nRear-steer laws: --kl K (constant, default 0); --kl-schedule zero_sideslip (Kl0(u), MODEL.md §8 d); --kl-schedule FILE.csv (speed_m_s,kl).\n",
     );

@@ -27,13 +27,14 @@ use failure::{usage, Failure};
 use std::process::ExitCode;
 
 /// The commands, for dispatch and "did you mean".
-const COMMANDS: [&str; 7] = [
+const COMMANDS: [&str; 8] = [
     "simulate",
     "figures",
     "steady",
     "params",
     "scenarios",
     "channels",
+    "version",
     "help",
 ];
 
@@ -115,6 +116,11 @@ fn help_command(rest: &[String]) -> Result<(), Failure> {
                 "params" => params_cmd::flags(),
                 "scenarios" | "channels" => Vec::new(),
                 "help" => return output::print(&help::top_level()),
+                "version" => {
+                    return output::print(
+                        "fourws version — print the version and exit\n\nUsage: fourws version   (also: fourws --version, fourws -V)\n",
+                    )
+                }
                 other => return Err(unknown_command(other)),
             };
             output::print(&help::command_help(c, &flags))

@@ -39,10 +39,10 @@ pub fn flags() -> Vec<Flag> {
         Flag::new("Turn", "--kl", "K", "rear/front steer ratio Kl, δr = Kl·δf")
             .allowed(format!("a number in {}", range(-KL_MAX, KL_MAX)))
             .default("0"),
-        Flag::new("Turn", "--kl-schedule", "SPEC", "Kl from a schedule evaluated at --speed: zero_sideslip (MODEL.md §8 d) or a CSV file of speed_m_s,kl lines")
+        Flag::new("Turn", "--kl-schedule", "SPEC", "Kl from a schedule evaluated at --speed: zero_sideslip = Kl0(u) of MODEL.md §8 d, held within [−1, 1] (below about 6 m/s the paper car's Kl0 lies past −1, and the sideslip is then not zero), or a CSV file of speed_m_s,kl lines")
             .allowed("zero_sideslip or a CSV file"),
     ];
-    f.extend(vehicle::flags());
+    f.extend(vehicle::flags_without_engine());
     f.push(
         Flag::new("Output", "--format", "FMT", "text = a report for people; json = one object with every number in full precision (radius null when straight)")
             .allowed("one of text, json")
@@ -172,8 +172,17 @@ impl Report<'_> {
     fn text(&self) -> String {
         let st = &self.st;
         let p = &self.vehicle.params;
+        let kl0 = fourws_core::bicycle::zero_sideslip_kl(p, st.u_m_s);
         let kl_text = if self.kl_source == "constant" {
             sig(self.kl, 6)
+        } else if self.kl_source == "zero_sideslip" && kl0.abs() > KL_MAX {
+            // Below about 6 m/s (the paper car) Kl0 lies past −1: say that the law is held.
+            format!(
+                "{} (zero_sideslip's Kl0 is {} at this speed, past the ±1 rear steer can give, so Kl is held at {} and even the linear model's sideslip is not zero)",
+                sig(self.kl, 6),
+                sig(kl0, 4),
+                sig(self.kl, 6)
+            )
         } else {
             format!(
                 "{} (from {} at this speed)",
@@ -268,6 +277,16 @@ impl Report<'_> {
                 2,
             ));
         }
+        if st.unstable() {
+            s.push_str(&help::wrap(
+                &format!(
+                    "Warning: unstable. The equations balance, but a disturbance of this turn grows (e-fold time {} s): no car settles into it, and a `fourws simulate` run with these inputs ends elsewhere (it spins, or settles into another turn), as a car with weak rear tyres does above its critical speed.",
+                    sig(1.0 / st.growth_rate_per_s, 3)
+                ),
+                0,
+                2,
+            ));
+        }
         s.push_str(&help::wrap(
             &format!(
                 "Found by Newton's method on v̇ = ṙ = ṗ = q̇ = 0 over (v, r, φ, θ), hold mode (u fixed, p = q = 0), started from the extended linear limit of MODEL.md §8 (c2): {} iterations, largest residual {}.",
@@ -329,6 +348,8 @@ impl Report<'_> {
             slip_rad: Slips { front_right: st.slip_rad[0], front_left: st.slip_rad[1], rear_right: st.slip_rad[2], rear_left: st.slip_rad[3] },
             peak_slip_rad: Peaks { front: st.peak_slip_rad[0], rear: st.peak_slip_rad[1] },
             past_tyre_peak: st.past_tyre_peak(),
+            unstable: st.unstable(),
+            growth_rate_per_s: st.growth_rate_per_s,
             solver: Solver {
                 method: "newton",
                 equations: "v̇ = ṙ = ṗ = q̇ = 0 over (v, r, φ, θ), hold mode, p = q = 0",
@@ -365,6 +386,10 @@ struct SteadyJson<'a> {
     peak_slip_rad: Peaks,
     /// Any tyre past its peak slip angle.
     past_tyre_peak: bool,
+    /// A disturbance of the turn grows: no run settles there.
+    unstable: bool,
+    /// How fast a disturbance grows, 1/s (about 0 or below for a stable turn).
+    growth_rate_per_s: f64,
     solver: Solver,
     linear_bicycle: Linear,
 }

@@ -17,6 +17,7 @@ pub fn io_reason(e: &std::io::Error) -> String {
         PermissionDenied => "permission denied".to_string(),
         InvalidData => "not UTF-8 text".to_string(),
         IsADirectory => "is a directory".to_string(),
+        AlreadyExists | NotADirectory => "a file stands where the path needs a directory".to_string(),
         _ => {
             let s = e.to_string();
             match s.find(" (os error") {
@@ -142,6 +143,13 @@ pub fn kl_table(path: &str) -> Result<KlTable, Failure> {
             max: KL_MAX,
         },
     ];
+    // "zero-sideslip", "ZeroSideslip": a misspelt law, not a file that is missing.
+    let letters: String = path.chars().filter(char::is_ascii_alphabetic).collect();
+    if letters.eq_ignore_ascii_case("zerosideslip") && !std::path::Path::new(path).exists() {
+        return Err(usage(format!(
+            "--kl-schedule {path}: no such file; did you mean zero_sideslip (the law, spelt with an underscore)?"
+        )));
+    }
     let rows = read_rows("--kl-schedule", path, cols, KL_TABLE_CAPACITY)?;
     KlTable::new(&rows).map_err(|e| usage(format!("--kl-schedule {path}: {e}")))
 }

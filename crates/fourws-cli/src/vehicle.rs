@@ -85,7 +85,16 @@ fn preset_names() -> String {
     Preset::ALL.map(Preset::name).join(", ")
 }
 
-/// The vehicle options shared by `simulate`, `steady` and `params`.
+/// [`flags`] for a command in which no engine torque acts (`steady`, `figures`): `--engine` is
+/// still parsed, to say where it applies, but not listed.
+pub fn flags_without_engine() -> Vec<Flag> {
+    flags()
+        .into_iter()
+        .map(|f| if f.name == "--engine" { f.hidden() } else { f })
+        .collect()
+}
+
+/// The vehicle options shared by `simulate`, `steady`, `figures` and `params`.
 pub fn flags() -> Vec<Flag> {
     vec![
         Flag::new(GROUP, "--preset", "NAME", "base parameter set: paper = Table 1 of the paper, no suspension damping; damped = the same car with roll and pitch damping at ζ ≈ 0.3 (MODEL.md §9)")
@@ -195,6 +204,13 @@ fn apply_set(params: &mut Params, assignment: &str) -> Result<(), Failure> {
     };
     let (name, value) = (name.trim(), value.trim());
     if let Some(spec) = spec_of(name) {
+        if value.is_empty() {
+            return Err(err(format!(
+                "{name} needs a value after the = (allowed: {} {})",
+                crate::numfmt::range(spec.min, spec.max),
+                spec.unit
+            )));
+        }
         let x = match crate::numfmt::parse(value) {
             Ok(x) if x.is_finite() => x,
             _ => {

@@ -111,7 +111,7 @@ fn rel(a: f64, b: f64) -> f64 {
 
 #[test]
 fn csv_header_is_the_core_channel_list() {
-    let out = ok(&["simulate", "--duration", "0"]);
+    let out = ok(&["simulate", "--input", "none", "--duration", "0"]);
     let header = out.lines().next().unwrap();
     assert!(
         header.starts_with("t,x,y,psi,u,v,r,phi,theta,ay,"),
@@ -178,13 +178,13 @@ fn row_count_follows_duration_dt_and_every() {
         "{ts:?}"
     );
     // every divides the steps: the end sample is included.
-    let t = simulate(&["--duration", "0.5", "--dt", "0.01", "--every", "10"]);
+    let t = simulate(&["--input", "none", "--duration", "0.5", "--dt", "0.01", "--every", "10"]);
     assert_eq!(
         t.col("t"),
         [0.0, 0.1, 0.2, 0.3, 0.4, 0.5].map(|x: f64| (x * 100.0).round() / 100.0)
     );
     assert_eq!(
-        simulate(&["--duration", "0.25", "--dt", "0.001"])
+        simulate(&["--input", "none", "--duration", "0.25", "--dt", "0.001"])
             .rows
             .len(),
         251
@@ -213,6 +213,8 @@ fn out_file_holds_the_same_bytes_and_json_is_inferred_from_its_name() {
         "simulate",
         "--input",
         "step",
+        "--t0",
+        "0.2",
         "--duration",
         "0.5",
         "--every",
@@ -1069,7 +1071,7 @@ fn tables_track_mode_and_dopri5() {
 #[test]
 fn stdin_is_not_read_and_options_accept_equals() {
     let mut child = Command::new(env!("CARGO_BIN_EXE_fourws"))
-        .args(["simulate", "--duration=0.01", "--kl=-0.3"])
+        .args(["simulate", "--duration=0.01", "--t0=0", "--kl=-0.3"])
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .spawn()

@@ -480,6 +480,12 @@ fn bad_options_name_the_option() {
         2,
         &["--speed", "100", "[0, 60]"],
     );
+    // Regression: --speed 0 wrote 30 figures of a car standing still.
+    fails(
+        &["figures", "--out", d, "--speed", "0"],
+        2,
+        &["--speed 0", "would not move"],
+    );
     fails(
         &["figures", "--out", d, "--speed", "fast"],
         2,

@@ -138,7 +138,7 @@ fn parameter_rules_are_checked_on_the_final_set_whatever_the_order() {
 
 #[test]
 fn run_records_name_the_set_overrides() {
-    let o = fourws(&["simulate", "--duration", "0.01", "--set", "mass_sprung_kg=1300", "--format", "json"]);
+    let o = fourws(&["simulate", "--input", "none", "--duration", "0.01", "--set", "mass_sprung_kg=1300", "--format", "json"]);
     let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(doc["summary"]["vehicle"]["set"], serde_json::json!(["mass_sprung_kg=1300"]));
     assert_eq!(doc["summary"]["warnings"], serde_json::json!([]));
@@ -282,7 +282,82 @@ fn settings_without_effect_and_numbers_as_people_write_them() {
     assert_eq!(typed, ok(&["simulate", "--kl", "-0.3", "--duration", "1"]));
     let table = scratch("minus.csv", "t_s,steer_deg\n0,0\n1,\u{2212}2\n");
     assert_eq!(last(&ok(&["simulate", "--input", "table", "--table", table.to_str().unwrap(), "--duration", "1"]), "delta_f_rad"), -2f64.to_radians());
-    let doc: serde_json::Value = serde_json::from_str(&ok(&["simulate", "--format", "json", "--duration", "0.0015"])).unwrap();
+    // Likewise the default t0 (0.5 s) of a run shorter than it: the ramp never started, exit 0.
+    fails(&["simulate", "--duration", "0.3"], 2, &["--t0 0.5 (the default) is not before the end of the run (--duration 0.3 s): the ramp input would never start"]);
+    fails(&["simulate", "--input", "sine", "--duration", "0.4"], 2, &["--t0 0.5 (the default)", "the sine input would never start"]);
+    ok(&["simulate", "--input", "constant", "--duration", "0.3"]);
+    let doc: serde_json::Value = serde_json::from_str(&ok(&["simulate", "--input", "none", "--format", "json", "--duration", "0.0015"])).unwrap();
     assert_eq!(doc["summary"]["integration"]["duration_s"], 0.002);
     fails(&["simulate", "--dt", "1e-6", "--duration", "1000.001"], 2, &["is 1.000001e9 steps, more than the 1e9 allowed"]);
+}
+
+#[test]
+fn help_lists_engine_only_where_an_engine_acts_and_says_brake_torque_is_per_axle_pair() {
+    // Regression: steady's and figures' help listed --engine, which they always refuse.
+    for command in ["steady", "figures"] {
+        let help = ok(&[command, "--help"]);
+        assert!(!help.contains("--engine"), "{command} --help lists --engine");
+    }
+    for command in ["simulate", "params"] {
+        assert!(ok(&[command, "--help"]).contains("--engine LAW"), "{command} --help");
+    }
+    // Still parsed, so that the message says where it applies.
+    fails(&["steady", "--engine", "curve"], 2, &["--engine applies only to fourws simulate --mode throttle or track"]);
+    // Regression: "total brake torque", though (28) gives the four wheels 2·Tbrk in all.
+    let help = ok(&["simulate", "--help"]);
+    assert!(!help.contains("total brake torque"));
+    assert!(help.contains("2·Tbrk in all"), "{help}");
+    assert!(!ok(&["scenarios"]).contains("total brake torque"));
+}
+
+#[test]
+fn messages_say_what_is_wrong_in_plain_words() {
+    // Regressions, each once garbled or missing: "--set mass_sprung_kg=:  is not a finite
+    // number"; figures into a file's name: "File exists"; "zero-sideslip": "no such file";
+    // `fourws help version`: "unknown command".
+    fails(&["simulate", "--set", "mass_sprung_kg="], 2, &["mass_sprung_kg needs a value after the =", "[50, 20000] kg"]);
+    let file = scratch("in-the-way.csv", "t\n");
+    let f = file.to_str().unwrap();
+    fails(&["figures", "--out", f, "--input", "ramp"], 1, &[f, "a file stands where the path needs a directory"]);
+    fails(&["simulate", "--kl-schedule", "zero-sideslip"], 2, &["did you mean zero_sideslip"]);
+    fails(&["steady", "--kl-schedule", "ZeroSideslip"], 2, &["did you mean zero_sideslip"]);
+    let help = ok(&["help", "version"]);
+    assert!(help.contains("fourws version") && help.contains("--version"), "{help}");
+    assert!(ok(&["--help"]).contains("  version "));
+    assert_eq!(ok(&["version"]), ok(&["--version"]));
+}
+
+#[test]
+fn steady_flags_an_unstable_turn() {
+    // Regression: a rear-weak car past its critical speed got an equilibrium (a left turn under
+    // right steer) printed as its steady turn, though `simulate` spins instead.
+    let weak = ["--preset", "damped", "--set", "c1_rear_n_per_rad=15000", "--set", "c3_rear_n_per_rad3=15000", "--amplitude-deg", "0.5"];
+    let mut args = vec!["steady", "--speed", "20"];
+    args.extend(weak);
+    let text = ok(&args);
+    assert!(text.contains("Warning: unstable."), "{text}");
+    args.extend(["--format", "json"]);
+    let doc: serde_json::Value = serde_json::from_str(&ok(&args)).unwrap();
+    assert_eq!(doc["unstable"], true);
+    assert!(doc["growth_rate_per_s"].as_f64().unwrap() > 0.1);
+    // Below the critical speed, and the paper car anywhere: no warning.
+    let mut args = vec!["steady", "--speed", "10"];
+    args.extend(weak);
+    assert!(!ok(&args).contains("unstable"));
+    let doc: serde_json::Value = serde_json::from_str(&ok(&["steady", "--format", "json"])).unwrap();
+    assert_eq!(doc["unstable"], false);
+}
+
+#[test]
+fn a_zero_sideslip_schedule_held_at_its_limit_says_so() {
+    // Regression: below about 6 m/s Kl0 lies past −1; the schedule was held at −1 without a word,
+    // though the help said it zeroes the sideslip.
+    let o = fourws(&["simulate", "--kl-schedule", "zero_sideslip", "--speed", "4", "--duration", "2"]);
+    let err = text(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(err.starts_with("warning: the zero_sideslip schedule's Kl0 lay past -1 (Kl0 = -1.42 at u = 4 m/s, t = 0 s)"), "{err}");
+    assert!(ok(&["steady", "--kl-schedule", "zero_sideslip", "--speed", "4"]).contains("Kl is held at -1"));
+    // Where Kl0 lies inside: quiet.
+    ok(&["simulate", "--kl-schedule", "zero_sideslip", "--speed", "10", "--duration", "2"]);
+    assert!(!ok(&["steady", "--kl-schedule", "zero_sideslip", "--speed", "10"]).contains("held"));
 }

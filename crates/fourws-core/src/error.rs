@@ -23,10 +23,12 @@ pub enum Error {
         name: &'static str,
         /// Offending value.
         value: f64,
-        /// The condition, in words.
+        /// The condition, in words, up to its bound (e.g. "must not exceed hsg_m").
         rule: &'static str,
-        /// The bound it was compared with.
+        /// The bound's value.
         limit: f64,
+        /// Why the rule holds.
+        why: &'static str,
     },
     /// A non-numeric option has a value outside its list.
     BadOption {
@@ -90,8 +92,8 @@ impl Error {
             Error::ParamOutOfRange { name, value, min, max } => {
                 write!(f, "parameter {name} = {} is outside its allowed range [{}, {}]", num(value), num(min), num(max))
             }
-            Error::ParamConstraint { name, value, rule, limit } => {
-                write!(f, "parameter {name} = {} {rule} (= {})", num(value), num(limit))
+            Error::ParamConstraint { name, value, rule, limit, why } => {
+                write!(f, "parameter {name} = {} {rule} = {} ({why})", num(value), num(limit))
             }
             Error::BadOption { name, allowed } => write!(f, "option {name} must be one of: {allowed}"),
             Error::UnknownParameter => write!(f, "unknown parameter"),

@@ -28,7 +28,8 @@ pub enum Longitudinal {
     },
     /// No drive; brake torque Tbrk split by (28).
     Brake {
-        /// Brake torque Tbrk ≥ 0, N·m.
+        /// Brake torque Tbrk ≥ 0, N·m; (28) gives each front wheel Kbf·Tbrk and each rear wheel
+        /// (1 − Kbf)·Tbrk, so the four wheels together brake with 2·Tbrk (MODEL.md note 14).
         torque_nm: f64,
     },
     /// Speed tracking: `u̇ = clamp((U_set − u)/τ_u, −a_brake, a_drive)`, T solved for.

@@ -310,7 +310,7 @@ impl Params {
 
     /// Checks every field against its range and the cross-field conditions a running model
     /// needs (roll and pitch stiffness above the gravity destabilisation `Ms·g·h`, the friction
-    /// band inside the blend band, heights consistent).
+    /// band inside the blend band, heights consistent: h ≤ hsg, hcg ≤ hsg).
     pub fn validate(&self) -> Result<(), Error> {
         for (spec, value) in PARAM_SPECS.iter().zip(self.values()) {
             check_range(spec, value)?;
@@ -320,16 +320,18 @@ impl Params {
             return Err(Error::ParamConstraint {
                 name: "k_roll_nm_per_rad",
                 value: self.k_roll_nm_per_rad,
-                rule: "must exceed mass_sprung_kg·gravity_m_s2·h_m (else the body falls over)",
+                rule: "must exceed mass_sprung_kg·gravity_m_s2·h_m",
                 limit: msgh,
+                why: "else the body falls over",
             });
         }
         if self.k_pitch_nm_per_rad <= msgh {
             return Err(Error::ParamConstraint {
                 name: "k_pitch_nm_per_rad",
                 value: self.k_pitch_nm_per_rad,
-                rule: "must exceed mass_sprung_kg·gravity_m_s2·h_m (else the body falls over)",
+                rule: "must exceed mass_sprung_kg·gravity_m_s2·h_m",
                 limit: msgh,
+                why: "else the body falls over",
             });
         }
         // Yaw and roll share Isxz: their inertia matrix must stay positive definite.
@@ -340,6 +342,7 @@ impl Params {
                 value: self.ixz_sprung_kgm2,
                 rule: "must be smaller in size than √(iz_kgm2·(ix_sprung_kgm2 + mass_sprung_kg·h_m²))",
                 limit: ixz_limit,
+                why: "else the yaw–roll inertia matrix is not positive definite",
             });
         }
         if self.standstill_friction_m_s >= self.standstill_blend_m_s {
@@ -348,14 +351,25 @@ impl Params {
                 value: self.standstill_friction_m_s,
                 rule: "must be below standstill_blend_m_s",
                 limit: self.standstill_blend_m_s,
+                why: "the friction band lies inside the band where the paper model fades out",
             });
         }
         if self.h_m > self.hsg_m {
             return Err(Error::ParamConstraint {
                 name: "h_m",
                 value: self.h_m,
-                rule: "must not exceed hsg_m (the pivot would be below ground)",
+                rule: "must not exceed hsg_m",
                 limit: self.hsg_m,
+                why: "the roll and pitch pivot would be below ground",
+            });
+        }
+        if self.hcg_m > self.hsg_m {
+            return Err(Error::ParamConstraint {
+                name: "hcg_m",
+                value: self.hcg_m,
+                rule: "must not exceed hsg_m",
+                limit: self.hsg_m,
+                why: "the unsprung masses sit below the body, so the whole car's centre of gravity cannot be above the body's",
             });
         }
         Ok(())

@@ -73,7 +73,13 @@ impl Linearised {
     /// switches) are not linear there: pass speeds above it.
     pub fn straight(p: &Params, inputs: &Inputs, speed_m_s: f64) -> Result<Linearised, Error> {
         let inputs = Inputs { steer_front_rad: 0.0, ..*inputs };
-        let s0 = State::straight(speed_m_s).vector();
+        Linearised::at(p, &inputs, &State::straight(speed_m_s).vector())
+    }
+
+    /// Linearises about the state vector `s0` (`(X, Y, ψ, u, v, r, φ, p, θ, q)`, e.g. a steady
+    /// turn's) with `inputs` as given, by central differences.
+    pub fn at(p: &Params, inputs: &Inputs, s0: &[f64; N_STATES]) -> Result<Linearised, Error> {
+        let (s0, inputs) = (*s0, *inputs);
         let mut jacobian = [[0.0; M]; M];
         for col in 0..M {
             let i = FIRST + col;
@@ -89,6 +95,31 @@ impl Linearised {
         }
         debug_assert_eq!(N_STATES, FIRST + M);
         Ok(Linearised { jacobian })
+    }
+
+    /// How fast the linearised vehicle's disturbances grow, 1/s: the slope of ln‖exp(J·t)‖_F
+    /// between t = T and 2T (T = 500 s), which tends to the largest real part of J's eigenvalues
+    /// while the difference cancels a transient's constant amplification. Negative: every
+    /// disturbance dies out; about 0: an undamped mode (the paper car's roll and pitch) or a
+    /// held speed; clearly positive: the state is an unstable equilibrium. Infinite when it
+    /// overflows or J is not finite.
+    pub fn growth_rate_per_s(&self) -> f64 {
+        const T_S: f64 = 500.0;
+        // exp(J·T) = exp(J·T/n)ⁿ by squaring, each factor RK4's (Taylor's) 4th-degree
+        // polynomial, with n a power of two that keeps ‖J·T/n‖ below 0.05 (error ~1e-9 a factor).
+        let size = norm(&self.jacobian) * T_S;
+        if !size.is_finite() {
+            return f64::INFINITY;
+        }
+        let log2_n = if size > 0.05 { libm::ceil(libm::log2(size / 0.05)) as u32 } else { 0 };
+        let n = 1u64 << log2_n.min(62);
+        let factor = rk4_matrix(&self.jacobian, T_S / n as f64);
+        let flow_t = power_log(&factor, n);
+        let flow_2t = Scaled::normalised(mul(&flow_t.matrix, &flow_t.matrix), 2.0 * flow_t.ln_scale);
+        // The Frobenius norm, not the row-sum norm: it holds still over an undamped rotation.
+        let ln_frobenius = |m: &Scaled| m.ln_scale + 0.5 * ln(m.matrix.iter().flatten().map(|x| x * x).sum::<f64>());
+        let rate = (ln_frobenius(&flow_2t) - ln_frobenius(&flow_t)) / T_S;
+        if rate.is_nan() { f64::INFINITY } else { rate }
     }
 
     /// `‖R(J·dt)ⁿ‖ / max(‖exp(J·n·dt)‖, 1)` with `n = min(steps, STEPS_MAX)`: how much more
@@ -248,6 +279,20 @@ mod tests {
     }
 
     const SPEEDS: [f64; 13] = [0.3, 0.8, 1.2, 1.5, 1.8, 2.0, 2.5, 3.0, 6.0, 10.0, 20.0, 40.0, 60.0];
+
+    #[test]
+    fn the_growth_rate_is_the_largest_real_part_of_the_eigenvalues() {
+        // Decoupled: −1, +0.3, and an oscillation −0.05 ± 2i: the unstable mode wins.
+        let j = with(&[(0, 0, -1.0), (1, 1, 0.3), (2, 2, -0.05), (2, 3, 2.0), (3, 2, -2.0), (3, 3, -0.05), (4, 4, -3.0), (5, 5, -3.0), (6, 6, -3.0)]);
+        assert!((j.growth_rate_per_s() - 0.3).abs() < 1e-6, "{}", j.growth_rate_per_s());
+        // All damped: the slowest decay, −0.05, through a strong transient coupling (×1000).
+        let j = with(&[(0, 0, -1.0), (0, 1, 1000.0), (1, 1, -0.2), (2, 2, -0.05), (2, 3, 2.0), (3, 2, -2.0), (3, 3, -0.05), (4, 4, -3.0), (5, 5, -3.0), (6, 6, -3.0)]);
+        assert!((j.growth_rate_per_s() + 0.05).abs() < 1e-6, "{}", j.growth_rate_per_s());
+        // An undamped oscillation: 0.
+        let j = with(&[(0, 0, -1.0), (1, 2, 5.0), (2, 1, -5.0)]);
+        assert!(j.growth_rate_per_s().abs() < 1e-6, "{}", j.growth_rate_per_s());
+        assert_eq!(with(&[(0, 0, f64::NAN)]).growth_rate_per_s(), f64::INFINITY);
+    }
 
     #[test]
     fn the_step_bound_is_stable_for_every_car_at_every_speed() {

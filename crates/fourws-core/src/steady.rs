@@ -3,7 +3,8 @@
 //! Hold mode, p = q = 0: Newton's method on `v̇ = ṙ = ṗ = q̇ = 0` over the unknowns
 //! `(v, r, φ, θ)`, with a forward-difference Jacobian of the full [`evaluate`], started from
 //! the extended linear limit of MODEL.md §8 (c2). Converges in a handful of iterations
-//! below the tyre peak; reports how many and the final residual.
+//! below the tyre peak; reports how many and the final residual, and whether the turn is
+//! stable (the linearised model's growth rate about it, [`crate::stability`]).
 
 use crate::bicycle;
 use crate::dynamics::{derivative, evaluate};
@@ -44,6 +45,11 @@ pub struct SteadyState {
     pub slip_rad: [f64; 4],
     /// Slip angle at which the front and the rear tyre's cubic peaks, `√(C1/(3C3))`, rad.
     pub peak_slip_rad: [f64; 2],
+    /// How fast a disturbance of the turn grows, 1/s (the largest real part of the linearised
+    /// model's eigenvalues, [`Linearised::growth_rate_per_s`](crate::stability::Linearised::growth_rate_per_s)):
+    /// negative when the car settles into it, about 0 for the paper car's undamped roll and
+    /// pitch, positive for an unstable equilibrium, which no run reaches. Typ. −5 to 0.
+    pub growth_rate_per_s: f64,
 }
 
 impl SteadyState {
@@ -54,7 +60,18 @@ impl SteadyState {
         self.slip_rad[..2].iter().any(|a| a.abs() > self.peak_slip_rad[0])
             || self.slip_rad[2..].iter().any(|a| a.abs() > self.peak_slip_rad[1])
     }
+
+    /// Whether the turn is an unstable equilibrium: the equations balance, but a disturbance
+    /// grows faster than [`UNSTABLE_GROWTH_PER_S`], so a car never settles into it (a run
+    /// from straight running spins or runs wide instead).
+    pub fn unstable(&self) -> bool {
+        self.growth_rate_per_s > UNSTABLE_GROWTH_PER_S || self.growth_rate_per_s.is_nan()
+    }
 }
+
+/// Growth rate above which [`SteadyState::unstable`] holds, 1/s: an e-folding time of 100 s, far
+/// above the round-off of an undamped mode's ~0 and far below a spinning car's ~1/s.
+pub const UNSTABLE_GROWTH_PER_S: f64 = 0.01;
 
 /// Solves for the steady turn at speed `u_m_s`, front steer `steer_front_rad`, ratio `kl`.
 pub fn steady_state(p: &Params, u_m_s: f64, steer_front_rad: f64, kl: f64) -> Result<SteadyState, Error> {
@@ -108,6 +125,7 @@ pub fn steady_state(p: &Params, u_m_s: f64, steer_front_rad: f64, kl: f64) -> Re
     let s = [0.0, 0.0, 0.0, u_m_s, x[0], x[1], x[2], 0.0, x[3], 0.0];
     let ev = evaluate(p, 0.0, &s, &inputs)?;
     let (_, r_lin) = bicycle::linear_steady(p, u_m_s, steer_front_rad, kl);
+    let growth_rate_per_s = crate::stability::Linearised::at(p, &inputs, &s)?.growth_rate_per_s();
     Ok(SteadyState {
         u_m_s,
         v_m_s: x[0],
@@ -126,5 +144,6 @@ pub fn steady_state(p: &Params, u_m_s: f64, steer_front_rad: f64, kl: f64) -> Re
             peak_slip_rad(p.c1_front_n_per_rad, p.c3_front_n_per_rad3),
             peak_slip_rad(p.c1_rear_n_per_rad, p.c3_rear_n_per_rad3),
         ],
+        growth_rate_per_s,
     })
 }

@@ -203,7 +203,7 @@ fn random_params(rng: &mut Lcg, perturb: bool) -> Params {
         p.c3_front_n_per_rad3 = rng.range(0.0, 200_000.0);
         p.c3_rear_n_per_rad3 = rng.range(0.0, 200_000.0);
         p.hsg_m = rng.range(0.45, 0.7);
-        p.hcg_m = rng.range(0.4, 0.7);
+        p.hcg_m = rng.range(0.4, p.hsg_m); // the whole car's CG lies below the body's
         p.k_roll_nm_per_rad = rng.range(60_000.0, 150_000.0);
         p.k_pitch_nm_per_rad = rng.range(60_000.0, 150_000.0);
         p.c_roll_nms_per_rad = rng.range(0.0, 8000.0);

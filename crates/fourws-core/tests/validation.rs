@@ -116,7 +116,7 @@ fn the_error_text_names_the_field_the_value_and_the_range() {
 fn cross_field_constraints() {
     let msgh = |p: &Params| p.mass_sprung_kg * p.gravity_m_s2 * p.h_m;
     type Breaker = fn(&mut Params);
-    let cases: [(&str, Breaker); 5] = [
+    let cases: [(&str, Breaker); 6] = [
         ("k_roll_nm_per_rad", |p| p.k_roll_nm_per_rad = 2000.0),
         ("k_pitch_nm_per_rad", |p| p.k_pitch_nm_per_rad = p.mass_sprung_kg * p.gravity_m_s2 * p.h_m),
         ("standstill_friction_m_s", |p| p.standstill_friction_m_s = p.standstill_blend_m_s),
@@ -125,6 +125,8 @@ fn cross_field_constraints() {
             p.standstill_friction_m_s = 0.8
         }),
         ("h_m", |p| p.h_m = 0.6),
+        // Regression: a whole-car CG above the body's (hcg 2 m over hsg 0.3 m) was accepted.
+        ("hcg_m", |p| p.hcg_m = p.hsg_m + 0.01),
     ];
     for (field, break_it) in cases {
         let mut p = Params::paper();
@@ -145,9 +147,18 @@ fn cross_field_constraints() {
         let r = run(&p, &State::straight(10.0), &Inputs::default(), &RunConfig { duration_s: 0.01, ..RunConfig::default() }, |_| {});
         assert_eq!(r.unwrap_err(), err, "run must refuse inconsistent parameters");
     }
+    // The bound next to its name, the reason after it (it read "… (the pivot would be below
+    // ground) (= 0.1)").
+    let mut p = Params::paper();
+    p.h_m = 0.6;
+    assert_eq!(
+        p.validate().unwrap_err().to_string(),
+        "parameter h_m = 0.6 must not exceed hsg_m = 0.556 (the roll and pitch pivot would be below ground)"
+    );
     // Just inside each constraint is fine.
     let mut p = Params::paper();
     p.h_m = p.hsg_m;
+    p.hcg_m = p.hsg_m;
     p.k_roll_nm_per_rad = msgh(&p) * 1.001;
     p.k_pitch_nm_per_rad = msgh(&p) * 1.001;
     p.standstill_friction_m_s = p.standstill_blend_m_s * 0.999;

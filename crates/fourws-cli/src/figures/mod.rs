@@ -32,10 +32,10 @@ pub fn flags() -> Vec<Flag> {
             .allowed(format!("one of {}", names.join(", ")))
             .default(ALL),
         Flag::new("Experiment", "--speed", "U", "forward speed, held constant, m/s; the notes were checked at 10, 20 and 30 m/s (their numbers at 20 m/s)")
-            .allowed(format!("a number in {}", range(0.0, SPEED_MAX_M_S)))
+            .allowed(format!("a number in {}, not 0", range(0.0, SPEED_MAX_M_S)))
             .default(sig(DEFAULT_SPEED_M_S, 6)),
     ];
-    f.extend(vehicle::flags());
+    f.extend(vehicle::flags_without_engine());
     f.push(
         Flag::new("Output", "--out", "DIR", "directory for the figures (INPUT-FIGURE.svg, e.g. ramp-yaw-rate.svg) and index.html, which shows them with their notes; created if missing, files in it overwritten")
             .allowed("a directory path (required)"),
@@ -82,6 +82,11 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
     let speed = args
         .number_in("--speed", 0.0, SPEED_MAX_M_S)?
         .unwrap_or(DEFAULT_SPEED_M_S);
+    if speed == 0.0 {
+        return Err(usage(
+            "--speed 0: the car would not move, and every figure would be empty; give a speed above 0 m/s (the notes were checked at 10, 20 and 30 m/s)",
+        ));
+    }
     args.choice("--format", &[("svg", ())])?;
     let vehicle = vehicle::build(&args)?;
     vehicle.engine_law_only_with(&args, false, "fourws simulate --mode throttle or track: the paper's runs hold their speed, so no engine torque law acts")?;

@@ -90,7 +90,7 @@ pub fn flags() -> Vec<Flag> {
             .default("0"),
     );
     f.push(
-        Flag::new(R, "--kl-schedule", "SPEC", "Kl as a function of the current speed u instead of a constant: zero_sideslip = Kl0(u) of MODEL.md §8(d), which zeroes the linear model's steady sideslip; or a CSV file of speed_m_s,kl lines (linear, clamped at the ends)")
+        Flag::new(R, "--kl-schedule", "SPEC", "Kl as a function of the current speed u instead of a constant: zero_sideslip = Kl0(u) of MODEL.md §8(d), which zeroes the linear model's steady sideslip, held within [−1, 1] (below about 6 m/s the paper car's Kl0 lies past −1: a warning says so); or a CSV file of speed_m_s,kl lines (linear, clamped at the ends)")
             .allowed(format!("zero_sideslip or a CSV file of 1 to {} points", fourws_core::inputs::KL_TABLE_CAPACITY)),
     );
     f.push(
@@ -118,7 +118,7 @@ pub fn flags() -> Vec<Flag> {
         .allowed("a number in [0, 1]"),
     );
     f.push(
-        Flag::new(L, "--brake-torque", "NM", "total brake torque Tbrk for --mode brake (implies it), N·m, split front/rear by brake_front_share")
+        Flag::new(L, "--brake-torque", "NM", "brake torque Tbrk for --mode brake (implies it), N·m: as eq. (28) splits it, each front wheel gets brake_front_share·Tbrk and each rear wheel (1 − brake_front_share)·Tbrk, so the car brakes with 2·Tbrk in all (MODEL.md note 14)")
             .allowed(format!("a number in {}", range(0.0, BRAKE_MAX_NM))),
     );
     f.push(

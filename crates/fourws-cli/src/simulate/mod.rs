@@ -44,7 +44,7 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
     }
     let mut step_check = step_check::StepCheck::before_run(&setup)?;
     let [t_col, u_col] = ["t", "u"].map(|c| fourws_core::channels::index_of(c).expect("a channel of the core"));
-    let mut watch = warnings::Watch::new(&setup.vehicle.params);
+    let mut watch = warnings::Watch::new(&setup.vehicle.params, &setup.rear);
     let writer = output::open(setup.out.as_deref())?;
     let mut sink = Sink::start(writer, setup.format)?;
     let base = Inputs {

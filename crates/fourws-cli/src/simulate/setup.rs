@@ -63,10 +63,15 @@ impl Setup {
             }
         }
         check_steps_per_period(&scenario, &config)?;
-        if args.has("--t0") && scenario.t0_s >= config.duration_s {
+        // The default t0 too: `--duration 0.3` alone would run a ramp that never starts.
+        let uses_t0 = scenario_settings::used_by(scenario.kind).contains(&"--t0");
+        if uses_t0 && scenario.t0_s >= config.duration_s {
+            let t0 = match args.text("--t0") {
+                Some(text) => text.to_string(),
+                None => format!("{} (the default)", crate::numfmt::sig(scenario.t0_s, 10)),
+            };
             return Err(crate::failure::usage(format!(
-                "--t0 {} is not before the end of the run (--duration {} s): the {} input would never start; give a t0 below the duration",
-                args.text("--t0").unwrap_or_default(),
+                "--t0 {t0} is not before the end of the run (--duration {} s): the {} input would never start; give a t0 below the duration or a longer duration",
                 crate::numfmt::sig(config.duration_s, 10),
                 scenario.kind.name()
             )));
@@ -202,7 +207,7 @@ fn longitudinal(args: &Parsed) -> Result<Longitudinal, Failure> {
         Mode::Brake => Longitudinal::Brake {
             torque_nm: args
                 .number("--brake-torque")?
-                .ok_or_else(|| need("--brake-torque", "NM (total brake torque, N·m)"))?,
+                .ok_or_else(|| need("--brake-torque", "NM (brake torque Tbrk of eq. (28), N·m; the four wheels together get 2·Tbrk)"))?,
         },
         Mode::Track => Longitudinal::Track {
             target_m_s: args

@@ -1,12 +1,15 @@
 //! What a finished run did that no car does: warnings on stderr and in the JSON summary (the run
 //! itself succeeded, exit status 0). The same limits as `fourws steady` and the page: a tyre
-//! past its peak slip angle, a body rolled or pitched beyond 0.5 rad, a car spun.
+//! past its peak slip angle, a body rolled or pitched beyond 0.5 rad, a car spun; and a
+//! zero-sideslip schedule held at Kl = ±1, where it no longer zeroes the sideslip.
 
 use crate::steady_cmd::PLAUSIBLE_ANGLE_RAD;
 use fourws_core::channels::index_of;
 use fourws_core::state::spun;
 use fourws_core::tyre::wheel_past_peak;
-use fourws_core::{Params, Sample};
+use fourws_core::bicycle::zero_sideslip_kl;
+use fourws_core::inputs::KL_MAX;
+use fourws_core::{Params, RearSteer, Sample};
 
 
 /// Watches the samples of a run.
@@ -16,6 +19,10 @@ pub struct Watch {
     past_peak: Option<(f64, &'static str)>,
     tilted: Option<(f64, &'static str, f64)>,
     spun: Option<f64>,
+    /// The run steers its rear by `--kl-schedule zero_sideslip`.
+    zero_sideslip: bool,
+    /// First (t, u, Kl0) at which Kl0 lay past ±1 and was held there.
+    kl0_clamped: Option<(f64, f64, f64)>,
 }
 
 struct Columns {
@@ -25,6 +32,7 @@ struct Columns {
     pitch: usize,
     beta: usize,
     speed: usize,
+    u: usize,
 }
 
 /// The wheels, in the order of the slip channels.
@@ -35,8 +43,8 @@ fn column(name: &str) -> usize {
 }
 
 impl Watch {
-    /// A watch for a run of the vehicle `p`.
-    pub fn new(p: &Params) -> Watch {
+    /// A watch for a run of the vehicle `p` with the rear-steer law `rear`.
+    pub fn new(p: &Params, rear: &RearSteer) -> Watch {
         Watch {
             params: *p,
             col: Columns {
@@ -46,10 +54,13 @@ impl Watch {
                 pitch: column("theta"),
                 beta: column("beta_rad"),
                 speed: column("speed_m_s"),
+                u: column("u"),
             },
             past_peak: None,
             tilted: None,
             spun: None,
+            zero_sideslip: matches!(rear, RearSteer::ZeroSideslip),
+            kl0_clamped: None,
         }
     }
 
@@ -73,6 +84,12 @@ impl Watch {
         if self.spun.is_none() && spun(s[c.beta], s[c.speed]) {
             self.spun = Some(t);
         }
+        if self.zero_sideslip && self.kl0_clamped.is_none() {
+            let kl0 = zero_sideslip_kl(&self.params, s[c.u]);
+            if kl0.abs() > KL_MAX {
+                self.kl0_clamped = Some((t, s[c.u], kl0));
+            }
+        }
     }
 
     /// The warnings, one sentence each, in the order a reader needs them.
@@ -89,6 +106,16 @@ impl Watch {
             w.push(format!(
                 "the car spun (sideslip past 30° at t = {} s): the paper's model is not made for a spinning car",
                 time(t)
+            ));
+        }
+        if let Some((t, u, kl0)) = self.kl0_clamped {
+            w.push(format!(
+                "the zero_sideslip schedule's Kl0 lay past {} (Kl0 = {} at u = {} m/s, t = {} s) and Kl was held at {}: where it is held, even the linear model's steady sideslip is not zero",
+                crate::numfmt::sig(KL_MAX.copysign(kl0), 1),
+                crate::numfmt::sig(kl0, 3),
+                crate::numfmt::sig(u, 3),
+                time(t),
+                crate::numfmt::sig(KL_MAX.copysign(kl0), 1)
             ));
         }
         if let Some((t, what, angle)) = self.tilted {
