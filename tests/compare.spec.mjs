@@ -248,6 +248,24 @@ test.describe('compare 2WS and 4WS', () => {
     watch.expectClean('the page opened with a bad address');
   });
 
+  test('address numbers are plain decimals: hex refused with the range, the page\'s own minus taken', async ({ page }) => {
+    // Regressions: Number() took steer=0x5 as 5° and p.mass_sprung_kg=0x514 as 1300 kg without a
+    // word; "−5", as the page prints it, was "not a number"; the message gave no range; an empty
+    // setting ("&&=&==") read "URL:  is given 2 times; using the first ()".
+    await open(page, '?steer=0x5&kls=0b1,0,0.3&speed=%E2%88%925&p.mass_sprung_kg=0x514&timescale=0x2&kl=%E2%88%920.5&&=&==');
+    const box = page.getByTestId('url-messages');
+    await expect(box).toContainText('steer=0x5 is not a number in [−10, 10] °; using 0');
+    await expect(box).toContainText('kls entry 1 = 0b1 is not a number in [−1, 1]');
+    await expect(box).toContainText('parameter mass_sprung_kg must be a number in [50, 20000] kg');
+    await expect(box).toContainText('timescale=0x2 is not one of');
+    await expect(box).toContainText('speed=−5 is outside [0, 40]');
+    await expect(box).toContainText('an empty setting ("&&" or "=…" without a name) is in the address; ignored');
+    await expect(box).not.toContainText('is given');
+    await expect(page.getByTestId('steer')).toHaveValue('0');
+    await expect(page.getByTestId('kl')).toHaveValue('-0.5');
+    expect(await page.evaluate(() => window.fourws.bridge.params.mass_sprung_kg)).not.toBe(1300);
+  });
+
   test('a key given twice: the first counts, for every key alike, and the notice says so', async ({ page }) => {
     // Regression: for steer the first value counted and for p.* the last, both silently, and
     // p.mass_sprung_kg=1300&p.mass_sprung_kg=abc said "using the paper's 1160" while 1300 was used.
@@ -282,6 +300,53 @@ test.describe('compare 2WS and 4WS', () => {
     expect(want.length).toBeGreaterThan(1000);
     expect(bytes.length).toBe(want.length);
     expect(Buffer.compare(bytes, want), 'the page\'s scenario CSV differs from the CLI\'s').toBe(0);
+  });
+
+  test('a long scenario CSV is made off the page\'s thread: the page keeps drawing, and says it is at work', async ({ page }) => {
+    // Regression: 600 s sampled every 10 steps froze the page for about 3 s (every step: 26 s),
+    // with no word; the scenario was run on the page's own thread.
+    test.setTimeout(120_000);
+    await open(page, '?preset=sine&amp=10&speed=40');
+    await page.getByTestId('export-menu').click();
+    await page.getByTestId('scenario-duration').fill('600');
+    await page.getByTestId('scenario-every').fill('10');
+    // The longest gap between animation frames while the file is made.
+    await page.evaluate(() => {
+      const w = window;
+      w.__gap = 0;
+      let last = performance.now();
+      const loop = (t) => { w.__gap = Math.max(w.__gap, t - last); last = t; w.__raf = requestAnimationFrame(loop); };
+      w.__raf = requestAnimationFrame(loop);
+    });
+    const downloaded = page.waitForEvent('download', { timeout: 90_000 });
+    await page.getByTestId('export-scenario-csv').click();
+    await expect(page.getByTestId('scenario-msg')).toHaveText('Running the scenario: 60,001 rows…');
+    await expect(page.getByTestId('export-scenario-csv')).toBeDisabled();
+    const dl = await downloaded;
+    const gap = await page.evaluate(() => { cancelAnimationFrame(window.__raf); return window.__gap; });
+    expect(gap, 'the longest frame gap while the CSV was made, ms').toBeLessThan(1000);
+    const lines = readFileSync(await dl.path(), 'utf8').trimEnd().split('\n');
+    expect(lines.length, 'a header and 60 001 rows').toBe(60_002);
+    expect(Number(lines.at(-1).split(',')[0])).toBeCloseTo(600, 9);
+    await expect(page.getByTestId('scenario-msg')).toHaveText('');
+    await expect(page.getByTestId('scenario-progress')).toHaveText('');
+    await expect(page.getByTestId('export-scenario-csv')).toBeEnabled();
+  });
+
+  test('a scenario the model stops is reported from the worker, not downloaded', async ({ page }) => {
+    // The live car spins at once here and pauses itself: no openPage (it waits to see it play).
+    await page.goto('./?steer=68.75&speed=60&wide=1&kl=1');
+    await expect(page.getByTestId('play')).toBeEnabled({ timeout: 30_000 });
+    await page.evaluate(() => window.fourws.ready);
+    await page.getByTestId('export-menu').click();
+    await page.getByTestId('scenario-duration').fill('200');
+    let downloads = 0;
+    page.on('download', () => downloads++);
+    await page.getByTestId('export-scenario-csv').click();
+    await expect(page.getByTestId('scenario-msg')).toContainText('The model refused the scenario: ', { timeout: 60_000 });
+    await expect(page.getByTestId('scenario-msg')).toContainText('non-finite');
+    await expect(page.getByTestId('export-scenario-csv')).toBeEnabled();
+    expect(downloads).toBe(0);
   });
 
   test('the run CSV: one header with units, a row per car and sample', async ({ page }) => {

@@ -59,7 +59,10 @@ async function expectBannerMatches(page, what) {
   const code = Number(b.status);
   expect(TITLES[code], `${what}: banner status ${b.status} (${b.title})`).toBeDefined();
   expect(b.title, `${what}: banner title for status ${code}`).toMatch(TITLES[code]);
-  if (code === 4) expect(s.status, `${what}: the page's "no longer physical" only while the model says 0 or 1`).toBeLessThan(2);
+  if (code === 4) {
+    expect(s.status, `${what}: the page's "no longer physical" only while the model says 0, 1 or spun`).toBeLessThan(3);
+    if (s.status === 2) expect(s.speed_m_s, `${what}: after a spin, only for a speed run away`).toBeGreaterThan(100);
+  }
   else if (code === 5) expect(s.status, `${what}: the page's "more grip than a road tyre" only while the model says 0`).toBe(0);
   else expect(code, `${what}: banner status = the model's`).toBe(s.status);
   expect(b.detail.length, `${what}: the banner explains`).toBeGreaterThan(20);
@@ -200,7 +203,8 @@ test.describe('the extremes', () => {
         [{ steer: 40, kl: 1, speed: 20 }, 6, 2],
         [{ steer: 68.75, kl: 0, speed: 60 }, 20, null],
         [{ steer: -68.75, kl: -1, speed: 20 }, 20, 2],
-        [{ steer: 68.75, kl: 1, speed: 60 }, 20, 2],
+        // Spins as its speed runs away: "no longer physical" (4) rather than "spun" (2).
+        [{ steer: 68.75, kl: 1, speed: 60 }, 20, [2, 4]],
       ];
       const shots = new Set();
       for (const [inputs, seconds, must] of cases) {
@@ -212,7 +216,8 @@ test.describe('the extremes', () => {
         const first = await expectBannerMatches(page, what + ', first step');
         const seen = await runChecked(page, what, seconds);
         seen.add(first);
-        if (must !== null) expect([...seen], `${what}: banner states seen`).toContain(must);
+        if (Array.isArray(must)) expect(must.some((c) => seen.has(c)), `${what}: banner states seen ${[...seen]}, one of ${must}`).toBe(true);
+        else if (must !== null) expect([...seen], `${what}: banner states seen`).toContain(must);
         else expect([...seen].some((c) => c > 0), `${what}: some out-of-range state is named`).toBe(true);
         for (const c of seen) {
           if (c > 0 && !shots.has(c)) {
@@ -276,6 +281,44 @@ test.describe('the extremes', () => {
     await page.getByTestId('preset-amplitude').press('Enter');
     await page.evaluate(() => window.fourws.fastForward(4));
     await expect(page.locator('#status-banner')).toBeHidden();
+  });
+
+  test('the grip note follows the car: 1 g of its own gravity, and what its tyres can hold', async ({ page }) => {
+    // Regression: the note said "about 3.7 g for this car" whatever the tyres, and "over 1 g"
+    // whatever the gravity, while its limit was 1 g of the car's own gravity.
+    await openPage(page, '?preset=step&amp=10&speed=40');
+    await page.evaluate(() => window.fourws.fastForward(3));
+    await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '5');
+    await expect(page.locator('#status-title')).toHaveText('More grip than a road tyre has: lateral acceleration over 1 g.');
+    // The paper's tyre peaks at 33° with (2/3)·C1·√(1/3) ≈ 17.1 kN: its axles hold about 2.9 g.
+    await expect(page.locator('#status-detail')).toContainText('its peaks allow about 2.9 g on this car');
+    // C3 four times the paper's: the peak comes at half the slip with half the force.
+    await openPage(page, '?preset=step&amp=10&speed=40&p.c3_front_n_per_rad3=177600&p.c3_rear_n_per_rad3=174400');
+    await page.evaluate(() => window.fourws.fastForward(3));
+    await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '5');
+    await expect(page.locator('#status-detail')).toContainText('its peaks allow about 1.5 g on this car');
+    // Gravity 0.5 m/s²: a road tyre holds 0.05 g, and the title says that limit, not 1 g.
+    await openPage(page, '?p.gravity_m_s2=0.5&steer=0.5');
+    await page.evaluate(() => window.fourws.fastForward(3));
+    const ayG = await page.evaluate(() => window.fourws.bridge.latest(window.fourws.bridge.ch.ay) / 9.80665);
+    expect(ayG).toBeGreaterThan(0.051);
+    await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '5');
+    await expect(page.locator('#status-title')).toHaveText('More grip than a road tyre has: lateral acceleration over 0.051 g.');
+    await expect(page.locator('#status-detail')).toContainText('Road tyres hold about 0.8 to 1 times gravity (here 0.5 m/s²)');
+  });
+
+  test('a spin whose numbers run away is called no longer physical', async ({ page }) => {
+    // Regression: at 68.75° and 60 m/s with Kl = 1 the car spins as its speed runs to 1000 m/s
+    // and more, and the banner said only that it spun (and Play ran on for minutes of it).
+    await page.goto('./?steer=68.75&speed=60&wide=1&kl=1');
+    await expect(page.getByTestId('play')).toBeEnabled({ timeout: 30_000 });
+    await page.evaluate(() => window.fourws.ready);
+    await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '4', { timeout: 20_000 });
+    await expect(page.locator('#status-title')).toHaveText(TITLES[4]);
+    await expect(page.getByTestId('play'), 'the run paused').toHaveAttribute('aria-pressed', 'false');
+    const s = await state(page);
+    expect(s.status, 'the model says spun').toBe(2);
+    expect(s.speed_m_s, 'and the speed ran away').toBeGreaterThan(100);
   });
 
   test('compare mode at the extremes: the banner names the car, the table stays sane', async ({ page, baseURL }, testInfo) => {

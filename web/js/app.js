@@ -20,7 +20,7 @@ import { PlotsHost } from './plots-host.js';
 import { cssVar } from './offscreen.js';
 import { Readouts } from './readouts.js';
 import { Controls } from './controls.js';
-import { StatusBanner, BEYOND, GRIP } from './status-banner.js';
+import { StatusBanner, BEYOND, GRIP, gripText } from './status-banner.js';
 import { DEG_PER_RAD, G, fixed, signed } from './format.js';
 import { CompareReadouts, beyondRange, PLAUSIBLE } from './readouts.js';
 import { CompareBar } from './compare.js';
@@ -429,11 +429,13 @@ function start(bridge) {
       }
     }
     let modelCode = code;
-    if (code < 2) {
+    if (code < 3) {
       // The model may still say 0 or 1 when its numbers are no longer a car's: the page says so.
+      // A spinning car turns fast and pulls g's (so those say nothing past the spin), but never
+      // gains speed: past 360 km/h the numbers ran away (1000 m/s from 60 once Play went on).
       for (let v = 0; v < n; v++) {
-        if (beyondRange('speed', bridge.latest(ch.speed, v)) || beyondRange('r', bridge.latest(ch.r, v)) ||
-          beyondRange('ay', bridge.latest(ch.ay, v)) || beyondRange('phi', bridge.latest(ch.phi, v))) {
+        if (beyondRange('speed', bridge.latest(ch.speed, v)) || (code < 2 && (beyondRange('r', bridge.latest(ch.r, v)) ||
+          beyondRange('ay', bridge.latest(ch.ay, v)) || beyondRange('phi', bridge.latest(ch.phi, v))))) {
           modelCode = bridge.status(v);
           code = BEYOND;
           who = v;
@@ -466,7 +468,8 @@ function start(bridge) {
     }
     state.statusVehicle = who;
     state.statusKl = who < 0 ? NaN : state.kls[who];
-    banner.show(code, msg, state.compare && code ? 'Car ' + (who + 1) + ' (' + klLabel(state.kls[who]) + ')' : '');
+    banner.show(code, msg, state.compare && code ? 'Car ' + (who + 1) + ' (' + klLabel(state.kls[who]) + ')' : '',
+      code === GRIP ? gripText(bridge.params) : null);
     // Spun, stopped or beyond a car's numbers: the model is past its range, so freeze the moment once (Play goes on).
     if (code >= 2 && code !== GRIP && state.autoPausedFor !== code) {
       state.autoPausedFor = code;
@@ -723,6 +726,38 @@ function start(bridge) {
   /** Car v's latest sample, every channel in the history's order (the adapter's). */
   const latestSample = (v) => Float64Array.from(bridge.channels, (_, i) => bridge.latest(i, v));
   let csvJob = 0;
+  /** The worker's jobs in flight, by id: {message(m) for its replies, fail(why) to make it here}. */
+  const csvJobs = new Map();
+  /** The CSV worker, started on first use; false where the browser cannot start one. */
+  const startCsvWorker = () => {
+    if (csvWorker !== null) return csvWorker;
+    try {
+      csvWorker = new Worker(new URL('./csv-worker.js', import.meta.url), { type: 'module', name: 'fourws-csv' });
+    } catch (e) {
+      console.warn('fourws: no CSV worker, making the CSV on the page:', e);
+      return (csvWorker = false);
+    }
+    // One handler for both exports: a run CSV and a scenario CSV may be in flight at once.
+    csvWorker.onmessage = (ev) => {
+      const job = csvJobs.get(ev.data.id);
+      if (job) job.message(ev.data);
+    };
+    csvWorker.onerror = (e) => {
+      const why = e.message || 'it did not start';
+      console.warn('fourws: the CSV worker failed, making the CSV on the page:', why);
+      csvWorker.terminate();
+      csvWorker = false;
+      const jobs = [...csvJobs.values()];
+      csvJobs.clear();
+      for (const job of jobs) job.fail(why);
+    };
+    return csvWorker;
+  };
+  /** Hands job `id` to the worker: `message` gets its replies until it calls done(). */
+  const csvJobStart = (id, message, fail) => {
+    const done = () => csvJobs.delete(id);
+    csvJobs.set(id, { message: (m) => message(m, done), fail });
+  };
   $('export-csv').addEventListener('click', () => {
     const button = $('export-csv'), progress = $('run-csv-progress');
     if (button.disabled) return;
@@ -735,32 +770,20 @@ function start(bridge) {
       if (blob) download(blob, name);
     };
     const here = (s) => finish(new Blob(csvPartsOf(s, bridge.channels), { type: 'text/csv' }));
-    if (csvWorker === null) {
-      try {
-        csvWorker = new Worker(new URL('./csv-worker.js', import.meta.url), { type: 'module', name: 'fourws-csv' });
-      } catch (e) {
-        console.warn('fourws: no CSV worker, making the CSV on the page:', e);
-        csvWorker = false;
-      }
-    }
-    if (!csvWorker) return here(snap);
+    if (!startCsvWorker()) return here(snap);
     const id = ++csvJob;
     button.disabled = true;
     progress.textContent = 'Preparing the CSV…';
-    const fail = (why) => {
-      console.warn('fourws: the CSV worker failed, making the CSV on the page:', why);
-      if (csvWorker) csvWorker.terminate();
-      csvWorker = false;
-      here(history.snapshot(latestSample)); // the copy went to the worker
-    };
-    csvWorker.onerror = (e) => fail(e.message || 'it did not start');
-    csvWorker.onmessage = (ev) => {
-      const m = ev.data;
-      if (m.id !== id) return;
-      if (m.type === 'progress') progress.textContent = 'Preparing the CSV… ' + Math.floor((100 * m.done) / m.total) + ' %';
-      else if (m.type === 'done') finish(m.blob);
-      else fail(m.message);
-    };
+    const fail = () => here(history.snapshot(latestSample)); // the first copy went to the worker
+    csvJobStart(id, (m, done) => {
+      if (m.type === 'progress') {
+        progress.textContent = 'Preparing the CSV… ' + Math.floor((100 * m.done) / m.total) + ' %';
+        return;
+      }
+      done();
+      if (m.type === 'done') finish(m.blob);
+      else fail();
+    }, fail);
     csvWorker.postMessage({ id, snapshot: snap, channels: bridge.channels }, snap.cars.map((c) => c.buffer));
   });
 
@@ -803,19 +826,50 @@ function start(bridge) {
   }
   for (const id of ['scenario-duration', 'scenario-every', 'scenario-vehicle']) $(id).addEventListener('input', updateScenarioCli);
   $('scenario-vehicle').addEventListener('change', updateScenarioCli);
+  // The scenario CSV: run in the CSV worker (600 s sampled every step is 430 MB of text, half a
+  // minute of work that froze the page when it ran here); the page keeps running meanwhile, and
+  // says how long it has been at it (the run is one call, so there is no percentage to give).
   $('export-scenario-csv').addEventListener('click', () => {
+    const button = $('export-scenario-csv'), msg = $('scenario-msg');
+    if (button.disabled) return;
     const sc = scenarioSettings();
     if (!sc) return;
-    let text;
-    try {
-      text = api.scenarioCsv(sc.config);
-    } catch (e) {
-      $('scenario-msg').textContent = 'The model refused the scenario: ' + errorText(e);
-      return;
-    }
     const c = sc.config;
-    download(new Blob([text], { type: 'text/csv' }),
-      'fourws-' + c.input + '-kl' + fileNum(c.kl) + '-u' + fileNum(c.speed) + '-a' + fileNum(c.amplitudeDeg) + '.csv');
+    const name = 'fourws-' + c.input + '-kl' + fileNum(c.kl) + '-u' + fileNum(c.speed) + '-a' + fileNum(c.amplitudeDeg) + '.csv';
+    const refused = (e) => { msg.textContent = 'The model refused the scenario: ' + errorText(e); };
+    const here = () => {
+      try {
+        download(new Blob([api.scenarioCsv(c)], { type: 'text/csv' }), name);
+      } catch (e) {
+        refused(e);
+      }
+    };
+    if (!startCsvWorker()) return here();
+    const id = ++csvJob;
+    const rows = Math.floor(Math.round(c.duration / c.dt) / c.every) + 1;
+    const started = performance.now();
+    // Said once (the message is a live region); the seconds go beside the button, unannounced.
+    msg.textContent = 'Running the scenario: ' + rows.toLocaleString('en-GB') + ' rows…';
+    const clock = $('scenario-progress');
+    const tick = setInterval(() => { clock.textContent = Math.floor((performance.now() - started) / 1000) + ' s'; }, 1000);
+    button.disabled = true;
+    const end = () => {
+      clearInterval(tick);
+      button.disabled = false;
+      msg.textContent = '';
+      clock.textContent = '';
+    };
+    csvJobStart(id, (m, done) => {
+      done();
+      end();
+      if (m.type === 'done') download(m.blob, name);
+      else if (m.refused) refused(m.message);
+      else here(); // the worker could not load the model: make it here
+    }, () => {
+      end();
+      here();
+    });
+    csvWorker.postMessage({ id, scenario: c });
   });
 
   /** The top view's legend as the page shows it over the view (its visible entries, the cars'

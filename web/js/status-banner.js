@@ -1,6 +1,7 @@
 // The banner shown when the adapter reports a status other than 0 (MODEL.md §7, API.md status()),
 // or when the page finds a readout beyond what a car can do (code BEYOND, readouts.js PLAUSIBLE), or
 // a turn harder than a road tyre's grip allows (code GRIP).
+import { G } from './format.js';
 
 const TEXT = {
   1: ['Outside the model\'s range: tyre slip past its peak.',
@@ -15,11 +16,30 @@ const TEXT = {
     'A value is beyond what a car can do (over 360 km/h, more than a turn a second, 5 g, or 45° of roll): the ' +
       'equations have left the range where they describe a car, so the run paused when it happened, and such readouts show their bound. ' +
       'Press Reset to start again (your settings are kept), or Play to watch what the equations do next.'],
-  5: ['More grip than a road tyre has: lateral acceleration over 1 g.',
-    // Short enough for a phone on its side to keep a usable top view under it (compact-layout.spec).
-    'Road tyres hold about 0.8 to 1 g; the paper\'s tyre law has no friction limit (about 3.7 g for this car, ' +
-      'whatever the load), so the model turns harder than a real car could, which would slide here.'],
+  // 5 (GRIP): gripText(params), which depends on the car.
 };
+
+/**
+ * The GRIP banner's words for the car `p` (the adapter's parameter object): the grip a road tyre
+ * has scales with gravity (the page's limit is 1 g of the car's own), and the paper's cubic tyre
+ * peaks at `(2/3)·C1·√(C1/(3·C3))` whatever its load, so its axles hold at most
+ * `2·F_peak·L/(M·lever)` in a turn: about 2.9 g for the paper's car (the steady solver reaches
+ * 2.6 g with the saturating tyre; roll and load transfer take the rest).
+ */
+export function gripText(p) {
+  const peak = (c1, c3) => (c3 > 0 ? (2 / 3) * c1 * Math.sqrt(c1 / (3 * c3)) : Infinity);
+  const m = p.mass_sprung_kg + p.mass_unsprung_kg, l = p.a_m + p.b_m;
+  const hold = Math.min(2 * peak(p.c1_front_n_per_rad, p.c3_front_n_per_rad3) * l / (m * p.b_m),
+    2 * peak(p.c1_rear_n_per_rad, p.c3_rear_n_per_rad3) * l / (m * p.a_m)) / G;
+  const allow = Number.isFinite(hold) ? 'its peaks allow about ' + hold.toFixed(1) + ' g on this car' : 'with C3 = 0 it has no peak at all';
+  const standard = Math.abs(p.gravity_m_s2 - G) < 0.01 * G; // the paper's 9.81 is Earth's
+  const limit = standard ? '1' : (p.gravity_m_s2 / G).toPrecision(2);
+  return ['More grip than a road tyre has: lateral acceleration over ' + limit + ' g.',
+    // Short enough for a phone on its side to keep a usable top view under it (compact-layout.spec).
+    (standard ? 'Road tyres hold about 0.8 to 1 g' : 'Road tyres hold about 0.8 to 1 times gravity (here ' + p.gravity_m_s2 + ' m/s²)') +
+      '; the paper\'s tyre law has no friction limit (' + allow + ', whatever the load), so the model turns harder ' +
+      'than a real car, which would slide here.'];
+}
 
 /** The page's own code (after the adapter's 0…3): a readout beyond PLAUSIBLE while the model reports 0 or 1. */
 export const BEYOND = 4;
@@ -40,11 +60,15 @@ export class StatusBanner {
 
   /**
    * Shows the banner for status `code` (0 hides it); `message` is the adapter's own text; `who`
-   * names the vehicle in compare mode ('' for the single car).
+   * names the vehicle in compare mode ('' for the single car); `text`, [title, detail], stands
+   * in for the code's own words (GRIP's, which depend on the car).
    */
-  show(code, message, who = '') {
+  show(code, message, who = '', text = null) {
     const msg = message || '';
-    if (code === this.code && msg === this.message && who === this.who) return;
+    const words = text || TEXT[code];
+    const key = words ? words.join('\n') : '';
+    if (code === this.code && msg === this.message && who === this.who && key === this.wordsKey) return;
+    this.wordsKey = key;
     this.code = code;
     this.message = msg;
     this.who = who;
@@ -53,7 +77,7 @@ export class StatusBanner {
       this.root.dataset.status = '0';
       return;
     }
-    const [title, detail] = TEXT[code] || ['The simulation reports a problem (status ' + code + ').', ''];
+    const [title, detail] = words || ['The simulation reports a problem (status ' + code + ').', ''];
     this.titleEl.textContent = (who ? who + ': ' : '') + title;
     // The model's own words; long decimals ("t = 21.814500000003676 s") cut to three places.
     const said = msg.replace(/(\d\.\d{3})\d+/g, '$1');

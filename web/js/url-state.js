@@ -21,6 +21,15 @@ function quote(raw) {
   return s.length > SHOW_MAX ? s.slice(0, SHOW_MAX - 1) + '…' : s;
 }
 
+/**
+ * A number as people write it in an address: plain decimals, "-" or the page's own "−" before
+ * them. Not Number()'s extras ("0x14" is 20 to it, "0b1" 1, "" 0): NaN for those.
+ */
+export function parseNumber(raw) {
+  const t = String(raw).trim().replace(/^\u2212/, '-');
+  return /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t) ? Number(t) : NaN;
+}
+
 function rangeText(min, max, unit) {
   const f = (x) => String(x).replace('-', MINUS);
   return '[' + f(min) + ', ' + f(max) + ']' + (unit ? ' ' + unit : '');
@@ -60,15 +69,16 @@ export function parseQuery(search, ctx) {
   const counts = new Map();
   for (const [key] of q) counts.set(key, (counts.get(key) || 0) + 1);
   for (const [key, n] of counts) {
-    if (n > 1) say(quote(key) + ' is given ' + n + ' times; using the first (' + quote(q.get(key)) + ')');
+    // An empty setting ("&&", "=1"): said once, below, not as a key given twice.
+    if (n > 1 && key !== '') say(quote(key) + ' is given ' + n + ' times; using the first (' + quote(q.get(key)) + ')');
   }
 
   const number = (key, range, fallback) => {
     if (!q.has(key)) return undefined;
     const raw = q.get(key);
-    const x = raw.trim() === '' ? NaN : Number(raw);
+    const x = parseNumber(raw);
     if (!Number.isFinite(x)) {
-      say(key + '=' + quote(raw) + ' is not a number; using ' + numText(fallback));
+      say(key + '=' + quote(raw) + ' is not a number in ' + rangeText(range.min, range.max, range.unit) + '; using ' + numText(fallback));
       return undefined;
     }
     if (x < range.min || x > range.max) {
@@ -120,8 +130,8 @@ export function parseQuery(search, ctx) {
   if (horizon !== undefined) settings.horizon = horizon;
   if (q.has('timescale')) {
     const raw = q.get('timescale');
-    const x = Number(raw);
-    if (raw.trim() !== '' && ctx.timeScales.includes(x)) settings.timeScale = x;
+    const x = parseNumber(raw);
+    if (ctx.timeScales.includes(x)) settings.timeScale = x;
     else say('timescale=' + quote(raw) + ' is not one of ' + ctx.timeScales.join(', ') + '; using ' + d.timeScale);
   }
   if (q.has('compare')) {
@@ -138,10 +148,10 @@ export function parseQuery(search, ctx) {
     } else {
       const kls = [];
       parts.forEach((p, i) => {
-        const x = p.trim() === '' ? NaN : Number(p);
+        const x = parseNumber(p);
         const fallback = i < d.kls.length ? d.kls[i] : ctx.fourthKl;
         if (!Number.isFinite(x) || x < ctx.ranges.kl.min || x > ctx.ranges.kl.max) {
-          say('kls entry ' + (i + 1) + ' = ' + quote(p) + ' is ' + (Number.isFinite(x) ? 'outside ' + rangeText(ctx.ranges.kl.min, ctx.ranges.kl.max) : 'not a number') +
+          say('kls entry ' + (i + 1) + ' = ' + quote(p) + ' is ' + (Number.isFinite(x) ? 'outside ' : 'not a number in ') + rangeText(ctx.ranges.kl.min, ctx.ranges.kl.max) +
             '; using ' + numText(fallback));
           kls.push(fallback);
         } else {
@@ -179,10 +189,11 @@ export function parseQuery(search, ctx) {
       continue;
     }
     if (spec) {
-      const x = raw.trim() === '' ? NaN : Number(raw);
+      const x = parseNumber(raw);
       const paper = numText(ctx.paper[name]);
       if (!Number.isFinite(x)) {
-        say(key + '=' + quote(raw) + ': parameter ' + name + ' must be a number; using the paper\'s ' + paper);
+        say(key + '=' + quote(raw) + ': parameter ' + name + ' must be a number in ' +
+          rangeText(spec.min, spec.max, spec.unit === '-' ? '' : spec.unit) + '; using the paper\'s ' + paper);
         continue;
       }
       if (x < spec.min || x > spec.max) {
@@ -217,7 +228,8 @@ export function parseQuery(search, ctx) {
 
   const known = new Set(['steer', 'kl', 'speed', 'amp', 'preset', 'timescale', 'compare', 'kls', 'vis', 'wide', 'predict', 'horizon']);
   for (const key of new Set(q.keys())) {
-    if (!known.has(key) && !key.startsWith('p.')) say(quote(key) + ' is not a setting of this page; ignored');
+    if (key === '') say('an empty setting ("&&" or "=…" without a name) is in the address; ignored');
+    else if (!known.has(key) && !key.startsWith('p.')) say(quote(key) + ' is not a setting of this page; ignored');
   }
   return { settings, messages };
 }

@@ -9,7 +9,8 @@
 import { Engine } from './engine.js';
 import { boot } from '../boot.js';
 import { FigureView } from './figures.js';
-import { beforeAddressRead } from '../url-state.js';
+// parseDecimal: plain decimals only (Number() took speed=0x14 as 20 m/s without a word).
+import { beforeAddressRead, parseNumber as parseDecimal } from '../url-state.js';
 import { acceptDecimalComma } from '../decimal-comma.js';
 import { rememberSettings, linkWithSettings } from '../page-links.js';
 
@@ -22,7 +23,10 @@ const SPEED = { min: 5, max: 40 };
 const AMPLITUDE = { min: 0.1, max: 5 };
 const KL_LIMIT = 1;
 const MINUS = '−';
-
+const SETTINGS = ['input', 'speed', 'amp', 'preset', 'kl', 'method']; // the keys of the page's address
+/** The title of the notice that says a typed setting was corrected (as on the live page). */
+const CORRECTED = 'A setting was corrected:';
+const ADDRESS_NOTICES = 'Some settings in the address could not be used:';
 
 /** An input's note with its steering angles at amplitude `a` instead of the catalog's A = 2°
  * (the note describes the input: "to 2° over 1 s", "0 → +2° → −2° → 0"). The results it reports
@@ -70,6 +74,14 @@ function settingsFromUrl(catalog) {
   };
   const say = (text) => s.notices.push(text);
   const shown = (raw) => '"' + (raw.length > 40 ? raw.slice(0, 40) + '…' : raw) + '"';
+  // A key given twice: the first counts (URLSearchParams.get), and the notice says so, as the
+  // live page's does; a key the page does not know is named rather than dropped unseen.
+  const counts = new Map();
+  for (const [key] of q) counts.set(key, (counts.get(key) || 0) + 1);
+  for (const [key, n] of counts) {
+    if (!SETTINGS.includes(key)) say(`${shown(key)} is not a setting of this page (its settings: ${SETTINGS.join(', ')}); ignored`);
+    else if (n > 1) say(`${key} is given ${n} times; using the first (${shown(q.get(key))})`);
+  }
   const choice = (key, options, fallback) => {
     if (!q.has(key)) return fallback;
     const raw = q.get(key);
@@ -80,7 +92,7 @@ function settingsFromUrl(catalog) {
   const number = (key, range, unit, fallback) => {
     if (!q.has(key)) return fallback;
     const raw = q.get(key);
-    const x = raw.trim() === '' ? NaN : Number(raw);
+    const x = parseDecimal(raw);
     if (Number.isFinite(x) && x >= range.min && x <= range.max) return x;
     say(`${key}=${shown(raw)} is not a number from ${range.min} to ${range.max}${unit === '°' ? '' : ' '}${unit}; using ${num(fallback, 2)}`);
     return fallback;
@@ -90,22 +102,35 @@ function settingsFromUrl(catalog) {
   const speed = number('speed', SPEED, 'm/s', s.speed);
   s.speed = Math.round(speed);
   if (s.speed !== speed) say(`speed=${shown(q.get('speed'))} rounded to ${s.speed} m/s (the speeds are whole m/s)`);
-  s.amplitudeDeg = +number('amp', AMPLITUDE, '°', s.amplitudeDeg).toFixed(2);
+  const amp = number('amp', AMPLITUDE, '°', s.amplitudeDeg);
+  s.amplitudeDeg = +amp.toFixed(2);
+  if (s.amplitudeDeg !== amp) {
+    say(`amp=${shown(q.get('amp'))} rounded to ${num(s.amplitudeDeg, 2)}° ` +
+      `(amplitudes from ${AMPLITUDE.min} to ${AMPLITUDE.max}° are kept to two decimals)`);
+  }
   s.preset = choice('preset', ['paper', 'damped'], 'paper');
   for (const part of (q.get('kl') || '').split(',')) {
     if (part.trim() === '') continue;
-    const kl = +Number(part).toFixed(3); // as kept: compared as kept, so no ratio comes in twice
+    const x = parseDecimal(part);
+    const kl = +x.toFixed(3); // as kept: compared as kept, so no ratio comes in twice
     if (!Number.isFinite(kl) || Math.abs(kl) > KL_LIMIT) {
       say(`kl entry ${shown(part)} is not a ratio from −${KL_LIMIT} to ${KL_LIMIT}; left out`);
       continue;
     }
     const all = catalog.kls.map((k) => k.kl).concat(s.custom);
-    if (all.some((k) => Math.abs(k - kl) < 1e-9)) continue; // already compared: nothing lost
+    if (all.some((k) => Math.abs(k - kl) < 1e-9)) {
+      // Rounded onto a ratio already compared: the one asked for is not drawn, so say so. A
+      // difference below 1e-6 (0.9999999 beside 1) is how a program writes that same ratio.
+      if (Math.abs(x - kl) >= 1e-6) {
+        say(`kl entry ${shown(part)} rounded to ${num(kl, 3)} (three decimals), which is already compared`);
+      }
+      continue;
+    }
     if (all.length >= MAX_KLS) {
       say(`kl: at most ${MAX_KLS} ratios are compared; ${shown(part)} and any after it left out`);
       break;
     }
-    if (kl !== Number(part)) say(`kl entry ${shown(part)} rounded to ${String(kl)} (three decimals)`);
+    if (kl !== x) say(`kl entry ${shown(part)} rounded to ${num(kl, 3)} (three decimals)`);
     s.custom.push(kl);
   }
   return s;
@@ -151,14 +176,16 @@ function start(engine, uPlot) {
   }));
 
   const state = settingsFromUrl(catalog);
-  if (state.notices.length) {
-    $('exp-notice-list').replaceChildren(...state.notices.map((m) => {
+  function showNotices(messages, title = ADDRESS_NOTICES) {
+    $('exp-notice-title').textContent = title;
+    $('exp-notice-list').replaceChildren(...messages.map((m) => {
       const li = document.createElement('li');
       li.textContent = m; // never HTML: the address is untrusted
       return li;
     }));
-    $('exp-notices').hidden = false;
+    $('exp-notices').hidden = messages.length === 0;
   }
+  showNotices(state.notices);
   $('exp-notices-close').addEventListener('click', () => {
     $('exp-notices').hidden = true;
     ui.input.focus(); // the notice's button is gone: on to the first control, not the page's body
@@ -262,21 +289,44 @@ function start(engine, uPlot) {
       changed(DEBOUNCE_MS.select);
     });
   }
-  const onAmplitude = (delay) => {
-    const v = Number(ui.amplitude.value);
-    if (!Number.isFinite(v) || ui.amplitude.value === '') {
-      // Left empty or not a number: show the amplitude the figures use rather than a blank.
-      if (delay === 0) ui.amplitude.value = String(state.amplitudeDeg);
-      return;
-    }
-    const clamped = Math.min(AMPLITUDE.max, Math.max(AMPLITUDE.min, v));
-    if (clamped !== v && delay === 0) ui.amplitude.value = String(clamped);
-    if (+clamped.toFixed(2) === state.amplitudeDeg) return;
-    state.amplitudeDeg = +clamped.toFixed(2);
-    changed(delay === 0 ? DEBOUNCE_MS.select : delay, { keepAmplitudeField: delay !== 0 });
+  const setAmplitude = (a, delay, opts) => {
+    if (a === state.amplitudeDeg) return;
+    state.amplitudeDeg = a;
+    changed(delay, opts);
   };
-  ui.amplitude.addEventListener('input', () => onAmplitude(DEBOUNCE_MS.number));
-  ui.amplitude.addEventListener('change', () => onAmplitude(0));
+  // While typing: a value in range counts at once (rounded as the model takes it); anything
+  // else waits for the field's change, which corrects it and says so.
+  let amplitudeKept = state.amplitudeDeg; // as last settled: what a field left unreadable goes back to
+  ui.amplitude.addEventListener('input', () => {
+    const v = parseDecimal(ui.amplitude.value);
+    if (v >= AMPLITUDE.min && v <= AMPLITUDE.max) setAmplitude(+v.toFixed(2), DEBOUNCE_MS.number, { keepAmplitudeField: true });
+  });
+  // Done typing: the field shows the amplitude in force, and a correction is named with the range
+  // (the field put back "abc", clamped 100 to 5 and showed 2.345 for 2.35, all without a word).
+  ui.amplitude.addEventListener('change', () => {
+    const text = ui.amplitude.value.trim();
+    const typed = (text.length > 40 ? text.slice(0, 40) + '…' : text).replace(/^-/, MINUS);
+    const v = parseDecimal(text);
+    const range = `${AMPLITUDE.min} to ${AMPLITUDE.max}°`;
+    let a, msg = null;
+    if (Number.isNaN(v)) {
+      // (Chromium's field reads "abc" and 1e999 alike as empty: its value is all there is to see.)
+      a = amplitudeKept;
+      msg = `Amplitude: not a number from ${range}; kept ${num(a, 2)}°.`;
+    } else if (v < AMPLITUDE.min || v > AMPLITUDE.max) {
+      a = v < AMPLITUDE.min ? AMPLITUDE.min : AMPLITUDE.max;
+      msg = `Amplitude ${typed}° is outside ${range}: set to ${a}°.`;
+    } else {
+      a = +v.toFixed(2);
+      if (a !== v) msg = `Amplitude ${typed}° rounded to ${a}° (${range}, to two decimals).`;
+    }
+    ui.amplitude.value = String(a); // as the model reads it ("010" shows as 10)
+    amplitudeKept = a;
+    if (msg) showNotices([msg], CORRECTED);
+    // A good value: an earlier correction is old news.
+    else if (!$('exp-notices').hidden && $('exp-notice-title').textContent === CORRECTED) showNotices([]);
+    setAmplitude(a, DEBOUNCE_MS.select);
+  });
   ui.preset.addEventListener('change', () => {
     state.preset = ui.preset.value === 'damped' ? 'damped' : 'paper';
     changed(DEBOUNCE_MS.select);
