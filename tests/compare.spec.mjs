@@ -264,6 +264,23 @@ test.describe('compare 2WS and 4WS', () => {
     await expect(page.getByTestId('steer')).toHaveValue('0');
     await expect(page.getByTestId('kl')).toHaveValue('-0.5');
     expect(await page.evaluate(() => window.fourws.bridge.params.mass_sprung_kg)).not.toBe(1300);
+    // A value outside its range is quoted as typed (1e-300 read "= 0", inside [0, …]).
+    await open(page, '?p.u_floor_m_s=1e-300');
+    await expect(box).toContainText('parameter u_floor_m_s = 1e-300 is outside its allowed range');
+  });
+
+  test('a steer the address cannot use says why: a preset steers, or the range needs wide=1', async ({ page }) => {
+    // Regressions: preset=saw&steer=3 dropped the steer without a word; steer=20 was "outside
+    // [−10, 10]" with no word of wide=1, which reaches it.
+    await open(page, '?preset=saw&steer=3');
+    await expect(page.getByTestId('url-messages')).toContainText('steer=3 is not used with preset=saw (the preset steers, to amp); ignored');
+    await open(page, '?steer=20&speed=50');
+    const box = page.getByTestId('url-messages');
+    await expect(box).toContainText('steer=20 is outside [−10, 10] ° (add wide=1 for [−68.75, 68.75] °); using 0');
+    await expect(box).toContainText('speed=50 is outside [0, 40] m/s (add wide=1 for [0, 60] m/s)');
+    await open(page, '?steer=20&wide=1');
+    await expect(page.getByTestId('url-messages')).toBeHidden();
+    await expect(page.getByTestId('steer')).toHaveValue('20');
   });
 
   test('a key given twice: the first counts, for every key alike, and the notice says so', async ({ page }) => {
@@ -478,6 +495,11 @@ test.describe('compare 2WS and 4WS', () => {
     expect(await params()).toEqual(before); // the simulation keeps the last valid set
     expect(page.url()).not.toContain('mass_sprung_kg');
     await page.screenshot({ path: testInfo.outputPath('params-panel.png') });
+    // Text that is not a number: named with the range and unit too (it said only "must be a number").
+    await mass.fill('');
+    await mass.pressSequentially('1e');
+    await mass.press('Enter');
+    await expect(msg).toContainText('parameter mass_sprung_kg must be a number in [50, 20000] kg');
 
     // A cross-field rule: the message sits by the field it names.
     await mass.fill('1160');

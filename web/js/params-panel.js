@@ -259,13 +259,12 @@ export class ParamsPanel {
       // A number input reports '' for text it cannot read; badInput tells "empty" from "not a number".
       const x = text === '' ? NaN : Number(text);
       const s = f.spec;
+      const range = '[' + s.min + ', ' + s.max + ']' + (s.unit && s.unit !== '-' ? ' ' + s.unit : '');
       let problem = '';
-      if (f.input.validity && f.input.validity.badInput) problem = 'parameter ' + f.name + ' must be a number';
-      else if (text === '') problem = 'parameter ' + f.name + ' is empty: give a number in [' + s.min + ', ' + s.max + ']';
-      else if (!Number.isFinite(x)) problem = 'parameter ' + f.name + ' must be a number';
-      else if (x < s.min || x > s.max) {
-        problem = 'parameter ' + f.name + ' = ' + text + ' is outside its allowed range [' + s.min + ', ' + s.max + ']' + (s.unit && s.unit !== '-' ? ' ' + s.unit : '');
-      }
+      if ((f.input.validity && f.input.validity.badInput) || (text !== '' && !Number.isFinite(x))) {
+        problem = 'parameter ' + f.name + ' must be a number in ' + range;
+      } else if (text === '') problem = 'parameter ' + f.name + ' is empty: give a number in ' + range;
+      else if (x < s.min || x > s.max) problem = 'parameter ' + f.name + ' = ' + text + ' is outside its allowed range ' + range;
       if (problem) bad.push([f.name, problem]);
       params[f.name] = x;
     }

@@ -82,7 +82,10 @@ export function parseQuery(search, ctx) {
       return undefined;
     }
     if (x < range.min || x > range.max) {
-      say(key + '=' + quote(raw) + ' is outside ' + rangeText(range.min, range.max, range.unit) + '; using ' + numText(fallback));
+      // Inside the wide range: say how to reach it.
+      const wide = !settings.wide && ctx.wideRanges && ctx.wideRanges[key];
+      const hint = wide && x >= wide.min && x <= wide.max ? ' (add wide=1 for ' + rangeText(wide.min, wide.max, wide.unit) + ')' : '';
+      say(key + '=' + quote(raw) + ' is outside ' + rangeText(range.min, range.max, range.unit) + hint + '; using ' + numText(fallback));
       return undefined;
     }
     if (range.step > 0) {
@@ -119,6 +122,11 @@ export function parseQuery(search, ctx) {
     const raw = q.get('preset');
     if (ctx.presets.includes(raw)) settings.preset = raw;
     else say('preset=' + quote(raw) + ' is not one of ' + ctx.presets.join(', ') + '; using ' + d.preset);
+  }
+  // Under a preset the preset steers: a steer in the address would be dropped without a word.
+  if (settings.preset && settings.preset !== 'manual' && settings.steer !== undefined) {
+    say('steer=' + quote(q.get('steer')) + ' is not used with preset=' + settings.preset + ' (the preset steers, to amp); ignored');
+    delete settings.steer;
   }
   // The predicted path: its mode (off, drag = while a slider moves, always) and horizon.
   if (q.has('predict')) {
@@ -197,7 +205,8 @@ export function parseQuery(search, ctx) {
         continue;
       }
       if (x < spec.min || x > spec.max) {
-        say(key + '=' + quote(raw) + ': parameter ' + name + ' = ' + numText(x) + ' is outside its allowed range ' +
+        // As typed: numText would show 1e-300 as 0, inside the range it is said to be outside.
+        say(key + '=' + quote(raw) + ': parameter ' + name + ' = ' + quote(raw.trim()) + ' is outside its allowed range ' +
           rangeText(spec.min, spec.max, spec.unit === '-' ? '' : spec.unit) + '; using the paper\'s ' + paper);
         continue;
       }

@@ -3,6 +3,16 @@
 
 use core::fmt;
 
+/// A rule between parameters (`Params::validate`), held by reference: with both texts in it
+/// [`Error`] grew, and every `Result` of the hot path with it (0.8 KB more wasm).
+#[derive(Debug, PartialEq, Eq)]
+pub struct ParamRule {
+    /// The condition, in words, up to its bound, e.g. "must not exceed hsg_m".
+    pub text: &'static str,
+    /// Why it holds, e.g. "else the pivot is below ground".
+    pub why: &'static str,
+}
+
 /// Everything that can go wrong in the core.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Error {
@@ -23,12 +33,10 @@ pub enum Error {
         name: &'static str,
         /// Offending value.
         value: f64,
-        /// The condition, in words, up to its bound (e.g. "must not exceed hsg_m").
-        rule: &'static str,
+        /// The condition and why it holds.
+        rule: &'static ParamRule,
         /// The bound's value.
         limit: f64,
-        /// Why the rule holds.
-        why: &'static str,
     },
     /// A non-numeric option has a value outside its list.
     BadOption {
@@ -92,8 +100,8 @@ impl Error {
             Error::ParamOutOfRange { name, value, min, max } => {
                 write!(f, "parameter {name} = {} is outside its allowed range [{}, {}]", num(value), num(min), num(max))
             }
-            Error::ParamConstraint { name, value, rule, limit, why } => {
-                write!(f, "parameter {name} = {} {rule} = {} ({why})", num(value), num(limit))
+            Error::ParamConstraint { name, value, rule, limit } => {
+                write!(f, "parameter {name} = {} {} = {} ({})", num(value), rule.text, num(limit), rule.why)
             }
             Error::BadOption { name, allowed } => write!(f, "option {name} must be one of: {allowed}"),
             Error::UnknownParameter => write!(f, "unknown parameter"),

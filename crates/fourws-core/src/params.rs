@@ -6,7 +6,7 @@
 //! page and the CLI read, and by-name access. Validation rejects a non-finite or out-of-range
 //! value with an [`Error`] naming the field, its value and the range.
 
-use crate::error::Error;
+use crate::error::{Error, ParamRule};
 use crate::math::sqrt;
 
 /// One numeric parameter in the schema: what the page builds its controls from.
@@ -320,18 +320,16 @@ impl Params {
             return Err(Error::ParamConstraint {
                 name: "k_roll_nm_per_rad",
                 value: self.k_roll_nm_per_rad,
-                rule: "must exceed mass_sprung_kg·gravity_m_s2·h_m",
+                rule: &ParamRule { text: "must exceed mass_sprung_kg·gravity_m_s2·h_m", why: "else the body falls over" },
                 limit: msgh,
-                why: "else the body falls over",
             });
         }
         if self.k_pitch_nm_per_rad <= msgh {
             return Err(Error::ParamConstraint {
                 name: "k_pitch_nm_per_rad",
                 value: self.k_pitch_nm_per_rad,
-                rule: "must exceed mass_sprung_kg·gravity_m_s2·h_m",
+                rule: &ParamRule { text: "must exceed mass_sprung_kg·gravity_m_s2·h_m", why: "else the body falls over" },
                 limit: msgh,
-                why: "else the body falls over",
             });
         }
         // Yaw and roll share Isxz: their inertia matrix must stay positive definite.
@@ -340,36 +338,32 @@ impl Params {
             return Err(Error::ParamConstraint {
                 name: "ixz_sprung_kgm2",
                 value: self.ixz_sprung_kgm2,
-                rule: "must be smaller in size than √(iz_kgm2·(ix_sprung_kgm2 + mass_sprung_kg·h_m²))",
+                rule: &ParamRule { text: "must be smaller in size than √(iz_kgm2·(ix_sprung_kgm2 + mass_sprung_kg·h_m²))", why: "else yaw and roll lose their inertia" },
                 limit: ixz_limit,
-                why: "else the yaw–roll inertia matrix is not positive definite",
             });
         }
         if self.standstill_friction_m_s >= self.standstill_blend_m_s {
             return Err(Error::ParamConstraint {
                 name: "standstill_friction_m_s",
                 value: self.standstill_friction_m_s,
-                rule: "must be below standstill_blend_m_s",
+                rule: &ParamRule { text: "must be below standstill_blend_m_s", why: "the friction band lies inside the blend band" },
                 limit: self.standstill_blend_m_s,
-                why: "the friction band lies inside the band where the paper model fades out",
             });
         }
         if self.h_m > self.hsg_m {
             return Err(Error::ParamConstraint {
                 name: "h_m",
                 value: self.h_m,
-                rule: "must not exceed hsg_m",
+                rule: &ParamRule { text: "must not exceed hsg_m", why: "else the pivot is below ground" },
                 limit: self.hsg_m,
-                why: "the roll and pitch pivot would be below ground",
             });
         }
         if self.hcg_m > self.hsg_m {
             return Err(Error::ParamConstraint {
                 name: "hcg_m",
                 value: self.hcg_m,
-                rule: "must not exceed hsg_m",
+                rule: &ParamRule { text: "must not exceed hsg_m", why: "the wheels sit below the body" },
                 limit: self.hsg_m,
-                why: "the unsprung masses sit below the body, so the whole car's centre of gravity cannot be above the body's",
             });
         }
         Ok(())

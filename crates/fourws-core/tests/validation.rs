@@ -153,7 +153,7 @@ fn cross_field_constraints() {
     p.h_m = 0.6;
     assert_eq!(
         p.validate().unwrap_err().to_string(),
-        "parameter h_m = 0.6 must not exceed hsg_m = 0.556 (the roll and pitch pivot would be below ground)"
+        "parameter h_m = 0.6 must not exceed hsg_m = 0.556 (else the pivot is below ground)"
     );
     // Just inside each constraint is fine.
     let mut p = Params::paper();
