@@ -350,6 +350,17 @@ test.describe('compare 2WS and 4WS', () => {
     await expect(page.getByTestId('export-scenario-csv')).toBeEnabled();
   });
 
+  test('without workers both CSVs are made on the page', async ({ page }) => {
+    await page.addInitScript(() => { window.Worker = undefined; });
+    await open(page, '?preset=saw');
+    await page.getByTestId('export-menu').click();
+    await page.getByTestId('scenario-duration').fill('2');
+    const scenario = await downloadOf(page, 'export-scenario-csv');
+    expect(scenario.bytes.toString('utf8').trimEnd().split('\n').length, 'a header and 201 rows').toBe(202);
+    const run = await downloadOf(page, 'export-csv');
+    expect(run.bytes.toString('utf8').split('\n')[0]).toMatch(/^vehicle,t_s,/);
+  });
+
   test('a scenario the model stops is reported from the worker, not downloaded', async ({ page }) => {
     // The live car spins at once here and pauses itself: no openPage (it waits to see it play).
     await page.goto('./?steer=68.75&speed=60&wide=1&kl=1');
