@@ -10,6 +10,23 @@ use fourws_core::scenario::{AMPLITUDE_MAX_DEG, TABLE_CAPACITY};
 use fourws_core::{KlTable, SteerTable};
 
 /// An I/O error in words, without the "(os error N)" tail.
+/// The text of an input file; `-` reads standard input, for a table or parameters made by
+/// another program (once a run: a second `-` is refused, as there is only one stream).
+pub fn read_input(path: &str) -> Result<String, String> {
+    use std::io::Read as _;
+    use std::sync::atomic::{AtomicBool, Ordering};
+    static STDIN_TAKEN: AtomicBool = AtomicBool::new(false);
+    if path != "-" {
+        return std::fs::read_to_string(path).map_err(|e| io_reason(&e));
+    }
+    if STDIN_TAKEN.swap(true, Ordering::Relaxed) {
+        return Err("standard input is already read by another option: only one input can be -".into());
+    }
+    let mut text = String::new();
+    std::io::stdin().read_to_string(&mut text).map_err(|e| io_reason(&e))?;
+    Ok(text)
+}
+
 pub fn io_reason(e: &std::io::Error) -> String {
     use std::io::ErrorKind::*;
     match e.kind() {
@@ -43,7 +60,7 @@ fn read_rows(
     capacity: usize,
 ) -> Result<Vec<(f64, f64)>, Failure> {
     let err = |m: String| usage(format!("{flag} {path}: {m}"));
-    let text = std::fs::read_to_string(path).map_err(|e| err(io_reason(&e)))?;
+    let text = read_input(path).map_err(err)?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(&text); // byte-order mark of some editors
     let mut rows: Vec<(f64, f64)> = Vec::new();
     let mut seen_line = false;

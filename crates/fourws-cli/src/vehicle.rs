@@ -100,7 +100,7 @@ pub fn flags() -> Vec<Flag> {
         Flag::new(GROUP, "--preset", "NAME", "base parameter set: paper = Table 1 of the paper, no suspension damping; damped = the same car with roll and pitch damping at ζ ≈ 0.3 (MODEL.md §9)")
             .allowed(format!("one of {}", preset_names()))
             .default("paper"),
-        Flag::new(GROUP, "--params", "FILE.json", "parameters from a JSON object as `fourws params` prints it; keys left out keep the preset's value, unknown keys are an error")
+        Flag::new(GROUP, "--params", "FILE.json", "parameters from a JSON object as `fourws params` prints it (- reads standard input); keys left out keep the preset's value, unknown keys are an error")
             .allowed("a JSON file"),
         Flag::new(GROUP, "--set", "NAME=VALUE", "set one parameter (any field `fourws params` prints, e.g. --set mass_sprung_kg=1300); repeatable, applied after --params")
             .allowed("NAME=VALUE with NAME a parameter field")
@@ -264,7 +264,7 @@ fn suggest(name: &str) -> String {
 /// else on the command line is applied.
 pub fn read_params_file(path: &str, base: Params) -> Result<Params, Failure> {
     let err = |m: String| usage(format!("--params {path}: {m}"));
-    let text = std::fs::read_to_string(path).map_err(|e| err(crate::tables::io_reason(&e)))?;
+    let text = crate::tables::read_input(path).map_err(err)?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(&text); // byte-order mark of some editors
     if text.trim().is_empty() {
         return Err(err("the file is empty: expected a JSON object of parameters (as `fourws params` prints)".into()));

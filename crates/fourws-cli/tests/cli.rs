@@ -1135,3 +1135,40 @@ fn on_a_terminal_the_progress_line_is_rewritten_and_cleared_and_kept_off_rows_on
     assert!(!screen.contains("progress"), "{screen:?}");
     assert_eq!(screen.lines().count(), 1 + 21);
 }
+
+/// Runs `fourws ARGS` with `input` on its standard input.
+fn with_stdin(args: &[&str], input: &str) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_fourws"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    child.stdin.take().expect("stdin").write_all(input.as_bytes()).expect("stdin written");
+    child.wait_with_output().expect("the binary ends")
+}
+
+#[test]
+fn dash_reads_a_table_or_parameters_from_standard_input_once() {
+    // For a table or a car made by another program: `gen | fourws simulate --table -`.
+    let table = "t_s,steer_deg\n0,0\n1,2\n";
+    let file = scratch("stdin-table.csv", table);
+    let args = ["simulate", "--input", "table", "--duration", "2", "--every", "100"];
+    let mut from_file = args.to_vec();
+    from_file.extend(["--table", path_str(&file)]);
+    let mut from_stdin = args.to_vec();
+    from_stdin.extend(["--table", "-"]);
+    let o = with_stdin(&from_stdin, table);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o), ok(&from_file));
+    // `fourws params` piped back in: the same car.
+    let params = ok(&["params", "--set", "mass_sprung_kg=1300"]);
+    let o = with_stdin(&["simulate", "--params", "-", "--duration", "1"], &params);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o), ok(&["simulate", "--set", "mass_sprung_kg=1300", "--duration", "1"]));
+    // Two inputs cannot share the one stream.
+    let o = with_stdin(&["simulate", "--input", "table", "--table", "-", "--params", "-"], "{}");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("standard input is already read by another option: only one input can be -"), "{}", stderr(&o));
+}

@@ -81,7 +81,7 @@ pub fn flags() -> Vec<Flag> {
         );
     }
     f.push(
-        Flag::new(S, "--table", "FILE.csv", "steering table for --input table (implied by it): lines t_s,steer_deg, piecewise-linear, held constant before the first and after the last point; optional header line, # comments")
+        Flag::new(S, "--table", "FILE.csv", "steering table for --input table (implied by it): lines t_s,steer_deg, piecewise-linear, held constant before the first and after the last point; optional header line, # comments; - reads standard input")
             .allowed(format!("a CSV file of 1 to {} points, t_s ≥ 0 strictly increasing", fourws_core::scenario::TABLE_CAPACITY)),
     );
     f.push(
@@ -90,7 +90,7 @@ pub fn flags() -> Vec<Flag> {
             .default("0"),
     );
     f.push(
-        Flag::new(R, "--kl-schedule", "SPEC", "Kl as a function of the current speed u instead of a constant: zero_sideslip = Kl0(u) of MODEL.md §8(d), which zeroes the linear model's steady sideslip, held within [−1, 1] (below about 6 m/s the paper car's Kl0 lies past −1: a warning says so); or a CSV file of speed_m_s,kl lines (linear, clamped at the ends)")
+        Flag::new(R, "--kl-schedule", "SPEC", "Kl as a function of the current speed u instead of a constant: zero_sideslip = Kl0(u) of MODEL.md §8(d), which zeroes the linear model's steady sideslip, held within [−1, 1] (below about 6 m/s the paper car's Kl0 lies past −1: a warning says so); or a CSV file of speed_m_s,kl lines (linear, clamped at the ends; - reads standard input)")
             .allowed(format!("zero_sideslip or a CSV file of 1 to {} points", fourws_core::inputs::KL_TABLE_CAPACITY)),
     );
     f.push(
