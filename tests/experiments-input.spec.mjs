@@ -10,6 +10,16 @@ async function waitReady(page, watch) {
   watch.expectClean('the experiments page');
 }
 
+/** Opens the page at `query`, ready, and returns its watch and its notice box, which must show. */
+async function openWithNotices(page, baseURL, query) {
+  const watch = await watchPage(page, baseURL);
+  await page.goto('./experiments.html' + query);
+  await waitReady(page, watch);
+  const box = page.getByTestId('exp-url-messages');
+  await expect(box).toBeVisible();
+  return { watch, box };
+}
+
 const job = (page) => page.evaluate(() => window.fourwsExperiments.job);
 const urlAmp = (page) => page.evaluate(() => new URLSearchParams(location.search).get('amp'));
 
@@ -60,11 +70,7 @@ test('the amplitude field shows the amplitude in force and says what it correcte
 
 test('the address: a key given twice and a key the page does not know are named', async ({ page, baseURL }) => {
   // Regression: ?kl=0.1&kl=0.2, speed=10&speed=30 and foo=1 were each ignored without a word.
-  const watch = await watchPage(page, baseURL);
-  await page.goto('./experiments.html?kl=0.1&kl=0.2&speed=10&speed=30&speed=40&foo=1&input=saw');
-  await waitReady(page, watch);
-  const box = page.getByTestId('exp-url-messages');
-  await expect(box).toBeVisible();
+  const { watch, box } = await openWithNotices(page, baseURL, '?kl=0.1&kl=0.2&speed=10&speed=30&speed=40&foo=1&input=saw');
   await expect(box).toContainText('Some settings in the address could not be used:');
   await expect(box).toContainText('kl is given 2 times; using the first ("0.1")');
   await expect(box).toContainText('speed is given 3 times; using the first ("10")');
@@ -76,11 +82,7 @@ test('the address: a key given twice and a key the page does not know are named'
 
 test('the address: a rounded amplitude and a ratio rounded onto one already compared are named', async ({ page, baseURL }) => {
   // Regression: amp=0.104 became 0.1° and kl=0.0001, kl=0.3004 vanished into 0 and +0.3, silently.
-  const watch = await watchPage(page, baseURL);
-  await page.goto('./experiments.html?amp=0.104&kl=0.0001,0.3004,-0.2004,-0.2');
-  await waitReady(page, watch);
-  const box = page.getByTestId('exp-url-messages');
-  await expect(box).toBeVisible();
+  const { watch, box } = await openWithNotices(page, baseURL, '?amp=0.104&kl=0.0001,0.3004,-0.2004,-0.2');
   for (const said of ['amp="0.104" rounded to 0.1° (amplitudes from 0.1 to 5° are kept to two decimals)',
     'kl entry "0.0001" rounded to 0 (three decimals), which is already compared',
     'kl entry "0.3004" rounded to 0.3 (three decimals), which is already compared',
@@ -94,11 +96,7 @@ test('the address: a rounded amplitude and a ratio rounded onto one already comp
 
 test('the address: hex, binary and octal are not numbers; the page\'s own minus sign is', async ({ page, baseURL }) => {
   // Regression: Number() read speed=0x1e as 30 m/s, and kl=−0.5 (as the page prints it) was refused.
-  const watch = await watchPage(page, baseURL);
-  await page.goto('./experiments.html?speed=0x1e&amp=0b11&kl=0o1,−0.5,0x1');
-  await waitReady(page, watch);
-  const box = page.getByTestId('exp-url-messages');
-  await expect(box).toBeVisible();
+  const { watch, box } = await openWithNotices(page, baseURL, '?speed=0x1e&amp=0b11&kl=0o1,−0.5,0x1');
   for (const said of ['speed="0x1e" is not a number from 5 to 40 m/s; using 20', 'amp="0b11" is not a number from 0.1 to 5°; using 2',
     'kl entry "0o1" is not a ratio from −1 to 1; left out', 'kl entry "0x1" is not a ratio from −1 to 1; left out']) {
     await expect(box).toContainText(said);

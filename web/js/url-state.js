@@ -21,6 +21,13 @@ function quote(raw) {
   return s.length > SHOW_MAX ? s.slice(0, SHOW_MAX - 1) + '…' : s;
 }
 
+/** How many times each key is in the query `q` (URLSearchParams), in the order first given. */
+export function keyCounts(q) {
+  const counts = new Map();
+  for (const [key] of q) counts.set(key, (counts.get(key) || 0) + 1);
+  return counts;
+}
+
 /**
  * A number as people write it in an address: plain decimals, "-" or the page's own "−" before
  * them. Not Number()'s extras ("0x14" is 20 to it, "0b1" 1, "" 0): NaN for those.
@@ -66,9 +73,7 @@ export function parseQuery(search, ctx) {
   const d = ctx.defaults;
   const say = (text) => messages.push('URL: ' + text);
   // A key given twice: the first counts, for every key alike, and the address says so.
-  const counts = new Map();
-  for (const [key] of q) counts.set(key, (counts.get(key) || 0) + 1);
-  for (const [key, n] of counts) {
+  for (const [key, n] of keyCounts(q)) {
     // An empty setting ("&&", "=1"): said once, below, not as a key given twice.
     if (n > 1 && key !== '') say(quote(key) + ' is given ' + n + ' times; using the first (' + quote(q.get(key)) + ')');
   }

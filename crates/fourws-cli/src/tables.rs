@@ -9,7 +9,6 @@ use fourws_core::inputs::{KL_MAX, KL_TABLE_CAPACITY, SPEED_MAX_M_S};
 use fourws_core::scenario::{AMPLITUDE_MAX_DEG, TABLE_CAPACITY};
 use fourws_core::{KlTable, SteerTable};
 
-/// An I/O error in words, without the "(os error N)" tail.
 /// The text of an input file; `-` reads standard input, for a table or parameters made by
 /// another program (once a run: a second `-` is refused, as there is only one stream).
 pub fn read_input(path: &str) -> Result<String, String> {
@@ -27,6 +26,7 @@ pub fn read_input(path: &str) -> Result<String, String> {
     Ok(text)
 }
 
+/// An I/O error in words, without the "(os error N)" tail.
 pub fn io_reason(e: &std::io::Error) -> String {
     use std::io::ErrorKind::*;
     match e.kind() {

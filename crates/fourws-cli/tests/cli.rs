@@ -1070,14 +1070,7 @@ fn tables_track_mode_and_dopri5() {
 
 #[test]
 fn stdin_is_not_read_and_options_accept_equals() {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_fourws"))
-        .args(["simulate", "--duration=0.01", "--t0=0", "--kl=-0.3"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .unwrap();
-    child.stdin.take().unwrap().write_all(b"ignored").ok();
-    let o = child.wait_with_output().unwrap();
+    let o = with_stdin(&["simulate", "--duration=0.01", "--t0=0", "--kl=-0.3"], "ignored");
     assert!(o.status.success());
     let t = Table::parse(&stdout(&o));
     assert_eq!(t.rows.len(), 11);
@@ -1145,7 +1138,8 @@ fn with_stdin(args: &[&str], input: &str) -> Output {
         .stderr(Stdio::piped())
         .spawn()
         .expect("the binary runs");
-    child.stdin.take().expect("stdin").write_all(input.as_bytes()).expect("stdin written");
+    // A run that does not read its stdin may end first and close the pipe: that is no failure.
+    child.stdin.take().expect("stdin").write_all(input.as_bytes()).ok();
     child.wait_with_output().expect("the binary ends")
 }
 

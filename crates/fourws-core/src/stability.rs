@@ -117,8 +117,7 @@ impl Linearised {
         let flow_t = power_log(&factor, n);
         let flow_2t = Scaled::normalised(mul(&flow_t.matrix, &flow_t.matrix), 2.0 * flow_t.ln_scale);
         // The Frobenius norm, not the row-sum norm: it holds still over an undamped rotation.
-        let ln_frobenius = |m: &Scaled| m.ln_scale + 0.5 * ln(m.matrix.iter().flatten().map(|x| x * x).sum::<f64>());
-        let rate = (ln_frobenius(&flow_2t) - ln_frobenius(&flow_t)) / T_S;
+        let rate = (flow_2t.ln_frobenius() - flow_t.ln_frobenius()) / T_S;
         if rate.is_nan() { f64::INFINITY } else { rate }
     }
 
@@ -190,6 +189,11 @@ impl Scaled {
     /// ln of the (max-row-sum) norm of the value.
     fn ln_norm(&self) -> f64 {
         self.ln_scale + ln(norm(&self.matrix))
+    }
+
+    /// ln of the Frobenius norm of the value.
+    fn ln_frobenius(&self) -> f64 {
+        self.ln_scale + 0.5 * ln(self.matrix.iter().flatten().map(|x| x * x).sum::<f64>())
     }
 }
 

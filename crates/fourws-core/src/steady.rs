@@ -48,7 +48,9 @@ pub struct SteadyState {
     /// How fast a disturbance of the turn grows, 1/s (the largest real part of the linearised
     /// model's eigenvalues, [`Linearised::growth_rate_per_s`](crate::stability::Linearised::growth_rate_per_s)):
     /// negative when the car settles into it, about 0 for the paper car's undamped roll and
-    /// pitch, positive for an unstable equilibrium, which no run reaches. Typ. −5 to 0.
+    /// pitch and for the held speed (a mode that neither grows nor decays), positive for an
+    /// unstable equilibrium, which no run reaches. Typ. −1e-3 to 0 for the presets' turns, 0.4
+    /// to 0.8 for a rear-weak car past its critical speed.
     pub growth_rate_per_s: f64,
 }
 

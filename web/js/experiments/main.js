@@ -10,7 +10,7 @@ import { Engine } from './engine.js';
 import { boot } from '../boot.js';
 import { FigureView } from './figures.js';
 // parseDecimal: plain decimals only (Number() took speed=0x14 as 20 m/s without a word).
-import { beforeAddressRead, parseNumber as parseDecimal } from '../url-state.js';
+import { beforeAddressRead, keyCounts, parseNumber as parseDecimal } from '../url-state.js';
 import { acceptDecimalComma } from '../decimal-comma.js';
 import { rememberSettings, linkWithSettings } from '../page-links.js';
 
@@ -76,9 +76,7 @@ function settingsFromUrl(catalog) {
   const shown = (raw) => '"' + (raw.length > 40 ? raw.slice(0, 40) + '…' : raw) + '"';
   // A key given twice: the first counts (URLSearchParams.get), and the notice says so, as the
   // live page's does; a key the page does not know is named rather than dropped unseen.
-  const counts = new Map();
-  for (const [key] of q) counts.set(key, (counts.get(key) || 0) + 1);
-  for (const [key, n] of counts) {
+  for (const [key, n] of keyCounts(q)) {
     if (!SETTINGS.includes(key)) say(`${shown(key)} is not a setting of this page (its settings: ${SETTINGS.join(', ')}); ignored`);
     else if (n > 1) say(`${key} is given ${n} times; using the first (${shown(q.get(key))})`);
   }

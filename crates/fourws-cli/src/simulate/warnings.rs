@@ -109,13 +109,12 @@ impl Watch {
             ));
         }
         if let Some((t, u, kl0)) = self.kl0_clamped {
+            let held = crate::numfmt::sig(KL_MAX.copysign(kl0), 1);
             w.push(format!(
-                "the zero_sideslip schedule's Kl0 lay past {} (Kl0 = {} at u = {} m/s, t = {} s) and Kl was held at {}: where it is held, even the linear model's steady sideslip is not zero",
-                crate::numfmt::sig(KL_MAX.copysign(kl0), 1),
+                "the zero_sideslip schedule's Kl0 lay past {held} (Kl0 = {} at u = {} m/s, t = {} s) and Kl was held at {held}: where it is held, even the linear model's steady sideslip is not zero",
                 crate::numfmt::sig(kl0, 3),
                 crate::numfmt::sig(u, 3),
                 time(t),
-                crate::numfmt::sig(KL_MAX.copysign(kl0), 1)
             ));
         }
         if let Some((t, what, angle)) = self.tilted {
