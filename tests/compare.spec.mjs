@@ -338,6 +338,10 @@ test.describe('compare 2WS and 4WS', () => {
     const downloaded = page.waitForEvent('download', { timeout: 90_000 });
     await page.getByTestId('export-scenario-csv').click();
     await expect(page.getByTestId('scenario-msg')).toHaveText('Running the scenario: 60,001 rows…');
+    // Work under way, in the muted text colour, not in the error colour of a refused setting.
+    const colours = await page.evaluate(() => [getComputedStyle(document.querySelector('#scenario-msg')).color,
+      getComputedStyle(document.querySelector('#scenario-duration').closest('.menu-section').querySelector('.muted')).color]);
+    expect(colours[0]).toBe(colours[1]);
     await expect(page.getByTestId('export-scenario-csv')).toBeDisabled();
     const dl = await downloaded;
     const gap = await page.evaluate(() => { cancelAnimationFrame(window.__raf); return window.__gap; });
@@ -372,6 +376,7 @@ test.describe('compare 2WS and 4WS', () => {
     page.on('download', () => downloads++);
     await page.getByTestId('export-scenario-csv').click();
     await expect(page.getByTestId('scenario-msg')).toContainText('The model refused the scenario: ', { timeout: 60_000 });
+    await expect(page.getByTestId('scenario-msg'), 'a refusal in the error colour').not.toHaveClass(/is-busy/);
     await expect(page.getByTestId('scenario-msg')).toContainText('non-finite');
     await expect(page.getByTestId('export-scenario-csv')).toBeEnabled();
     expect(downloads).toBe(0);

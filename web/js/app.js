@@ -850,6 +850,7 @@ function start(bridge) {
     const started = performance.now();
     // Said once (the message is a live region); the seconds go beside the button, unannounced.
     msg.textContent = 'Running the scenario: ' + rows.toLocaleString('en-GB') + ' rows…';
+    msg.classList.add('is-busy');
     const clock = $('scenario-progress');
     const tick = setInterval(() => { clock.textContent = Math.floor((performance.now() - started) / 1000) + ' s'; }, 1000);
     button.disabled = true;
@@ -857,6 +858,7 @@ function start(bridge) {
       clearInterval(tick);
       button.disabled = false;
       msg.textContent = '';
+      msg.classList.remove('is-busy');
       clock.textContent = '';
     };
     csvJobStart(id, (m, done) => {
