@@ -6,8 +6,12 @@
 
 use crate::failure::{usage, Failure};
 use fourws_core::inputs::{KL_MAX, KL_TABLE_CAPACITY, SPEED_MAX_M_S};
-use fourws_core::scenario::{AMPLITUDE_MAX_DEG, TABLE_CAPACITY};
+use fourws_core::scenario::AMPLITUDE_MAX_DEG;
 use fourws_core::{KlTable, SteerTable};
+
+/// Most points a `--table` may hold: 1000 s of a trace logged at 1 kHz. The core has no limit
+/// (it borrows the points); this one bounds what a wrong file can make the run hold.
+pub const STEER_TABLE_POINTS_MAX: usize = 1_000_000;
 
 /// The text of an input file; `-` reads standard input, for a table or parameters made by
 /// another program (once a run: a second `-` is refused, as there is only one stream).
@@ -128,8 +132,9 @@ fn read_rows(
     Ok(rows)
 }
 
-/// `--table FILE.csv`: the steering table of the `table` scenario.
-pub fn steer_table(path: &str) -> Result<SteerTable, Failure> {
+/// `--table FILE.csv`: the steering table of the `table` scenario. Its points live until the
+/// process ends (a run reads one table and uses it to the last step), so the table is `'static`.
+pub fn steer_table(path: &str) -> Result<SteerTable<'static>, Failure> {
     let cols = [
         Column {
             name: "t_s",
@@ -142,8 +147,8 @@ pub fn steer_table(path: &str) -> Result<SteerTable, Failure> {
             max: AMPLITUDE_MAX_DEG,
         },
     ];
-    let rows = read_rows("--table", path, cols, TABLE_CAPACITY)?;
-    SteerTable::new(&rows).map_err(|e| usage(format!("--table {path}: {e}")))
+    let rows: &'static [(f64, f64)] = read_rows("--table", path, cols, STEER_TABLE_POINTS_MAX)?.leak();
+    SteerTable::new(rows).map_err(|e| usage(format!("--table {path}: {e}")))
 }
 
 /// `--kl-schedule FILE.csv`: a Kl(u) table.

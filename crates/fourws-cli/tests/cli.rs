@@ -1002,6 +1002,43 @@ fn standstill_start_drives_off_forwards() {
 }
 
 #[test]
+fn a_steering_trace_logged_at_1_khz_replays_the_manoeuvre_it_records() {
+    // 6 s of the sine input written out point by point, as a logger would: 6001 points.
+    let mut trace = String::from("t_s,steer_deg\n");
+    for i in 0..=6000 {
+        let t = i as f64 * 1e-3;
+        let d = if t <= 0.5 { 0.0 } else { 2.0 * (std::f64::consts::PI * (t - 0.5)).sin() };
+        trace.push_str(&format!("{t:?},{d:?}\n"));
+    }
+    let file = scratch("trace-1khz.csv", &trace);
+    let common = ["--duration", "6", "--every", "100", "--speed", "20", "--kl", "-0.3"];
+    let mut replayed = vec!["--table", path_str(&file)];
+    replayed.extend(common);
+    let mut shape = vec!["--input", "sine", "--frequency", "0.5"];
+    shape.extend(common);
+    let (a, b) = (simulate(&replayed), simulate(&shape));
+    let peak = b.col("r").iter().fold(0.0f64, |m, r| m.max(r.abs()));
+    assert!(peak > 0.05, "the sine turns the car: peak r {peak}");
+    for col in ["r", "ay", "v"] {
+        let worst = a.col(col).iter().zip(b.col(col)).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+        let scale = b.col(col).iter().fold(0.0f64, |m, y| m.max(y.abs()));
+        // Linear interpolation at 1 ms misses a 0.5 Hz sine by A·(ω·dt)²/8, about 1e-6 of A.
+        assert!(worst < 1e-5 * scale, "{col}: replay differs by {worst} (scale {scale})");
+    }
+    // The bound is on points, named with the option and line.
+    let mut huge = String::with_capacity(20_000_000);
+    for i in 0..=1_000_000u32 {
+        huge.push_str(&format!("{i},0\n"));
+    }
+    let file = scratch("trace-too-long.csv", &huge);
+    assert_usage_error(
+        &["simulate", "--table", path_str(&file)],
+        "line 1000001: more than 1000000 points",
+    );
+    std::fs::remove_file(file).expect("scratch file removed");
+}
+
+#[test]
 fn tables_track_mode_and_dopri5() {
     let steer = scratch(
         "steer.csv",

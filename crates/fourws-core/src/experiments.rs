@@ -93,7 +93,7 @@ pub struct Input {
 
 impl Input {
     /// The steering scenario: MODEL.md §6 defaults with A = [`AMPLITUDE_DEG`].
-    pub fn scenario(&self) -> Scenario {
+    pub fn scenario(&self) -> Scenario<'static> {
         Scenario::new(self.kind).with_amplitude_deg(AMPLITUDE_DEG)
     }
 

@@ -43,8 +43,8 @@ pub enum Longitudinal {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct KlTable {
     len: usize,
-    speed_m_s: [f64; KL_TABLE_CAPACITY],
-    kl: [f64; KL_TABLE_CAPACITY],
+    /// (speed m/s, Kl).
+    points: [(f64, f64); KL_TABLE_CAPACITY],
 }
 
 impl KlTable {
@@ -54,47 +54,45 @@ impl KlTable {
         if points.is_empty() || points.len() > KL_TABLE_CAPACITY {
             return Err(Error::BadTable { name: "kl_table", reason: "needs 1 to 16 (speed, Kl) points" });
         }
-        let mut t = KlTable { len: points.len(), speed_m_s: [0.0; KL_TABLE_CAPACITY], kl: [0.0; KL_TABLE_CAPACITY] };
+        let mut t = KlTable { len: points.len(), points: [(0.0, 0.0); KL_TABLE_CAPACITY] };
         for (i, &(u, k)) in points.iter().enumerate() {
             check_input("kl_table speed", u, 0.0, SPEED_MAX_M_S)?;
             check_input("kl_table Kl", k, -KL_MAX, KL_MAX)?;
-            if i > 0 && u <= t.speed_m_s[i - 1] {
+            if i > 0 && u <= points[i - 1].0 {
                 return Err(Error::BadTable { name: "kl_table", reason: "speeds must increase strictly" });
             }
-            t.speed_m_s[i] = u;
-            t.kl[i] = k;
+            t.points[i] = (u, k);
         }
         Ok(t)
     }
 
     /// The points as (speed, Kl).
     pub fn points(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
-        (0..self.len).map(|i| (self.speed_m_s[i], self.kl[i]))
+        self.points[..self.len].iter().copied()
     }
 
     /// Kl at speed `u_m_s`.
     pub fn at(&self, u_m_s: f64) -> f64 {
-        interpolate(&self.speed_m_s[..self.len], &self.kl[..self.len], u_m_s)
+        interpolate(&self.points[..self.len], u_m_s)
     }
 }
 
-/// Piecewise-linear interpolation, clamped at both ends. `xs` strictly increasing, non-empty.
-pub(crate) fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
-    let n = xs.len();
-    // NaN must not walk off the end of the table.
-    if x.is_nan() || x <= xs[0] {
-        return ys[0];
+/// Piecewise-linear interpolation of (x, y) points, clamped at both ends. x strictly
+/// increasing, at least one point.
+pub(crate) fn interpolate(points: &[(f64, f64)], x: f64) -> f64 {
+    let (first, last) = (points[0], points[points.len() - 1]);
+    // NaN must not reach the search.
+    if x.is_nan() || x <= first.0 {
+        return first.1;
     }
-    if x >= xs[n - 1] {
-        return ys[n - 1];
+    if x >= last.0 {
+        return last.1;
     }
-    // Tables are short (≤ 64 points): a linear scan beats a binary search here.
-    let mut i = 1;
-    while xs[i] < x {
-        i += 1;
-    }
-    let w = (x - xs[i - 1]) / (xs[i] - xs[i - 1]);
-    ys[i - 1] + w * (ys[i] - ys[i - 1])
+    // Binary: a measured steering trace can hold thousands of points. Here 1 ≤ i ≤ n − 1.
+    let i = points.partition_point(|&(xi, _)| xi < x);
+    let ((x0, y0), (x1, y1)) = (points[i - 1], points[i]);
+    let w = (x - x0) / (x1 - x0);
+    y0 + w * (y1 - y0)
 }
 
 /// The rear-steer law.

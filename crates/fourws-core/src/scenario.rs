@@ -13,8 +13,6 @@ use crate::error::{check_input, Error};
 use crate::inputs::{interpolate, Inputs, STEER_MAX_RAD};
 use crate::math::{sin, PI};
 
-/// Capacity of a steering table.
-pub const TABLE_CAPACITY: usize = 64;
 /// Largest |A| accepted, degrees (the road-wheel limit).
 pub const AMPLITUDE_MAX_DEG: f64 = STEER_MAX_RAD * 180.0 / PI;
 
@@ -92,50 +90,49 @@ impl ScenarioKind {
     }
 }
 
-/// A piecewise-linear steering table: (t s, δf degrees), times strictly increasing.
+/// A piecewise-linear steering table: (t s, δf degrees) points, times strictly increasing,
+/// borrowed rather than copied (a measured trace can hold many thousands of points, and a
+/// no_std core has no allocator to own them).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SteerTable {
-    len: usize,
-    t_s: [f64; TABLE_CAPACITY],
-    steer_deg: [f64; TABLE_CAPACITY],
+pub struct SteerTable<'a> {
+    points: &'a [(f64, f64)],
 }
 
-impl SteerTable {
-    /// Builds a table from 1 to 64 points (t ≥ 0 strictly increasing, |δf| within the steer limit).
-    pub fn new(points: &[(f64, f64)]) -> Result<SteerTable, Error> {
-        if points.is_empty() || points.len() > TABLE_CAPACITY {
-            return Err(Error::BadTable { name: "steer table", reason: "needs 1 to 64 (t, steer_deg) points" });
+impl<'a> SteerTable<'a> {
+    /// Checks at least one point (t ≥ 0 strictly increasing, |δf| within the steer limit).
+    pub fn new(points: &'a [(f64, f64)]) -> Result<SteerTable<'a>, Error> {
+        if points.is_empty() {
+            return Err(Error::BadTable { name: "steer table", reason: "needs at least one (t, steer_deg) point" });
         }
-        let mut t = SteerTable { len: points.len(), t_s: [0.0; TABLE_CAPACITY], steer_deg: [0.0; TABLE_CAPACITY] };
         for (i, &(ti, di)) in points.iter().enumerate() {
             check_input("steer table t_s", ti, 0.0, 1.0e6)?;
             check_input("steer table steer_deg", di, -AMPLITUDE_MAX_DEG, AMPLITUDE_MAX_DEG)?;
-            if i > 0 && ti <= t.t_s[i - 1] {
+            if i > 0 && ti <= points[i - 1].0 {
                 return Err(Error::BadTable { name: "steer table", reason: "times must increase strictly" });
             }
-            t.t_s[i] = ti;
-            t.steer_deg[i] = di;
         }
-        Ok(t)
+        Ok(SteerTable { points })
     }
 
     /// The points as (t s, δf degrees).
-    pub fn points(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
-        (0..self.len).map(|i| (self.t_s[i], self.steer_deg[i]))
+    pub fn points(&self) -> &'a [(f64, f64)] {
+        self.points
     }
 
     fn at_deg(&self, t: f64) -> f64 {
-        interpolate(&self.t_s[..self.len], &self.steer_deg[..self.len], t)
+        interpolate(self.points, t)
     }
 
     fn next_kink_after(&self, t: f64) -> Option<f64> {
-        self.t_s[..self.len].iter().copied().find(|&k| k > t)
+        let i = self.points.partition_point(|&(k, _)| k <= t);
+        // The filter keeps a NaN `t` from reading as "before the first point".
+        self.points.get(i).map(|&(k, _)| k).filter(|&k| k > t)
     }
 }
 
 /// A steering scenario: a shape and its settings (MODEL.md §6 defaults).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Scenario {
+pub struct Scenario<'a> {
     /// Shape.
     pub kind: ScenarioKind,
     /// Amplitude A, degrees (front road-wheel angle). Default 2.
@@ -149,23 +146,23 @@ pub struct Scenario {
     /// Frequency f (`sine`), Hz. Default 0.5.
     pub frequency_hz: f64,
     /// The table (`table` only).
-    pub table: Option<SteerTable>,
+    pub table: Option<SteerTable<'a>>,
 }
 
-impl Scenario {
+impl<'a> Scenario<'a> {
     /// The shape `kind` with the MODEL.md §6 defaults.
-    pub fn new(kind: ScenarioKind) -> Scenario {
+    pub fn new(kind: ScenarioKind) -> Scenario<'a> {
         Scenario { kind, amplitude_deg: 2.0, t0_s: 0.5, ramp_s: 1.0, period_s: 2.0, frequency_hz: 0.5, table: None }
     }
 
     /// The same scenario with amplitude `a_deg`.
-    pub fn with_amplitude_deg(mut self, a_deg: f64) -> Scenario {
+    pub fn with_amplitude_deg(mut self, a_deg: f64) -> Scenario<'a> {
         self.amplitude_deg = a_deg;
         self
     }
 
     /// A table scenario.
-    pub fn from_table(table: SteerTable) -> Scenario {
+    pub fn from_table(table: SteerTable<'a>) -> Scenario<'a> {
         Scenario { table: Some(table), ..Scenario::new(ScenarioKind::Table) }
     }
 
@@ -255,12 +252,12 @@ impl Scenario {
             ScenarioKind::HalfSaw => Some(t0 + 0.5 * self.period_s),
             ScenarioKind::Step => Some(t0),
             ScenarioKind::Sine => None,
-            ScenarioKind::Table => self.table.as_ref().and_then(|tb| tb.points().last().map(|(t, _)| t)),
+            ScenarioKind::Table => self.table.as_ref().and_then(|tb| tb.points().last().map(|&(t, _)| t)),
         }
     }
 
     /// The driver: this steering with the rest of `base` (rear-steer law, longitudinal mode).
-    pub fn drive(&self, base: Inputs) -> ScenarioDrive {
+    pub fn drive(&self, base: Inputs) -> ScenarioDrive<'a> {
         ScenarioDrive { scenario: *self, base }
     }
 }
@@ -314,14 +311,14 @@ impl Drive for Inputs {
 
 /// A scenario's steering combined with fixed rear-steer and longitudinal inputs.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ScenarioDrive {
+pub struct ScenarioDrive<'a> {
     /// The steering scenario.
-    pub scenario: Scenario,
+    pub scenario: Scenario<'a>,
     /// Everything but the front steer.
     pub base: Inputs,
 }
 
-impl Drive for ScenarioDrive {
+impl Drive for ScenarioDrive<'_> {
     fn validate(&self) -> Result<(), Error> {
         self.scenario.validate()?;
         self.base.validate()

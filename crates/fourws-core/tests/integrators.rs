@@ -216,7 +216,7 @@ fn dopri5_steps_end_on_every_kink_and_never_straddle_one() {
 }
 
 /// The saw without its kink list: what an integrator that ignored `next_kink_after` would see.
-struct HiddenKinks(ScenarioDrive);
+struct HiddenKinks(ScenarioDrive<'static>);
 
 impl Drive for HiddenKinks {
     fn inputs_at(&self, t_s: f64) -> Inputs {

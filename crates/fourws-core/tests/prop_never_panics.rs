@@ -170,6 +170,12 @@ fn increasing(mut pts: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     pts
 }
 
+/// A steer table's points for the life of the test: a strategy's values must own their data, and
+/// a `SteerTable` borrows its points (a few KB per case, freed when the test process ends).
+fn leak(pts: Vec<(f64, f64)>) -> &'static [(f64, f64)] {
+    pts.leak()
+}
+
 fn kl_table() -> impl Strategy<Value = KlTable> {
     prop_oneof![
         // One point is the corner case of the interpolation (no interval to search).
@@ -179,13 +185,13 @@ fn kl_table() -> impl Strategy<Value = KlTable> {
     .prop_map(|pts| KlTable::new(&pts).expect("a valid Kl table"))
 }
 
-fn steer_table() -> impl Strategy<Value = SteerTable> {
+fn steer_table() -> impl Strategy<Value = SteerTable<'static>> {
     let a = AMPLITUDE_MAX_DEG;
     prop_oneof![
         2 => (0.0..=10.0f64, -a..=a).prop_map(|p| vec![p]),
-        3 => prop::collection::vec((0.0..=10.0f64, -a..=a), 1..=64).prop_map(increasing),
+        3 => prop::collection::vec((0.0..=10.0f64, -a..=a), 1..=300).prop_map(increasing),
     ]
-    .prop_map(|pts| SteerTable::new(&pts).expect("a valid steer table"))
+    .prop_map(|pts| SteerTable::new(leak(pts)).expect("a valid steer table"))
 }
 
 fn rear_steer() -> impl Strategy<Value = RearSteer> {
@@ -212,7 +218,7 @@ fn inputs() -> impl Strategy<Value = Inputs> {
         .prop_map(|(steer_front_rad, rear_steer, longitudinal)| Inputs { steer_front_rad, rear_steer, longitudinal })
 }
 
-fn scenario() -> impl Strategy<Value = Scenario> {
+fn scenario() -> impl Strategy<Value = Scenario<'static>> {
     let setting = |lo: f64, hi: f64| prop_oneof![1 => any_f64(), 3 => lo..=hi];
     (
         prop::sample::select(ScenarioKind::ALL.to_vec()),
@@ -519,10 +525,10 @@ proptest! {
 
 /// Inputs within the model's range: |δf| ≤ 10° in any scenario shape, Kl within ±1 (or a
 /// schedule), every longitudinal mode with its setting in range.
-fn in_range_case() -> impl Strategy<Value = (Params, State, ScenarioDrive, RunConfig)> {
+fn in_range_case() -> impl Strategy<Value = (Params, State, ScenarioDrive<'static>, RunConfig)> {
     let kind = prop::sample::select(ScenarioKind::ALL.to_vec());
     let table = prop::collection::vec((0.0..=2.0f64, -10.0..=10.0f64), 1..=16)
-        .prop_map(|pts| SteerTable::new(&increasing(pts)).expect("valid"));
+        .prop_map(|pts| SteerTable::new(leak(increasing(pts))).expect("valid"));
     let sc = (kind, -10.0..=10.0f64, 0.0..=1.0f64, 0.05..=2.0f64, 0.2..=4.0f64, 0.05..=2.0f64, table).prop_map(
         |(kind, amplitude_deg, t0_s, ramp_s, period_s, frequency_hz, table)| Scenario {
             kind,

@@ -16,7 +16,7 @@
 use fourws_core::error::Error;
 use fourws_core::inputs::{KL_MAX, KL_TABLE_CAPACITY, SPEED_MAX_M_S};
 use fourws_core::params::{spec_of, OPTION_SPECS};
-use fourws_core::scenario::{SteerTable, AMPLITUDE_MAX_DEG, TABLE_CAPACITY};
+use fourws_core::scenario::{SteerTable, AMPLITUDE_MAX_DEG};
 use fourws_core::{AeroModel, EngineModel, KlTable, Params, Preset, ScenarioKind, TyreModel, PARAM_SPECS};
 use proptest::prelude::*;
 use proptest::test_runner::{Config as ProptestConfig, RngSeed};
@@ -231,7 +231,7 @@ proptest! {
     }
 }
 
-/// Point lists: in range, out of range, non-finite, sorted or not, empty to over capacity.
+/// Point lists: in range, out of range, non-finite, sorted or not, empty to `capacity` + 8 long.
 fn points(x_max: f64, y_max: f64, capacity: usize) -> impl Strategy<Value = Vec<(f64, f64)>> {
     let x = prop_oneof![4 => 0.0..=x_max, 1 => any_f64()];
     let y = prop_oneof![4 => -y_max..=y_max, 1 => any_f64()];
@@ -264,13 +264,14 @@ proptest! {
     #![proptest_config(config(3000))]
 
     #[test]
-    fn steer_tables_accept_exactly_the_valid_point_lists(pts in points(1.0e6, AMPLITUDE_MAX_DEG, TABLE_CAPACITY)) {
-        let want = valid(&pts, 1.0e6, AMPLITUDE_MAX_DEG, TABLE_CAPACITY);
+    fn steer_tables_accept_exactly_the_valid_point_lists(pts in points(1.0e6, AMPLITUDE_MAX_DEG, 200)) {
+        // A steer table borrows its points and has no capacity of its own.
+        let want = valid(&pts, 1.0e6, AMPLITUDE_MAX_DEG, usize::MAX);
         match catch(|| SteerTable::new(&pts)) {
             Err(m) => prop_assert!(false, "SteerTable::new panicked on {pts:?}: {m}"),
             Ok(Ok(t)) => {
                 prop_assert!(want, "accepted {pts:?}");
-                prop_assert_eq!(t.points().collect::<Vec<_>>(), pts);
+                prop_assert_eq!(t.points(), &pts[..]);
             }
             Ok(Err(e)) => {
                 prop_assert!(!want, "rejected the valid {pts:?}: {e}");

@@ -118,3 +118,25 @@ fn two_sided_kinds_are_the_ones_that_steer_both_ways() {
         assert_eq!(below, kind.two_sided(), "{}", kind.name());
     }
 }
+
+#[test]
+fn a_long_steer_table_interpolates_and_lists_its_kinks_like_a_short_one() {
+    // A logged trace: 20 000 points (20 s at 1 kHz), far past what an inline table could hold.
+    let pts: Vec<(f64, f64)> = (0..20_000).map(|i| (i as f64 * 1e-3, 3.0 * (i as f64 * 7e-4).sin())).collect();
+    let table = Scenario::from_table(SteerTable::new(&pts).unwrap());
+    // At the points, between them, and clamped at both ends.
+    for i in (0..pts.len() - 1).step_by(997) {
+        let ((t0, d0), (t1, d1)) = (pts[i], pts[i + 1]);
+        assert_eq!(table.steer_deg(t0), d0, "at point {i}");
+        let mid = table.steer_deg(0.5 * (t0 + t1));
+        assert!(close(mid, 0.5 * (d0 + d1)), "between points {i} and {}: {mid}", i + 1);
+        // The next kink after a point is the following point, and after a midpoint too.
+        assert_eq!(table.next_kink_after(t0), Some(t1));
+        assert_eq!(table.next_kink_after(0.5 * (t0 + t1)), Some(t1));
+    }
+    assert_eq!(table.steer_deg(-1.0), pts[0].1);
+    assert_eq!(table.steer_deg(1e3), pts[pts.len() - 1].1);
+    assert_eq!(table.next_kink_after(pts[pts.len() - 1].0), None);
+    assert_eq!(table.next_kink_after(f64::NAN), None);
+    assert_eq!(table.settles_at(), Some(pts[pts.len() - 1].0));
+}

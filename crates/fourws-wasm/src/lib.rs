@@ -106,7 +106,7 @@ impl RunRequest {
         }
     }
 
-    fn scenario(&self) -> Result<Scenario, JsError> {
+    fn scenario(&self) -> Result<Scenario<'static>, JsError> {
         let kind = ScenarioKind::from_name(&self.input)
             .filter(|k| *k != ScenarioKind::Table)
             .ok_or_else(|| JsError::new(&format!("input '{}' is not one of: ramp, saw, halfsaw, step, sine, constant, none", self.input)))?;

@@ -44,7 +44,7 @@ const STOPPED: u8 = 3;
 #[derive(Clone, Copy)]
 struct LiveDrive {
     steer_rad: f64,
-    preset: Option<(Scenario, f64)>,
+    preset: Option<(Scenario<'static>, f64)>,
     kl: f64,
     target_m_s: f64,
 }
@@ -73,7 +73,7 @@ pub struct Simulator {
     status: [u8; MAX_VEHICLES],
     messages: [String; MAX_VEHICLES],
     steer_rad: f64,
-    preset: Option<(Scenario, f64)>,
+    preset: Option<(Scenario<'static>, f64)>,
     target_m_s: f64,
     start_speed_m_s: f64,
     sample_every: u32,

@@ -82,7 +82,7 @@ pub fn flags() -> Vec<Flag> {
     }
     f.push(
         Flag::new(S, "--table", "FILE.csv", "steering table for --input table (implied by it): lines t_s,steer_deg, piecewise-linear, held constant before the first and after the last point; optional header line, # comments; - reads standard input")
-            .allowed(format!("a CSV file of 1 to {} points, t_s ≥ 0 strictly increasing", fourws_core::scenario::TABLE_CAPACITY)),
+            .allowed(format!("a CSV file of 1 to {} points, t_s ≥ 0 strictly increasing", crate::tables::STEER_TABLE_POINTS_MAX)),
     );
     f.push(
         Flag::new(R, "--kl", "K", "rear/front steer ratio Kl, δr = Kl·δf: negative = opposite phase, 0 = front steer only (2WS), positive = same phase")

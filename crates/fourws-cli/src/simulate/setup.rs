@@ -17,7 +17,7 @@ pub struct Setup {
     /// Parameters and their origin.
     pub vehicle: Vehicle,
     /// Front steer δf(t).
-    pub scenario: Scenario,
+    pub scenario: Scenario<'static>,
     /// The `--table` file, if any.
     pub table_file: Option<String>,
     /// Rear-steer law.
@@ -99,7 +99,7 @@ impl Setup {
 }
 
 /// `--input` and its settings.
-fn scenario(args: &Parsed) -> Result<(Scenario, Option<String>), Failure> {
+fn scenario(args: &Parsed) -> Result<(Scenario<'static>, Option<String>), Failure> {
     let given = args.choice("--input", &kinds())?;
     let table_file = args.text("--table").map(str::to_string);
     let kind = match (given, &table_file) {

@@ -31,7 +31,7 @@ impl Setup {
                 period_s: setting("--period"),
                 frequency_hz: setting("--frequency"),
                 table_file: self.table_file.as_deref(),
-                table_points: sc.table.map(|t| t.points().count()),
+                table_points: sc.table.map(|t| t.points().len()),
             },
             rear_steer: match self.rear {
                 RearSteer::Ratio(k) => RearSummary {

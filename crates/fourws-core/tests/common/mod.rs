@@ -29,7 +29,7 @@ pub fn run_scenario(p: &Params, sc: &Scenario, kl: f64, lon: Longitudinal, u0: f
 }
 
 /// `kind` with the MODEL.md §6 defaults and amplitude `a_deg`.
-pub fn scenario(kind: ScenarioKind, a_deg: f64) -> Scenario {
+pub fn scenario(kind: ScenarioKind, a_deg: f64) -> Scenario<'static> {
     Scenario::new(kind).with_amplitude_deg(a_deg)
 }
 
