@@ -365,6 +365,25 @@ test.describe('compare 2WS and 4WS', () => {
     expect(run.bytes.toString('utf8').split('\n')[0]).toMatch(/^vehicle,t_s,/);
   });
 
+  test('a scenario that ends before its manoeuvre starts is refused, as the CLI refuses it', async ({ page }) => {
+    // Regression: 0.3 s of the ramp (t0 = 0.5 s) downloaded 301 rows of straight running, under a
+    // command line that `fourws simulate` refuses.
+    await open(page, '?preset=ramp');
+    await page.getByTestId('export-menu').click();
+    await page.getByTestId('scenario-duration').fill('0.3');
+    let downloads = 0;
+    page.on('download', () => downloads++);
+    await page.getByTestId('export-scenario-csv').click();
+    await expect(page.getByTestId('scenario-msg')).toContainText(
+      'The model refused the scenario: duration = 0.3 s ends before the ramp input starts at t0 = 0.5 s', { timeout: 30_000 });
+    await expect(page.getByTestId('export-scenario-csv')).toBeEnabled();
+    // Past t0 the same export runs.
+    await page.getByTestId('scenario-duration').fill('0.6');
+    const { bytes } = await downloadOf(page, 'export-scenario-csv');
+    expect(bytes.toString('utf8').trimEnd().split('\n').length, 'a header and 61 rows (every 10th step)').toBe(62);
+    expect(downloads).toBe(1);
+  });
+
   test('a scenario the model stops is reported from the worker, not downloaded', async ({ page }) => {
     // The live car spins at once here and pauses itself: no openPage (it waits to see it play).
     await page.goto('./?steer=68.75&speed=60&wide=1&kl=1');

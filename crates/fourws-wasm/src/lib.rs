@@ -112,6 +112,15 @@ impl RunRequest {
             .ok_or_else(|| JsError::new(&format!("input '{}' is not one of: ramp, saw, halfsaw, step, sine, constant, none", self.input)))?;
         let sc = Scenario::new(kind).with_amplitude_deg(self.amplitude_deg);
         sc.validate().map_err(js_err)?;
+        // As the CLI: a run that ends before its manoeuvre starts (at the first kink, t0) steers nowhere.
+        if let Some(t0) = sc.next_kink_after(f64::NEG_INFINITY).filter(|&t0| t0 >= self.duration) {
+            return Err(JsError::new(&format!(
+                "duration = {} s ends before the {} input starts at t0 = {} s: give a longer duration",
+                num::Disp(self.duration),
+                self.input,
+                num::Disp(t0)
+            )));
+        }
         Ok(sc)
     }
 

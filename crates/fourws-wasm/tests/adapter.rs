@@ -140,15 +140,21 @@ fn presets_drive_the_steering_from_the_current_time() {
 
 #[wasm_bindgen_test]
 fn scenario_csv_has_the_cli_columns() {
-    let cfg = obj(&[
-        ("input", JsValue::from_str("saw")),
-        ("kl", JsValue::from_f64(0.3)),
-        ("duration", JsValue::from_f64(0.5)),
-        ("every", JsValue::from_f64(100.0)),
-    ]);
-    let csv = scenario_csv(cfg).unwrap();
+    let cfg = |duration: f64| {
+        obj(&[
+            ("input", JsValue::from_str("saw")),
+            ("kl", JsValue::from_f64(0.3)),
+            ("duration", JsValue::from_f64(duration)),
+            ("every", JsValue::from_f64(100.0)),
+        ])
+    };
+    let csv = scenario_csv(cfg(0.6)).unwrap();
     assert!(csv.starts_with("t,x,y,psi,u,v,r,phi,theta,ay,"));
-    assert_eq!(csv.lines().count(), 1 + 6);
+    assert_eq!(csv.lines().count(), 1 + 7);
+    // Over by t0 = 0.5 s, before the saw starts: refused, as `fourws simulate` refuses it.
+    let err = scenario_csv(cfg(0.5)).unwrap_err();
+    let msg = js_sys::Error::from(JsValue::from(err)).message();
+    assert_eq!(String::from(msg), "duration = 0.5 s ends before the saw input starts at t0 = 0.5 s: give a longer duration");
 }
 
 #[wasm_bindgen_test]
