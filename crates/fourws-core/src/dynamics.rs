@@ -201,7 +201,7 @@ pub(crate) fn evaluate_into(
     } else {
         ctx.solve(t_s, udot, drive, xi, Resistance::Smooth)?
     };
-    if let Longitudinal::Track { .. } = inputs.longitudinal {
+    if let Longitudinal::Track { target_m_s } = inputs.longitudinal {
         // The tracker asks for an acceleration; the drive line can only give so much torque.
         let t_max = engine::full_throttle_torque_nm(p, &spin);
         let t_min = -p.track_retard_torque_nm;
@@ -209,6 +209,16 @@ pub(crate) fn evaluate_into(
         if t > t_max || t < t_min {
             let limited = Aff::constant(limit(t, t_min, t_max));
             solved = ctx.solve(t_s, Aff::unknown(0), limited, xi, Resistance::Smooth)?;
+        } else if t > 0.0 && u.abs() < p.standstill_friction_m_s && target_m_s < u {
+            // Stopping within the friction band, the rolling resistance alone decelerates more
+            // than asked: the tracker does not drive the car on against it (that held a car "at
+            // rest" with 100 N·m forever) but lets go, and the resistance holds the asked u̇ as
+            // static friction, a share under 1 of its capacity. At t = 0 the two agree.
+            if let Ok(stick) = ctx.solve(t_s, udot, Aff::constant(0.0), xi, Resistance::Stick) {
+                if stick.z[0].abs() <= 1.0 {
+                    solved = stick;
+                }
+            }
         }
     }
     let Solved { z, udot, drive, fz, ft } = solved;

@@ -11,6 +11,9 @@
 //!   friction if the share exceeds ±1. A braked or coasting car therefore comes to rest and
 //!   stays there, its speed never changing sign, whatever the body's pitch does; a throttle
 //!   below the rolling resistance does not move it; a larger one drives it off forwards.
+//!   In track mode, stopping within the band, the tracker's u̇ is kept, but where the rolling
+//!   resistance alone would decelerate more than that, the drive lets go (torque 0) and the
+//!   resistance holds the asked u̇ as static friction (`dynamics`): a stopped car is not driven.
 //! * **Tyre lateral forces** are multiplied by `w(u) = smoothstep(u / u_blend)`
 //!   (`3x² − 2x³`, 0 at rest, 1 from u_blend up), removing the slip-angle singularity that
 //!   would push a steered car sideways at rest.

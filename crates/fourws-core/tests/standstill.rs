@@ -433,3 +433,29 @@ fn track_mode_stops_in_finite_time() {
         assert!(run.last().unwrap()[u] < 1e-9, "steer {steer}: still moving at the end");
     }
 }
+
+#[test]
+fn a_tracker_stopping_the_car_never_drives_it_against_its_rolling_resistance() {
+    // Regression: target 0 left the drive pushing the stopped car with 100–150 N·m for ever, to
+    // keep the asked u̇ ≈ 0 against a rolling resistance taken as full (Coulomb) at u = 1e-50 m/s.
+    // In the friction band the tracker now lets go and the resistance holds the car; above the
+    // band and at its edge the tracker's u̇ and torque are unchanged.
+    let p = Params::paper();
+    let (u, torque, ax) = (ch("u"), ch("drive_torque_nm"), ch("ax_m_s2"));
+    for steer in [0.0, 3.0] {
+        let lon = Longitudinal::Track { target_m_s: 0.0 };
+        let run = run_drive(&p, &State::straight(10.0), &inputs(steer * DEG, 0.0, lon), &cfg(30.0));
+        assert!(all_finite(&run));
+        let in_band: Vec<_> = run.iter().filter(|s| s[u] < p.standstill_friction_m_s).collect();
+        assert!(in_band.len() > 10_000, "steer {steer}: the car reaches the band early");
+        let worst = in_band.iter().fold(0.0f64, |m, s| m.max(s[torque]));
+        assert!(worst <= 0.0, "steer {steer}: the tracker drives the stopping car with {worst} N·m");
+        // The asked u̇ is still what the car does: −a_stop·u/u_fric in the band.
+        for s in &in_band {
+            let want = -p.track_stop_decel_m_s2 * s[u] / p.standstill_friction_m_s;
+            let got = s[ax] + s[ch("r")] * s[ch("v")];
+            assert!((got - want).abs() <= 1e-9 * p.track_stop_decel_m_s2, "steer {steer}, t = {}: u̇ = {got}, asked {want}", s[0]);
+        }
+        assert_eq!(run.last().unwrap()[torque], 0.0, "steer {steer}: at rest the drive is off");
+    }
+}
