@@ -41,9 +41,11 @@ pub fn version() -> String {
 }
 
 /// Hex digest of the core's golden run: equal on native and wasm when results are bit-identical.
-#[wasm_bindgen(js_name = goldenDigest)]
-pub fn golden_digest() -> Result<String, JsError> {
-    Ok(format!("{:016x}", fourws_core::digest::golden_run_digest()))
+/// For the wasm tests (wasm-bindgen-test, in Node and Chromium), which call it from Rust; it is
+/// not exported to JS, so the release build leaves its run out (the page has no use for it, and
+/// the scenario CSV, byte for byte the CLI's, checks the same in the page tests).
+pub fn golden_digest() -> String {
+    format!("{:016x}", fourws_core::digest::golden_run_digest())
 }
 
 /// Settings of a scripted scenario run (`scenarioCsv`, `runExperiment`).

@@ -16,7 +16,7 @@ mod golden {
 
 #[wasm_bindgen_test]
 fn golden_digest_is_bit_identical_to_native() {
-    assert_eq!(golden_digest().unwrap(), format!("{:016x}", golden::GOLDEN_DIGEST));
+    assert_eq!(golden_digest(), format!("{:016x}", golden::GOLDEN_DIGEST));
 }
 
 #[wasm_bindgen_test]
