@@ -103,6 +103,11 @@ pub fn parse(command: &'static str, args: &[String], flags: Vec<Flag>) -> Result
             Some((n, v)) => (n, Some(v.to_string())),
             None => (arg.as_str(), None),
         };
+        if name == "--" {
+            return Err(usage(format!(
+                "\"{arg}\" has no option name before its = (see fourws help {command})"
+            )));
+        }
         let Some(flag) = flags.iter().find(|f| f.name == name) else {
             return Err(unknown_option(command, name, &flags));
         };
@@ -154,7 +159,8 @@ fn unknown_option(command: &str, name: &str, flags: &[Flag]) -> Failure {
         flags
             .iter()
             .map(|f| (edit_distance(name, f.name), f.name))
-            .filter(|(d, _)| *d <= 2)
+            // No more edits than the name has letters: "--x" is not a misspelt "--kl".
+            .filter(|(d, _)| *d <= 2 && *d <= name.trim_start_matches('-').chars().count())
             .min_by_key(|(d, _)| *d)
     });
     match best {
@@ -341,6 +347,10 @@ mod tests {
         // A cut-short name is hinted at the option it begins (it was "--dt" for "--dur").
         assert!(msg(&["--spe", "1"]).contains("did you mean --speed?"), "{}", msg(&["--spe", "1"]));
         assert!(msg(&["--kl", "1", "--kl", "2"]).contains("given twice"));
+        // Regression: "--=3" was an unknown option "--", "did you mean --kl?" (2 edits from nothing).
+        assert_eq!(msg(&["--=3"]), "\"--=3\" has no option name before its = (see fourws help x)");
+        assert!(!msg(&["--x", "1"]).contains("did you mean"), "{}", msg(&["--x", "1"]));
+        assert!(msg(&["--k", "1"]).contains("did you mean --kl?"), "{}", msg(&["--k", "1"]));
         assert!(msg(&["stray"]).contains("unexpected argument"));
         let p = parse("x", &args(&["--kl", "nan"]), flags()).unwrap();
         assert!(

@@ -102,7 +102,7 @@ pub fn flags() -> Vec<Flag> {
             .default("paper"),
         Flag::new(GROUP, "--params", "FILE.json", "parameters from a JSON object as `fourws params` prints it (- reads standard input); keys left out keep the preset's value, unknown keys are an error")
             .allowed("a JSON file"),
-        Flag::new(GROUP, "--set", "NAME=VALUE", "set one parameter (any field `fourws params` prints, e.g. --set mass_sprung_kg=1300); repeatable, applied after --params")
+        Flag::new(GROUP, "--set", "NAME=VALUE", "set one parameter (any field `fourws params` prints, e.g. --set mass_sprung_kg=1300); repeatable (each parameter once), applied after --params")
             .allowed("NAME=VALUE with NAME a parameter field")
             .repeatable(),
         Flag::new(GROUP, "--tyre", "LAW", "lateral tyre law: paper = cubic −(C1·α − C3·α³), which loses force past its 33° peak; saturate = the cubic held at its peak")
@@ -151,8 +151,13 @@ pub fn build(args: &Parsed) -> Result<Vehicle, Failure> {
         params = read_params_file(path, params)?;
     }
     let sets: Vec<String> = args.all("--set").map(str::to_string).collect();
-    for assignment in &sets {
+    for (i, assignment) in sets.iter().enumerate() {
         apply_set(&mut params, assignment)?;
+        // As a key given twice in a --params file: one of the two values would be dropped unseen.
+        let name = |s: &str| s.split_once('=').map(|(n, _)| n.trim().to_string());
+        if let Some(earlier) = sets[..i].iter().find(|s| name(s) == name(assignment)) {
+            return Err(usage(format!("--set {earlier} and --set {assignment} set the same parameter; give it once")));
+        }
     }
     let laws = [("--tyre", "tyre_model"), ("--aero", "aero_model"), ("--engine", "engine_model")];
     for (flag, field) in laws {

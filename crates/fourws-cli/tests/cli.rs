@@ -504,6 +504,11 @@ fn bad_files_are_one_line_naming_the_file_and_line() {
         &["simulate", "--params", path_str(&twice)],
         "\"a_m\" is given twice",
     );
+    // The same on the command line (it was last-wins: 1000 dropped without a word).
+    assert_usage_error(
+        &["simulate", "--set", "mass_sprung_kg=1000", "--set", "mass_sprung_kg=1200"],
+        "--set mass_sprung_kg=1000 and --set mass_sprung_kg=1200 set the same parameter; give it once",
+    );
     let array = scratch("array.json", "[1, 2]");
     assert_usage_error(
         &["simulate", "--params", path_str(&array)],
