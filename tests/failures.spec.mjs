@@ -128,6 +128,9 @@ test.describe('failures a user can cause', () => {
       ['type.json', '{"mass_sprung_kg": "heavy"}', /type\.json: .*mass_sprung_kg.*Nothing was loaded/],
       ['option.json', '{"tyre_model": "slick"}', /option\.json: .*tyre_model.*Nothing was loaded/],
       ['binary.json', '\u0000\u0001\u0002\u00ff', /binary\.json is not valid JSON/],
+      // As the CLI says of them (the page used to take the last value, and to read 1e400 as "inf").
+      ['twice.json', '{"a_m": 1.0,\n "b_m": 1.5,\n "a_m": 1.1}', /^twice\.json: field "a_m" is given twice \(lines 1, 3\)\. Nothing was loaded/],
+      ['huge.json', '{\n "mass_sprung_kg": 1e400}', /^huge\.json: field "mass_sprung_kg" is a number beyond the range of a double \(line 2\).*Nothing was loaded/],
     ];
     for (const [name, text, want] of bad) {
       await loadParamsFile(page, name, text);

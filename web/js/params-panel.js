@@ -53,6 +53,44 @@ function rangeText(min, max) {
   return f(min) + ' … ' + f(max);
 }
 
+/**
+ * Problems JSON.parse passes over in a flat parameter file, in the CLI's words: a key given twice
+ * (the last would win unseen) and a number beyond a double (1e400 reads as Infinity). Scans the
+ * text once for the top-level keys and their lines; null when there is nothing to say.
+ */
+export function paramsFileProblem(text, obj) {
+  const lines = new Map();
+  let depth = 0;
+  let line = 1;
+  for (let i = 0; i < text.length; i++) {
+    const c = text[i];
+    if (c === '\n') line++;
+    else if (c === '{' || c === '[') depth++;
+    else if (c === '}' || c === ']') depth--;
+    else if (c === '"') {
+      let j = i + 1;
+      while (j < text.length && text[j] !== '"') j += text[j] === '\\' ? 2 : 1;
+      let k = j + 1;
+      while (k < text.length && ' \t\r\n'.includes(text[k])) k++;
+      if (depth === 1 && text[k] === ':') {
+        const key = JSON.parse(text.slice(i, j + 1));
+        const at = lines.get(key) || [];
+        at.push(line);
+        if (at.length === 2) return 'field "' + key + '" is given twice (lines ' + at.join(', ') + ')';
+        lines.set(key, at);
+      }
+      i = j;
+    }
+  }
+  for (const [key, v] of Object.entries(obj)) {
+    if (typeof v === 'number' && !Number.isFinite(v)) {
+      return 'field "' + key + '" is a number beyond the range of a double (line ' + lines.get(key)[0] +
+        '); every parameter is a finite number in its range';
+    }
+  }
+  return null;
+}
+
 /** The parameters as `fourws params` prints them (pretty JSON, floats with a decimal point). */
 export function paramsJson(params, schema, options) {
   const num = (v) => (Number.isInteger(v) && Math.abs(v) < 1e16 ? v.toFixed(1) : String(v));
@@ -372,6 +410,11 @@ export class ParamsPanel {
     }
     if (obj === null || typeof obj !== 'object' || Array.isArray(obj)) {
       this._say(name + ' must hold a JSON object of name: value, as the command fourws params prints. Nothing was loaded.', 'error');
+      return;
+    }
+    const problem = paramsFileProblem(text, obj);
+    if (problem) {
+      this._say(name + ': ' + problem + '. Nothing was loaded; the parameters in force are unchanged.', 'error');
       return;
     }
     const full = { ...this.paper, ...obj };
