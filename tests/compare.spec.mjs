@@ -535,6 +535,12 @@ test.describe('compare 2WS and 4WS', () => {
     await mass.pressSequentially('1e');
     await mass.press('Enter');
     await expect(msg).toContainText('parameter mass_sprung_kg must be a number in [50, 20000] kg');
+    // Two bad fields: the status names the first and the other (it named only the first).
+    await page.getByTestId('param-iz_kgm2').fill('-1');
+    await page.getByTestId('param-iz_kgm2').press('Enter');
+    await expect(page.getByTestId('params-status')).toContainText('mass_sprung_kg must be a number in [50, 20000] kg (and 1 more marked: iz_kgm2). The simulation keeps');
+    await expect(page.getByTestId('param-msg-iz_kgm2')).toContainText('iz_kgm2 = -1 is outside its allowed range');
+    await page.getByTestId('param-iz_kgm2').fill(String(before.iz_kgm2));
 
     // A cross-field rule: the message sits by the field it names.
     await mass.fill('1160');

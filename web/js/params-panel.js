@@ -315,7 +315,9 @@ export class ParamsPanel {
     const { params, bad } = this._draft();
     if (bad.length) {
       for (const [name, problem] of bad) this._mark(this.fields.get(name), problem);
-      this._say('Not applied: ' + bad[0][1] + '. The simulation keeps the last valid parameters.', 'error');
+      // Each field shows its own problem; the status names the first and counts the rest.
+      const more = bad.length > 1 ? ' (and ' + (bad.length - 1) + ' more marked: ' + bad.slice(1).map((b) => b[0]).join(', ') + ')' : '';
+      this._say('Not applied: ' + bad[0][1] + more + '. The simulation keeps the last valid parameters.', 'error');
       return null;
     }
     try {
