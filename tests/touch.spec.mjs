@@ -65,3 +65,73 @@ test('on a phone, two fingers zoom the top view in and out, one finger pans it, 
   expect(await page.evaluate(() => scrollY), 'a finger on the view pans it, not the page').toBe(scrollY);
   await cdp.detach();
 });
+
+test.describe('a finger that lands on a slider', () => {
+  test.use({ isMobile: true });
+
+  /** One finger from (x, y), moved 10 times by (dx, dy), then lifted. */
+  async function swipe(cdp, x, y, dx, dy) {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y, id: 1 }] });
+    for (let k = 1; k <= 10; k++) {
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: x + dx * k, y: y + dy * k, id: 1 }] });
+    }
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  }
+
+  test('scrolling the page past it leaves it (and a running preset) alone; a sideways drag or a tap sets it', async ({ page }) => {
+    // Regression: on a phone the sliders span the screen, and a swipe up the page that began on
+    // one moved its thumb to the finger (Kl 0 → 0.63) and, on the steer, ended the preset.
+    test.setTimeout(60_000);
+    await openPage(page, '?preset=sine');
+    const kl = page.getByTestId('kl');
+    const steer = page.getByTestId('steer');
+    const klNow = async () => Number(await kl.inputValue());
+    const cdp = await page.context().newCDPSession(page);
+    for (const [slider, what] of [[kl, 'Kl'], [steer, 'steer']]) {
+      await slider.scrollIntoViewIfNeeded();
+      const y0 = await page.evaluate(() => scrollY);
+      const box = await slider.boundingBox();
+      await swipe(cdp, box.x + box.width * 0.8, box.y + box.height / 2, 0, -20);
+      await expect.poll(() => page.evaluate(() => scrollY), `${what}: the swipe scrolls the page`).toBeGreaterThan(y0 + 50);
+      await expect(kl, `${what}: Kl stays`).toHaveValue('0');
+      await expect(page.getByTestId('preset'), `${what}: the preset runs on`).toHaveValue('sine');
+    }
+    await expect.poll(() => page.url(), 'nothing was applied').not.toContain('kl=');
+    // A sideways drag from 80 % of the track to 37 %: Kl follows the finger.
+    await kl.scrollIntoViewIfNeeded();
+    let box = await kl.boundingBox();
+    await swipe(cdp, box.x + box.width * 0.8, box.y + box.height / 2, -box.width * 0.043, 0);
+    await expect.poll(klNow).toBeLessThan(-0.1);
+    expect(await klNow()).toBeGreaterThan(-0.5);
+    await expect.poll(() => page.url(), 'and the car has it').toMatch(/kl=-0\.[1-4]/);
+    // A tap where the finger lands sets it there, as the browser's own slider does.
+    box = await kl.boundingBox();
+    await swipe(cdp, box.x + box.width * 0.9, box.y + box.height / 2, 0, 0);
+    await expect.poll(klNow).toBeGreaterThan(0.6);
+    // A sideways drag on the steer hands it to the user: the preset gives way to manual steering.
+    await steer.scrollIntoViewIfNeeded();
+    box = await steer.boundingBox();
+    await swipe(cdp, box.x + box.width * 0.5, box.y + box.height / 2, box.width * 0.02, 0);
+    await expect(page.getByTestId('preset')).toHaveValue('manual');
+    await cdp.detach();
+  });
+
+  test('on the experiments page too: a swipe up the page leaves the speed, a sideways drag sets it', async ({ page }) => {
+    await page.goto('./experiments.html');
+    const speed = page.getByTestId('exp-speed');
+    await expect(speed).toBeEnabled({ timeout: 30_000 });
+    await speed.scrollIntoViewIfNeeded();
+    const y0 = await page.evaluate(() => scrollY);
+    const box = await speed.boundingBox();
+    const cdp = await page.context().newCDPSession(page);
+    await swipe(cdp, box.x + box.width * 0.9, box.y + box.height / 2, 0, -20);
+    await expect.poll(() => page.evaluate(() => scrollY), 'the swipe scrolls the page').toBeGreaterThan(y0 + 50);
+    await expect(speed).toHaveValue('20');
+    expect(page.url()).toContain('speed=20&');
+    await speed.scrollIntoViewIfNeeded();
+    const at = await speed.boundingBox();
+    await swipe(cdp, at.x + at.width * 0.9, at.y + at.height / 2, -at.width * 0.01, 0);
+    await expect.poll(async () => Number(await speed.inputValue())).toBeGreaterThan(30);
+    await cdp.detach();
+  });
+});

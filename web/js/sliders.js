@@ -4,6 +4,7 @@
 
 import { fixed, signed, side, MINUS } from './format.js';
 import { setLiveText } from './live-text.js';
+import { guardSliderTouch } from './touch-guard.js';
 
 function el(tag, cls, text) {
   const e = document.createElement(tag);
@@ -64,14 +65,13 @@ class Slider {
     this.root.append(head, track, ticks, this.noteEl);
     container.append(this.root);
 
+    // Grabbing the slider (even before it moves) hands it to the user; a finger, once it shows
+    // it means the slider rather than the page.
+    guardSliderTouch(input, cfg.onGrab);
     input.addEventListener('input', () => {
       const v = this.value;
       this._show(v);
       if (cfg.onInput) cfg.onInput(v);
-    });
-    // Grabbing the slider (even before it moves) hands it to the user.
-    input.addEventListener('pointerdown', () => {
-      if (cfg.onGrab) cfg.onGrab(this.value);
     });
     input.addEventListener('dblclick', () => {
       this.set(cfg.initial);

@@ -12,6 +12,7 @@ import { FigureView } from './figures.js';
 // parseDecimal: plain decimals only (Number() took speed=0x14 as 20 m/s without a word).
 import { beforeAddressRead, keyCounts, parseNumber as parseDecimal } from '../url-state.js';
 import { acceptDecimalComma } from '../decimal-comma.js';
+import { guardSliderTouch } from '../touch-guard.js';
 import { rememberSettings, linkWithSettings } from '../page-links.js';
 
 linkWithSettings('live', 'index.html'); // back to the live simulator as this tab left it
@@ -277,6 +278,7 @@ function start(engine, uPlot) {
     state.input = ui.input.value;
     changed(DEBOUNCE_MS.select);
   });
+  guardSliderTouch(ui.speed); // a swipe up the page that lands on the slider leaves the speed alone
   ui.speed.addEventListener('input', () => {
     state.speed = Math.round(Number(ui.speed.value));
     changed(DEBOUNCE_MS.slider);
