@@ -159,8 +159,8 @@ fn unknown_option(command: &str, name: &str, flags: &[Flag]) -> Failure {
         flags
             .iter()
             .map(|f| (edit_distance(name, f.name), f.name))
-            // No more edits than the name has letters: "--x" is not a misspelt "--kl".
-            .filter(|(d, _)| *d <= 2 && *d <= name.trim_start_matches('-').chars().count())
+            // Fewer edits than the name has letters: "--x" is not a misspelt "--kl", nor "--dt" "--set".
+            .filter(|(d, _)| *d <= 2 && *d < name.trim_start_matches('-').chars().count())
             .min_by_key(|(d, _)| *d)
     });
     match best {
@@ -350,7 +350,7 @@ mod tests {
         // Regression: "--=3" was an unknown option "--", "did you mean --kl?" (2 edits from nothing).
         assert_eq!(msg(&["--=3"]), "\"--=3\" has no option name before its = (see fourws help x)");
         assert!(!msg(&["--x", "1"]).contains("did you mean"), "{}", msg(&["--x", "1"]));
-        assert!(msg(&["--k", "1"]).contains("did you mean --kl?"), "{}", msg(&["--k", "1"]));
+        assert!(msg(&["--st", "1"]).contains("did you mean --set?"), "{}", msg(&["--st", "1"]));
         assert!(msg(&["stray"]).contains("unexpected argument"));
         let p = parse("x", &args(&["--kl", "nan"]), flags()).unwrap();
         assert!(

@@ -62,9 +62,8 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
     }
     let mut out =
         format!(
-        "Parameters of preset {}{} (units as in the table: SI but for kW and rpm; `fourws params` prints them as JSON for --params)\n",
-        v.preset.name(),
-        v.params_file.as_ref().map(|f| format!(" + {f}")).unwrap_or_default()
+        "Parameters of preset {} (units as in the table: SI but for kW and rpm; `fourws params` prints them as JSON for --params)\n",
+        v.origin()
     );
     for row in &rows {
         let mut line = String::new();

@@ -26,6 +26,8 @@ pub struct Vehicle {
     pub params_file: Option<String>,
     /// The `--set NAME=VALUE` assignments, as given.
     pub sets: Vec<String>,
+    /// The laws chosen by flag, as given (`--tyre saturate`).
+    pub laws: Vec<String>,
 }
 
 /// Where a run's vehicle came from, as the JSON outputs (`simulate`'s summary, `steady`'s report)
@@ -43,16 +45,27 @@ pub struct VehicleSummary<'a> {
 
 impl Vehicle {
     /// Where the vehicle came from, for a one-line report: `paper`, `paper + car.json`,
-    /// `damped + --set h_m=0.3`.
+    /// `damped + --set h_m=0.3`, `paper + --tyre saturate`.
     pub fn origin(&self) -> String {
         let mut o = self.preset.name().to_string();
         if let Some(f) = &self.params_file {
-            o += &format!(" + {f}");
+            o += if f == "-" { " + standard input" } else { " + " };
+            if f != "-" {
+                o += f;
+            }
         }
         for s in &self.sets {
             o += &format!(" + --set {s}");
         }
+        for l in &self.laws {
+            o += &format!(" + {l}");
+        }
         o
+    }
+
+    /// Whether the parameters are exactly the preset's.
+    pub fn is_preset(&self) -> bool {
+        self.params == self.preset.params()
     }
 
     /// Refuses the engine law where no engine torque acts (`context` says where it does),
@@ -170,6 +183,10 @@ pub fn build(args: &Parsed) -> Result<Vehicle, Failure> {
             }
         }
     }
+    let laws: Vec<String> = ["--tyre", "--aero", "--engine"]
+        .into_iter()
+        .filter_map(|flag| args.text(flag).map(|v| format!("{flag} {v}")))
+        .collect();
     if let Some(t) = args.choice("--tyre", &TYRES)? {
         params.tyre_model = t;
     }
@@ -196,6 +213,7 @@ pub fn build(args: &Parsed) -> Result<Vehicle, Failure> {
         preset,
         params_file,
         sets,
+        laws,
     })
 }
 

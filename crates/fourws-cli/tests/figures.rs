@@ -448,6 +448,27 @@ fn an_undamped_change_is_named_without_the_damping_caveat() {
     assert!(!html.contains("with damping"));
 }
 
+#[test]
+fn a_modified_car_and_the_laws_chosen_are_named_in_the_captions_and_the_index() {
+    // Regression: every caption said "paper vehicle" for a 1300 kg car, the index said
+    // "preset paper", and --tyre or --aero were named nowhere.
+    let dir = TempDir::new("modified");
+    figures(&dir, &["--input", "ramp", "--set", "mass_sprung_kg=1300", "--tyre", "saturate", "--format", "svg"]);
+    let ramp = Input::from_id("ramp").expect("ramp");
+    for fig in &FIGURES {
+        let svg = check_figure(dir.path(), ramp, fig);
+        assert!(svg.texts.iter().any(|t| t.ends_with("at 20 m/s, paper vehicle, modified")), "{}: caption {:?}", fig.id, svg.texts);
+    }
+    let html = std::fs::read_to_string(dir.path().join("index.html")).expect("index.html");
+    assert!(html.contains("RK4 at 1 ms; vehicle paper + --set mass_sprung_kg=1300 + --tyre saturate."), "header");
+    assert!(html.contains("these figures use the vehicle paper + --set mass_sprung_kg=1300 + --tyre saturate at 20 m/s"), "caveat");
+    // The damped preset as it is keeps its plain name.
+    let dir = TempDir::new("damped-as-is");
+    figures(&dir, &["--input", "ramp", "--preset", "damped", "--format", "svg"]);
+    let html = std::fs::read_to_string(dir.path().join("index.html")).expect("index.html");
+    assert!(html.contains("RK4 at 1 ms; vehicle damped."), "header");
+}
+
 /// A command that must fail with `status` and one line on stderr containing each of `needles`.
 fn fails(args: &[&str], status: i32, needles: &[&str]) {
     let o = fourws(args);

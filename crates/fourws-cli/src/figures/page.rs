@@ -33,9 +33,10 @@ fn applicability(settings: &Settings) -> String {
         String::new()
     } else {
         let v = &settings.vehicle;
-        match (&v.params_file, v.sets.is_empty()) {
-            (None, true) => format!("the {} preset", v.preset.name()),
-            _ => format!("the vehicle {}", v.origin()),
+        if v.is_preset() {
+            format!("the {} preset", v.preset.name())
+        } else {
+            format!("the vehicle {}", v.origin())
         }
     };
     // The paper's car has neither roll nor pitch damping, and some notes are about that.
@@ -79,13 +80,7 @@ pub fn html(all: &[InputRuns], settings: &Settings) -> String {
         escape(REFERENCE_COLOUR),
         escape(title)
     );
-    let vehicle = match &settings.vehicle.params_file {
-        Some(f) => format!(
-            "preset {} with the parameters of {f}",
-            settings.vehicle.preset.name()
-        ),
-        None => format!("preset {}", settings.vehicle.preset.name()),
-    };
+    let vehicle = format!("vehicle {}", settings.vehicle.origin());
     let _ = writeln!(
         h,
         "<p>Made by <code>fourws figures</code> {}: each steering input run three times, with the rear wheels \

@@ -139,12 +139,14 @@ fn legend_corner(all: &[Series], x: (f64, f64), y: (f64, f64)) -> Option<SeriesL
         .map(|(_, pos)| pos)
 }
 
-/// The caption: figure title, input, speed, and the vehicle if it is not the paper's.
+/// The caption: figure title, input, speed, and the vehicle if it is not the paper's (the index
+/// page says how it was modified: a caption has room for the preset's name only).
 pub fn caption(fig: &Figure, runs: &InputRuns, settings: &Settings) -> String {
-    let vehicle = if settings.paper_params {
-        String::new()
-    } else {
-        format!(", {} vehicle", settings.vehicle.preset.name())
+    let v = &settings.vehicle;
+    let vehicle = match (settings.paper_params, v.is_preset()) {
+        (true, _) => String::new(),
+        (false, true) => format!(", {} vehicle", v.preset.name()),
+        (false, false) => format!(", {} vehicle, modified", v.preset.name()),
     };
     format!(
         "{} — {} at {} m/s{vehicle}",
