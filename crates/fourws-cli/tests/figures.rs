@@ -409,6 +409,26 @@ fn every_figure_of_every_input_with_index() {
 }
 
 #[test]
+fn the_ramp_path_is_drawn_at_one_scale_so_its_turns_are_round() {
+    // Regression: 3.6 px per metre along X against 3.34 across, the turning circles 8 % oval.
+    let dir = TempDir::new("path");
+    figures(&dir, &["--input", "ramp", "--format", "svg"]);
+    let ramp = Input::from_id("ramp").expect("ramp");
+    let path = FIGURES.iter().find(|f| f.id == "path").expect("the path figure");
+    let svg = read_svg(&dir.path().join("ramp-path.svg"));
+    let runs = model_runs(ramp);
+    for (k, run) in KL_CASES.iter().zip(&runs) {
+        let line = svg.line(k.colour);
+        let (a, b) = (300, run.len() - 1);
+        let px_per_m = |screen: fn(&(f64, f64)) -> f64, axis: &fourws_core::experiments::Axis| {
+            ((screen(&line.points[b]) - screen(&line.points[a])) / (axis.value(&run[b]) - axis.value(&run[a]))).abs()
+        };
+        let (sx, sy) = (px_per_m(|p| p.0, &path.x), px_per_m(|p| p.1, &path.y));
+        assert!((sx / sy - 1.0).abs() < 0.02, "{}: {sx} px/m along X, {sy} across", k.label);
+    }
+}
+
+#[test]
 fn one_input_other_speed_and_vehicle() {
     let dir = TempDir::new("saw");
     figures(

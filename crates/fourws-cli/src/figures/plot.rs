@@ -8,6 +8,8 @@
 use super::{InputRuns, Settings};
 use crate::numfmt::sig;
 use fourws_core::experiments::{Figure, KL_CASES, REFERENCE_COLOUR};
+use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// Size of every figure, px.
@@ -139,6 +141,27 @@ fn legend_corner(all: &[Series], x: (f64, f64), y: (f64, f64)) -> Option<SeriesL
         .map(|(_, pos)| pos)
 }
 
+type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// The frame of every figure: title, margins, label areas, ranges.
+fn frame<'a, 'b>(root: &'a DrawingArea<SVGBackend<'b>, Shift>, title: &str, x: (f64, f64), y: (f64, f64)) -> Result<Chart<'a, 'b>, String> {
+    ChartBuilder::on(root)
+        .caption(title, (FONT, 22))
+        .margin(14)
+        .x_label_area_size(52)
+        .y_label_area_size(78)
+        .build_cartesian_2d(x.0..x.1, y.0..y.1)
+        .map_err(|e| e.to_string())
+}
+
+/// Most a same-unit figure's finer axis is coarsened to draw both at one scale.
+const SAME_SCALE_MAX_STRETCH: f64 = 2.0;
+
+/// Whether both axes are lengths in one unit (the path), to be drawn at one scale.
+fn same_scale(fig: &Figure) -> bool {
+    fig.x.unit == fig.y.unit && fig.x.unit == "m" && fig.x.scale == fig.y.scale
+}
+
 /// The caption: figure title, input, speed, and the vehicle if it is not the paper's (the index
 /// page says how it was modified: a caption has room for the preset's name only).
 pub fn caption(fig: &Figure, runs: &InputRuns, settings: &Settings) -> String {
@@ -159,7 +182,7 @@ pub fn caption(fig: &Figure, runs: &InputRuns, settings: &Settings) -> String {
 /// The figure as a standalone SVG document.
 pub fn render(fig: &Figure, runs: &InputRuns, settings: &Settings) -> Result<String, String> {
     let all = series(fig, runs);
-    let x = axis_range(
+    let mut x = axis_range(
         all.iter().flat_map(|s| s.points.iter().map(|p| p.0)),
         fig.x.channel != "t",
     );
@@ -170,17 +193,30 @@ pub fn render(fig: &Figure, runs: &InputRuns, settings: &Settings) -> Result<Str
         SeriesLabelPosition::UpperRight
     });
     let (nx, ny) = (10, 8);
+    let title = caption(fig, runs, settings);
+    if same_scale(fig) {
+        // A metre as long across as up, so that a turn is drawn round: each range grows about its
+        // centre to the coarser of the two scales. Not where that would flatten the figure (a lane
+        // change 3 m wide over 200 m would be a straight line): beyond 2:1 the scales stay apart.
+        let mut scratch = String::new();
+        let (w, h) = frame(&SVGBackend::with_string(&mut scratch, SIZE).into_drawing_area(), &title, x, y)?
+            .plotting_area()
+            .dim_in_pixel();
+        let (sx, sy) = ((x.1 - x.0) / f64::from(w), (y.1 - y.0) / f64::from(h));
+        if sx.max(sy) <= SAME_SCALE_MAX_STRETCH * sx.min(sy) {
+            let per_px = sx.max(sy);
+            let widen = |(lo, hi): (f64, f64), px: u32| {
+                let (mid, half) = (0.5 * (lo + hi), 0.5 * per_px * f64::from(px));
+                (mid - half, mid + half)
+            };
+            (x, y) = (widen(x, w), widen(y, h));
+        }
+    }
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
         root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(caption(fig, runs, settings), (FONT, 22))
-            .margin(14)
-            .x_label_area_size(52)
-            .y_label_area_size(78)
-            .build_cartesian_2d(x.0..x.1, y.0..y.1)
-            .map_err(|e| e.to_string())?;
+        let mut chart = frame(&root, &title, x, y)?;
         let x_label = |v: &f64| tick_label(*v, x.1 - x.0, nx);
         let sign = plotted_y_sign(fig);
         let y_label = |v: &f64| tick_label(sign * *v, y.1 - y.0, ny);
