@@ -300,9 +300,12 @@ test('controls: speed, amplitude, car preset and an added Kl, by keyboard too; s
   expect(Math.max(...steer.reference.y)).toBeCloseTo(1, 6);
   await expect(page.getByTestId('exp-checked'), 'settings other than the notes\' say so').toBeVisible();
 
+  await expect(page.getByTestId('exp-checked')).not.toContainText('damped car');
   await page.getByTestId('exp-preset').selectOption('damped');
   await waitReady(page, watch, 'saw');
   expect((await job()).preset).toBe('damped');
+  // The notes' remarks on the undamped body's ringing are disowned for the damped car (they were not).
+  await expect(page.getByTestId('exp-checked')).toContainText('With the damped car, the remarks on undamped roll and pitch');
 
   await page.getByTestId('exp-kl-custom').fill('-0.5');
   await page.getByTestId('exp-kl-custom').press('Enter');

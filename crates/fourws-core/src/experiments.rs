@@ -332,13 +332,17 @@ pub const FIGURES: [Figure; 10] = [
                 NO_FIGURE,
                 "v swings one way and then the other with the steering, |v| peaking at 0.36 m/s (Kl = −0.3), \
                  0.16 m/s (2WS) and 0.14 m/s (Kl = +0.3) at 20 m/s, and dies away after the manoeuvre (below \
-                 3 % of its peak after 7 s).",
+                 3 % of its peak after 7 s). The order of the peaks turns with speed, as the ramp's v does: at \
+                 30 m/s it is the same, at 10 m/s, where Kl = −0.3 is near the zero-sideslip ratio, the \
+                 reverse.",
             ),
             note(
                 None,
                 NO_FIGURE,
                 "|v| peaks at 0.35 m/s (Kl = −0.3), 0.16 m/s (2WS) and 0.14 m/s (Kl = +0.3) at 20 m/s and dies \
-                 away after the pulse (below 3 % of its peak after 7 s).",
+                 away after the pulse (below 3 % of its peak after 7 s). The order of the peaks turns with speed, \
+                 as the ramp's v does: at 30 m/s it is the same, at 10 m/s, where Kl = −0.3 is near the \
+                 zero-sideslip ratio, the reverse.",
             ),
         ],
     },
@@ -389,7 +393,8 @@ pub const FIGURES: [Figure; 10] = [
                  −0.43° and −0.30° at 20 m/s (Kl = −0.3, 0, +0.3). Roll grows with lateral acceleration, so \
                  negative phase, which turns hardest, rolls most, at every speed: the paper's remark may read \
                  otherwise. The paper's car has no suspension damping: the roll rings around its final value \
-                 and dies down slowly, through the tyres only (--preset damped adds damping).",
+                 and dies down slowly, through the tyres only (the damped car adds damping: --preset damped \
+                 on the command line).",
             ),
             note(
                 None,
@@ -419,7 +424,7 @@ pub const FIGURES: [Figure; 10] = [
                 "Fig. 12: the pitch motion is smooth and small.",
                 "Tiny: |θ| stays below 0.02° at 20 m/s, and below 0.002 rad (0.11°) and a fifth of the roll in \
                  every run at 10–30 m/s. The paper's car has no pitch damping, so the small pitch swing does not \
-                 die out (--preset damped damps it).",
+                 die out (the damped car damps it: --preset damped on the command line).",
             ),
             note(
                 None,

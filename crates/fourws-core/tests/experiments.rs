@@ -316,6 +316,16 @@ fn check_transient_lateral_velocity(id: &str, quoted: [&str; 3]) {
     for k in 0..3 {
         shows(note, quoted[k], peaks[k]);
     }
+    // Regression: the page said the notes' orderings hold at 10 m/s, and this one is reversed there.
+    assert!(note.contains("at 30 m/s it is the same, at 10 m/s") && note.contains("the reverse"));
+    for u in 0..3 {
+        let p = per_kl(id, u, |r| max_abs(r, v));
+        let falling = p[NEG] > p[TWS] && p[TWS] > p[POS];
+        let rising = p[NEG] < p[TWS] && p[TWS] < p[POS];
+        assert!(if SPEEDS[u] == 10.0 { rising } else { falling }, "{id} U {}: peak |v| {p:?}", SPEEDS[u]);
+    }
+    let kl0 = zero_sideslip_kl(&Params::paper(), 10.0);
+    assert!((kl0 - KL_CASES[NEG].kl).abs() < 0.2, "Kl = −0.3 near Kl0(10 m/s) = {kl0}");
 }
 
 #[test]

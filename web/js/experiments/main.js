@@ -374,6 +374,10 @@ function start(engine, uPlot) {
     if (!standard || ![10, 20, 30].includes(state.speed)) {
       hint = `The notes below were checked with: ${catalog.notesCheckedFor || 'the paper preset at 20 m/s'}. ` +
         'With these settings the figures still show the model, but the notes may not apply.';
+      // As fourws figures says it: the notes speak of the paper's undamped body.
+      if (state.preset === 'damped') {
+        hint += ' With the damped car, the remarks on undamped roll and pitch (ringing on, loops that do not shrink) do not apply: its body settles.';
+      }
     } else if (state.speed !== catalog.speedMps) {
       hint = `The orderings in the notes hold at ${state.speed} m/s too; their numbers are for ${catalog.speedMps} m/s.`;
     }
