@@ -3,6 +3,7 @@
 // until Step or Play, though the model had already re-evaluated them.
 import { test, expect } from '@playwright/test';
 import { openPage, pauseAndSettle, value } from './helpers/sim-page.mjs';
+import { grabTopView } from './helpers/canvas-pixels.mjs';
 
 const DEG = Math.PI / 180;
 
@@ -26,6 +27,31 @@ test('paused, the readouts follow the steering and Kl sliders at once', async ({
   await expect.poll(() => value(page, 'rear-steer')).toBeGreaterThan(0);
   expect(await value(page, 'lat-accel')).not.toBe(ay1);
   expect(await value(page, 'sim-time')).toBe(t); // still paused: nothing ran
+});
+
+test('paused, the top view and its close-up follow the sliders too, as the readouts do', async ({ page }) => {
+  // Regression: paused, the readouts showed the new steer (rear δr −2.26°, ay 7.75 m/s²) while the
+  // car and the close-up were still drawn at the old one ("front δf +3.0°") until Step.
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await openPage(page, '?steer=3&kl=-0.3&predict=off'); // the path ahead would change the view anyway
+  await page.evaluate(() => window.fourws.fastForward(2));
+  await pauseAndSettle(page);
+  const pixels = async () => {
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await grabTopView(page);
+    return page.evaluate(() => Array.from(window.topViewPixels.data));
+  };
+  const before = await pixels();
+  expect(await pixels(), 'nothing moves while paused').toEqual(before);
+  await page.getByTestId('steer').focus();
+  for (let i = 0; i < 20; i++) await page.keyboard.press('ArrowRight');
+  const steer = Number(await page.getByTestId('steer').inputValue());
+  expect(steer).toBeGreaterThan(3.5);
+  await expect.poll(() => value(page, 'rear-steer')).toBeCloseTo(-0.3 * steer * DEG, 6);
+  const after = await pixels();
+  let changed = 0;
+  for (let i = 0; i < after.length; i += 4) if (after[i] !== before[i] || after[i + 1] !== before[i + 1]) changed++;
+  expect(changed, 'pixels of the top view that changed with the steer').toBeGreaterThan(50);
 });
 
 test('a preset says how far it steers, one way or both, and since when', async ({ page }) => {

@@ -598,7 +598,7 @@ function start(bridge) {
    *  they are now (the adapter has already re-evaluated them); paused, no step would. */
   function showModelNow() {
     state.readoutsDue = true;
-    view.dirty = true;
+    view.update(bridge); // the cars as the inputs now leave them: drawn even while paused
   }
 
   function showNotices(messages, title = 'Some settings in the address could not be used:') {
