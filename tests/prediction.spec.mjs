@@ -299,3 +299,18 @@ test('the page sets the horizon: its select draws that far ahead, keeps it in th
   await expect.poll(() => new URL(page.url()).search).toBe('?horizon=3');
   expect((await snapshot(page)).horizonS).toBe(3);
 });
+
+test('the legend tells the path ahead from the heading line: each in the colours it is drawn in', async ({ page }) => {
+  // Regression: the path ahead's swatch was a grey dashed line, which is what the ever-present
+  // heading line looks like (it had no entry), while the path ahead is drawn in the path's colour.
+  await openPage(page, '?steer=3');
+  const swatch = (sel) => page.locator(sel).evaluate((e) => getComputedStyle(e).backgroundImage);
+  const trail = await page.locator('.swatch-trail').evaluate((e) => getComputedStyle(e).backgroundColor);
+  expect(await swatch('#legend-ahead .swatch-ahead')).toContain(trail);
+  await expect(page.locator('#legend-heading')).toContainText('heading');
+  expect(await swatch('#legend-heading .swatch-heading')).not.toContain(trail);
+  // In compare mode the paths ahead take the cars' colours: so does the swatch.
+  await page.getByTestId('compare').click();
+  const car1 = await page.locator('#view-legend .swatch-veh.veh-0').evaluate((e) => getComputedStyle(e).backgroundColor);
+  await expect.poll(() => swatch('#legend-ahead .swatch-ahead')).toContain(car1);
+});

@@ -247,6 +247,7 @@ function start(bridge) {
     $('compare-readouts').hidden = !state.compare;
     $('plot-legend').hidden = !state.compare;
     $('legend-trail').hidden = state.compare;
+    $('legend-ahead').classList.toggle('in-compare', state.compare); // dashed in the cars' colours
     $('legend-rear-item').hidden = state.compare;
     for (const items of [viewLegend, plotLegend]) {
       items.forEach((li, v) => {
