@@ -89,3 +89,20 @@ test('on first load, with nothing steering, the steering slider says what to do'
   await openPage(page, '?steer=2');
   await expect(note).toHaveText('');
 });
+
+test('the prompt that goes with the first drag does not move the page under the sliders', async ({ page }) => {
+  // Regression: with the three sliders in a row, the steering's prompt went on the first move and
+  // the top view, the readouts and the plots jumped 20 px up, under the user's hand.
+  for (const width of [1280, 800]) {
+    await page.setViewportSize({ width, height: 800 });
+    await openPage(page);
+    const note = page.locator('#sliders .slider-note').first();
+    await expect(note).not.toHaveText('');
+    const top = () => page.getByTestId('top-view').evaluate((e) => e.getBoundingClientRect().top + scrollY);
+    const before = await top();
+    await page.getByTestId('steer').focus();
+    await page.keyboard.press('ArrowRight');
+    await expect(note).toHaveText('');
+    expect(await top(), `${width} px: the top view stays where it was`).toBe(before);
+  }
+});

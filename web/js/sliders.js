@@ -131,7 +131,16 @@ class Slider {
   }
 
   note(text) {
-    if (this.noteEl.textContent !== text) this.noteEl.textContent = text;
+    const el = this.noteEl;
+    if (el.textContent === text) return;
+    const h = text === '' ? el.getBoundingClientRect().height : 0;
+    if (h > 0) {
+      // Its height stays where the sliders share a row (style.css), so that nothing under them
+      // moves while a slider is in hand; a resize lets go (buildSliders).
+      el.style.setProperty('--kept-height', h + 'px');
+      el.classList.add('is-kept');
+    }
+    el.textContent = text;
   }
 }
 
@@ -237,5 +246,9 @@ export function buildSliders(container, bridge, on) {
     onInput: on.speed,
   });
 
+  // A new window size is a new layout: the kept note heights (Slider.note) go.
+  addEventListener('resize', () => {
+    for (const s of [steer, kl, speed]) s.noteEl.classList.remove('is-kept');
+  });
   return { steer, kl, speed };
 }
