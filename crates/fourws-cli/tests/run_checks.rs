@@ -361,3 +361,21 @@ fn a_zero_sideslip_schedule_held_at_its_limit_says_so() {
     ok(&["simulate", "--kl-schedule", "zero_sideslip", "--speed", "10", "--duration", "2"]);
     assert!(!ok(&["steady", "--kl-schedule", "zero_sideslip", "--speed", "10"]).contains("held"));
 }
+
+#[test]
+fn a_car_driven_past_the_top_of_the_speed_range_says_so() {
+    // Regression: full throttle from rest with the constant engine law ran on to 105 m/s in 60 s
+    // (its wheels at 350 rad/s) with exit 0 and not a word, though --speed accepts at most 60 m/s.
+    let o = fourws(&["simulate", "--speed", "0", "--mode", "throttle", "--throttle", "1", "--input", "none", "--duration", "40", "--every", "1000"]);
+    let err = text(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(err.starts_with("warning: the car passed 60 m/s forwards at t = 2"), "{err}");
+    assert!(err.contains("the constant engine law keeps its torque at any speed"), "{err}");
+    let o = fourws(&[
+        "simulate", "--speed", "0", "--mode", "throttle", "--throttle", "1", "--input", "none", "--duration", "40", "--every", "1000", "--format", "json",
+    ]);
+    let doc: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
+    assert_eq!(doc["summary"]["warnings"].as_array().unwrap().len(), 1);
+    // With the power curve the car tops out well below: quiet.
+    ok(&["simulate", "--speed", "0", "--mode", "throttle", "--throttle", "1", "--engine", "curve", "--input", "none", "--duration", "40", "--every", "1000"]);
+}

@@ -1,14 +1,15 @@
 //! What a finished run did that no car does: warnings on stderr and in the JSON summary (the run
 //! itself succeeded, exit status 0). The same limits as `fourws steady` and the page: a tyre
-//! past its peak slip angle, a body rolled or pitched beyond 0.5 rad, a car spun; and a
-//! zero-sideslip schedule held at Kl = ±1, where it no longer zeroes the sideslip.
+//! past its peak slip angle, a body rolled or pitched beyond 0.5 rad, a car spun; a car past
+//! 60 m/s, the top of the speeds the inputs accept (the constant engine law drives it on for ever);
+//! and a zero-sideslip schedule held at Kl = ±1, where it no longer zeroes the sideslip.
 
 use crate::steady_cmd::PLAUSIBLE_ANGLE_RAD;
 use fourws_core::channels::index_of;
 use fourws_core::state::spun;
 use fourws_core::tyre::wheel_past_peak;
 use fourws_core::bicycle::zero_sideslip_kl;
-use fourws_core::inputs::KL_MAX;
+use fourws_core::inputs::{KL_MAX, SPEED_MAX_M_S};
 use fourws_core::{Params, RearSteer, Sample};
 
 
@@ -19,6 +20,8 @@ pub struct Watch {
     past_peak: Option<(f64, &'static str)>,
     tilted: Option<(f64, &'static str, f64)>,
     spun: Option<f64>,
+    /// First t at which the forward speed u passed [`SPEED_MAX_M_S`].
+    too_fast: Option<f64>,
     /// The run steers its rear by `--kl-schedule zero_sideslip`.
     zero_sideslip: bool,
     /// First (t, u, Kl0) at which Kl0 lay past ±1 and was held there.
@@ -59,6 +62,7 @@ impl Watch {
             past_peak: None,
             tilted: None,
             spun: None,
+            too_fast: None,
             zero_sideslip: matches!(rear, RearSteer::ZeroSideslip),
             kl0_clamped: None,
         }
@@ -84,6 +88,10 @@ impl Watch {
         if self.spun.is_none() && spun(s[c.beta], s[c.speed]) {
             self.spun = Some(t);
         }
+        // The forward speed: a spinning car's sideways speed is the spin's, which has its own warning.
+        if self.too_fast.is_none() && s[c.u] > SPEED_MAX_M_S {
+            self.too_fast = Some(t);
+        }
         if self.zero_sideslip && self.kl0_clamped.is_none() {
             let kl0 = zero_sideslip_kl(&self.params, s[c.u]);
             if kl0.abs() > KL_MAX {
@@ -106,6 +114,17 @@ impl Watch {
             w.push(format!(
                 "the car spun (sideslip past 30° at t = {} s): the paper's model is not made for a spinning car",
                 time(t)
+            ));
+        }
+        if let Some(t) = self.too_fast {
+            let why = match self.params.engine_model {
+                fourws_core::EngineModel::Constant => " (the constant engine law keeps its torque at any speed; --engine curve has the power curve's top speed)",
+                _ => "",
+            };
+            w.push(format!(
+                "the car passed {} m/s forwards at t = {} s, the top of the speeds the inputs accept{why}: the paper's model and car are not checked there",
+                crate::numfmt::sig(SPEED_MAX_M_S, 3),
+                time(t),
             ));
         }
         if let Some((t, u, kl0)) = self.kl0_clamped {
