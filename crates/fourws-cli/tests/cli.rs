@@ -986,9 +986,13 @@ fn standstill_start_drives_off_forwards() {
         t.last("x")
     );
     assert!(t.col("y").iter().all(|y| *y == 0.0));
-    // At rest without drive the car stays put, steered or not.
+    // At rest without drive the car stays put, steered or not (hold mode refuses a steer at rest).
     let still = simulate(&[
         "--speed",
+        "0",
+        "--mode",
+        "throttle",
+        "--throttle",
         "0",
         "--input",
         "constant",

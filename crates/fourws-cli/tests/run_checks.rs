@@ -74,7 +74,9 @@ fn rk4_step_past_its_stability_limit_is_refused_with_a_step_that_works() {
 #[test]
 fn stable_steps_pass_the_step_check() {
     for (speed, dt) in [("3", "0.05"), ("20", "0.05"), ("40", "0.05"), ("2", "0.02"), ("0", "0.05"), ("60", "0.001")] {
-        ok(&["simulate", "--speed", speed, "--dt", dt, "--input", "step"]);
+        // Held at rest a steer would do nothing, and is refused: the step check at rest without one.
+        let input = if speed == "0" { "none" } else { "step" };
+        ok(&["simulate", "--speed", speed, "--dt", dt, "--input", input]);
     }
     // Speeding up through the blend at a step stable everywhere.
     ok(&["simulate", "--speed", "0", "--mode", "track", "--target-speed", "20", "--dt", "0.02", "--duration", "20"]);

@@ -84,6 +84,19 @@ fn at_rest_without_input_everything_stays_zero() {
 }
 
 #[test]
+fn held_at_rest_a_steering_input_is_refused_as_without_effect() {
+    // Regression: `--speed 0` in hold mode with the default ramp ran 10 s of zeros, exit 0, where
+    // `figures --speed 0` is refused: the car never moves, so its steering does nothing.
+    let o = Command::new(env!("CARGO_BIN_EXE_fourws")).args(["simulate", "--speed", "0"]).output().expect("the binary runs");
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8(o.stderr).unwrap();
+    assert!(err.starts_with("error: --speed 0 in hold mode holds the car at rest, so the ramp input steers wheels that never roll"), "{err}");
+    // At rest with no input (the check above), or driving off: accepted.
+    simulate(&["--speed", "0", "--mode", "hold", "--input", "none", "--duration", "1"]);
+    simulate(&["--speed", "0", "--mode", "track", "--target-speed", "5", "--duration", "1"]);
+}
+
+#[test]
 fn from_rest_with_throttle_it_moves_off_forwards() {
     // The default input is the paper's 2° ramp from t = 0.5 s: the car also turns right.
     let t = simulate(&["--speed", "0", "--mode", "throttle", "--throttle", "0.3", "--duration", "10", "--every", "10"]);

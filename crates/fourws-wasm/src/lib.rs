@@ -159,7 +159,15 @@ pub fn scenario_csv(config: JsValue) -> Result<String, JsError> {
     let params = req.params()?;
     let sc = req.scenario()?;
     check_speed(req.speed)?;
-    let base = Inputs { steer_front_rad: 0.0, rear_steer: RearSteer::Ratio(req.kl), longitudinal: req.longitudinal()? };
+    let longitudinal = req.longitudinal()?;
+    if req.speed == 0.0 && longitudinal == Longitudinal::Hold && sc.kind != ScenarioKind::None {
+        // As the CLI: held at rest, the car's wheels never roll, and the steering does nothing.
+        return Err(JsError::new(&format!(
+            "speed = 0 in hold mode holds the car at rest, so the {} input steers wheels that never roll: give a speed above 0",
+            req.input
+        )));
+    }
+    let base = Inputs { steer_front_rad: 0.0, rear_steer: RearSteer::Ratio(req.kl), longitudinal };
     let drive = sc.drive(base);
     let mut out = String::new();
     csv::write_header(&mut out).map_err(fmt_err)?;

@@ -158,6 +158,16 @@ fn scenario_csv_has_the_cli_columns() {
 }
 
 #[wasm_bindgen_test]
+fn a_scenario_held_at_rest_is_refused_as_the_cli_refuses_it() {
+    let cfg = |input: &str| obj(&[("input", JsValue::from_str(input)), ("speed", JsValue::from_f64(0.0)), ("duration", JsValue::from_f64(1.0))]);
+    let err = scenario_csv(cfg("ramp")).unwrap_err();
+    let msg = String::from(js_sys::Error::from(JsValue::from(err)).message());
+    assert_eq!(msg, "speed = 0 in hold mode holds the car at rest, so the ramp input steers wheels that never roll: give a speed above 0");
+    // At rest without a steer, the standstill check: accepted.
+    assert!(scenario_csv(cfg("none")).is_ok());
+}
+
+#[wasm_bindgen_test]
 fn prediction_extends_the_current_turn() {
     let mut sim = Simulator::new(JsValue::UNDEFINED, None).unwrap();
     sim.set_steer_deg(3.0).unwrap();

@@ -62,6 +62,13 @@ impl Setup {
                 args.only_with(flag, false, "a run that steers: with --input none, δf = 0, so δr = Kl·δf is 0 too")?;
             }
         }
+        if speed == 0.0 && longitudinal == Longitudinal::Hold && scenario.kind != ScenarioKind::None {
+            // As `figures --speed 0`: a setting without effect is an error.
+            return Err(usage(format!(
+                "--speed 0 in hold mode holds the car at rest, so the {} input steers wheels that never roll: give a --speed above 0, or --mode throttle or track to drive off (or --input none to check the car at rest)",
+                scenario.kind.name()
+            )));
+        }
         check_steps_per_period(&scenario, &config)?;
         // The default t0 too: `--duration 0.3` alone would run a ramp that never starts.
         let uses_t0 = scenario_settings::used_by(scenario.kind).contains(&"--t0");
