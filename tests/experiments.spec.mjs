@@ -469,3 +469,19 @@ test('an amplitude left empty or not a number shows the amplitude in force', asy
   expect((await page.evaluate(() => window.fourwsExperiments.job)).amplitudeDeg).toBe(1.5);
   watch.expectClean();
 });
+
+test('an upper-case label keeps the symbol Kl, and the printed positive-phase tag stays readable', async ({ page }) => {
+  // Regressions: "ADD A KL" (the subscript l made a capital); on paper the positive-phase tag was
+  // dark text on dark teal, about 2.5:1.
+  await page.goto('./experiments.html');
+  await expect(page.locator('label[for="exp-kl-custom"]')).toHaveText('Add a Kl');
+  expect(await page.locator('label[for="exp-kl-custom"]').innerText()).toBe('ADD A Kl');
+  await page.emulateMedia({ media: 'print' });
+  const [bg, fg] = await page.locator('.tag-pos').first().evaluate((e) => [getComputedStyle(e).backgroundColor, getComputedStyle(e).color]);
+  const lum = (c) => {
+    const [r, g, b] = c.match(/\d+/g).slice(0, 3).map((v) => { const s = v / 255; return s <= 0.03928 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4; });
+    return 0.2126 * r + 0.7152 * g + 0.0722 * b;
+  };
+  const [hi, lo] = [lum(bg), lum(fg)].sort((a, b) => b - a);
+  expect((hi + 0.05) / (lo + 0.05), `contrast of ${fg} on ${bg}`).toBeGreaterThan(4.5);
+});
