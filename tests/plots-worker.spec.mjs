@@ -142,3 +142,36 @@ test('paused, both plots on screen show the last samples (the one whose turn it 
     expect(differing, `${id}: pixels on screen that differ from the latest drawing`).toBe(0);
   }
 });
+
+/** Columns of the last grabbed plot that are a vertical line (non-background over 60 % of the height), left to right. */
+function lineColumns(page) {
+  return page.evaluate(() => {
+    const { data: d, width: w, height: h } = window.plotPixels;
+    const bg = [d[0], d[1], d[2]];
+    const out = [];
+    for (let x = 0; x < w; x++) {
+      let n = 0;
+      for (let y = 0; y < h; y++) {
+        const i = 4 * (y * w + x);
+        if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 12) n++;
+      }
+      if (n > 0.6 * h) out.push(x);
+    }
+    return out;
+  });
+}
+
+test('the two plots\' time axes span the same pixels, whatever their value axes\' labels take', async ({ page }) => {
+  // Regression: each plot sized its value axes to its own labels, so their time axes ended a few
+  // pixels apart (yaw rate 0.2 rad/s against 0.5 g): a peak of r and one of ay did not line up.
+  await page.setViewportSize({ width: 390, height: 844 });
+  await openPage(page, '?preset=saw&compare=1&kls=-0.3,0,0.3,0.19');
+  await page.evaluate(() => window.fourws.fastForward(4));
+  await pauseAndSettle(page);
+  await grabPlot(page, 0);
+  const yaw = await lineColumns(page);
+  await grabPlot(page, 1);
+  const ay = await lineColumns(page);
+  expect(yaw.length, 'grid lines found').toBeGreaterThan(3);
+  expect([yaw[0], yaw.at(-1)], 'the first and last time grid lines').toEqual([ay[0], ay.at(-1)]);
+});

@@ -7,7 +7,7 @@
 // Either way this class sizes the canvases, forwards the pointer (the cursor line) and keeps the
 // plot elements' counters: data-points (in the window), data-points-total, data-shown.
 
-import { PlotCanvas, PLOT_SPECS, Turns } from './plots.js';
+import { PlotCanvas, linkPlots, PLOT_SPECS, Turns } from './plots.js';
 import {
   PostBuffer, canDrawInWorker, cssVar, endWorker, measureCanvas, observeSize, replaceCanvas, Snapshots, startCanvasWorker,
 } from './offscreen.js';
@@ -78,14 +78,14 @@ export class PlotsHost {
   }
 
   _startLocal() {
-    this._local = this.canvases.map((c, k) => {
+    this._local = linkPlots(this.canvases.map((c, k) => {
       const p = new PlotCanvas(c, PLOT_SPECS[k], this.style);
       const s = this.sizes[k];
       p.resize(s.cssW, s.cssH, s.dpr, s.w, s.h);
       p.shown = this.shown;
       p.colours = this.colours[p.spec.series];
       return p;
-    });
+    }));
     this._turns.markAll();
     this._ready();
   }

@@ -10,7 +10,7 @@
 //               {type: 'snapshot', id, k}
 // Messages out: {type: 'ready'} once 'init' is done · {type: 'snapshot', id, bitmap | error} ·
 //               {type: 'error', message} when something failed here (the page then draws itself).
-import { PlotBuffer, PlotCanvas, PLOT_SPECS, Turns } from './plots.js';
+import { PlotBuffer, PlotCanvas, linkPlots, PLOT_SPECS, Turns } from './plots.js';
 import { serve, postSnapshot } from './worker-messages.js';
 
 const LATE_MS = 20;
@@ -33,7 +33,7 @@ function draw(k) {
 function handle(m) {
   if (m.type === 'init') {
     buffer = new PlotBuffer(m.windowS, m.sampleDtS, m.vehicles);
-    plots = m.canvases.map((c, k) => new PlotCanvas(c, PLOT_SPECS[k], m.style));
+    plots = linkPlots(m.canvases.map((c, k) => new PlotCanvas(c, PLOT_SPECS[k], m.style)));
     m.sizes.forEach((s, k) => plots[k].resize(s.cssW, s.cssH, s.dpr, s.w, s.h));
     postMessage({ type: 'ready' });
     return;

@@ -314,6 +314,12 @@ const minus = (text) => text.replace('-', '−');
  *        second: {label, perUnit (plotted units per right-axis unit)}, unit (the cursor's value text)}
  * style: {background, axis, grid, tick, cursor} colours and {font, labelFont} CSS fonts (plots-host.js plotStyle)
  */
+/** Makes the plots `list` draw their value axes at one width (each the widest of them). */
+export function linkPlots(list) {
+  list.forEach((p, k) => { p.peer = list[(k + 1) % list.length]; });
+  return list;
+}
+
 export class PlotCanvas {
   constructor(canvas, spec, style) {
     this.canvas = canvas;
@@ -328,6 +334,7 @@ export class PlotCanvas {
     this.shown = [true];
     this._leftPx = MIN_Y_AXIS_PX;
     this._rightPx = MIN_Y_AXIS_PX;
+    this.peer = null; // the other plot, whose axis widths this one matches (linkPlots)
     this._xs = [];
     this._ys = [];
     this._ys2 = [];
@@ -389,7 +396,12 @@ export class PlotCanvas {
     const y2Texts = ys2.map((v) => minus(v.toFixed(digits)));
     this._rightPx = this._axisPx(this._rightPx, y2Texts, ctx);
 
-    const left = AXIS_LABEL_PX + this._leftPx, right = W - AXIS_LABEL_PX - this._rightPx;
+    // The other plot's axes too (as it last drew them): both time axes then span the same pixels,
+    // so a peak of r and one of ay can be read against each other.
+    const peer = this.peer;
+    const leftPx = peer ? Math.max(this._leftPx, peer._leftPx) : this._leftPx;
+    const rightPx = peer ? Math.max(this._rightPx, peer._rightPx) : this._rightPx;
+    const left = AXIS_LABEL_PX + leftPx, right = W - AXIS_LABEL_PX - rightPx;
     const plotW = Math.max(10, right - left);
     const bottom = TOP_PX + plotH;
     const kx = plotW / (xMax - xMin), ky = plotH / (yMax - yMin);
