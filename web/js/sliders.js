@@ -65,8 +65,8 @@ class Slider {
     this.root.append(head, track, ticks, this.noteEl);
     container.append(this.root);
 
-    // Grabbing the slider (even before it moves) hands it to the user; a finger, once it shows
-    // it means the slider rather than the page.
+    // Grabbing the slider (even before it moves) hands it to the user; a finger does so once it
+    // shows it means the slider, not the page it may be scrolling (touch-guard.js).
     guardSliderTouch(input, cfg.onGrab);
     input.addEventListener('input', () => {
       const v = this.value;
