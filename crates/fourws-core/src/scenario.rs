@@ -10,7 +10,7 @@
 //! Every scenario reports its kinks so adaptive integration can restart on them (§7).
 
 use crate::error::{check_input, Error};
-use crate::inputs::{interpolate, Inputs, STEER_MAX_RAD};
+use crate::inputs::{interpolate, Inputs, Longitudinal, STEER_MAX_RAD};
 use crate::math::{sin, PI};
 
 /// Largest |A| accepted, degrees (the road-wheel limit).
@@ -242,6 +242,14 @@ impl<'a> Scenario<'a> {
         }
     }
 
+    /// When the manoeuvre begins, s: t0 for the shapes that wait for it (ramp, saw, half-saw,
+    /// step, sine); `None` for those that steer from t = 0 or never (constant, none, table). A run
+    /// that ends by then steers nowhere, and the CLI and the page refuse it.
+    pub fn start_s(&self) -> Option<f64> {
+        use ScenarioKind::*;
+        matches!(self.kind, Ramp | Saw | HalfSaw | Step | Sine).then_some(self.t0_s)
+    }
+
     /// Time after which δf stays constant (end of the manoeuvre), s; `None` if it never does.
     pub fn settles_at(&self) -> Option<f64> {
         let t0 = self.t0_s;
@@ -316,6 +324,15 @@ pub struct ScenarioDrive<'a> {
     pub scenario: Scenario<'a>,
     /// Everything but the front steer.
     pub base: Inputs,
+}
+
+impl ScenarioDrive<'_> {
+    /// Whether this drive steers a car that cannot move: started at rest (`u0_m_s` = 0) in hold
+    /// mode, which keeps u where it started, its wheels never roll and the steering has no
+    /// effect (the CLI and the page refuse it as such).
+    pub fn steers_a_car_held_at_rest(&self, u0_m_s: f64) -> bool {
+        u0_m_s == 0.0 && self.base.longitudinal == Longitudinal::Hold && self.scenario.kind != ScenarioKind::None
+    }
 }
 
 impl Drive for ScenarioDrive<'_> {

@@ -140,3 +140,17 @@ fn a_long_steer_table_interpolates_and_lists_its_kinks_like_a_short_one() {
     assert_eq!(table.next_kink_after(f64::NAN), None);
     assert_eq!(table.settles_at(), Some(pts[pts.len() - 1].0));
 }
+
+#[test]
+fn the_manoeuvre_starts_at_t0_for_the_shapes_that_wait_for_it() {
+    for kind in ScenarioKind::ALL {
+        let sc = Scenario::new(kind);
+        let waits = !matches!(kind, ScenarioKind::Constant | ScenarioKind::None | ScenarioKind::Table);
+        assert_eq!(sc.start_s(), waits.then_some(sc.t0_s), "{kind:?}");
+        // It is the first kink where there is one, and nothing steers before it.
+        if let Some(t0) = sc.start_s() {
+            assert_eq!(sc.next_kink_after(-1.0), Some(t0), "{kind:?}");
+            assert_eq!(sc.steer_deg(0.999 * t0), 0.0, "{kind:?}");
+        }
+    }
+}

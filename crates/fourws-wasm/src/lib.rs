@@ -114,8 +114,7 @@ impl RunRequest {
             .ok_or_else(|| JsError::new(&format!("input '{}' is not one of: ramp, saw, halfsaw, step, sine, constant, none", self.input)))?;
         let sc = Scenario::new(kind).with_amplitude_deg(self.amplitude_deg);
         sc.validate().map_err(js_err)?;
-        // As the CLI: a run that ends before its manoeuvre starts (at the first kink, t0) steers nowhere.
-        if let Some(t0) = sc.next_kink_after(f64::NEG_INFINITY).filter(|&t0| t0 >= self.duration) {
+        if let Some(t0) = sc.start_s().filter(|&t0| t0 >= self.duration) {
             return Err(JsError::new(&format!(
                 "duration = {} s ends before the {} input starts at t0 = {} s: give a longer duration",
                 num::Disp(self.duration),
@@ -159,16 +158,14 @@ pub fn scenario_csv(config: JsValue) -> Result<String, JsError> {
     let params = req.params()?;
     let sc = req.scenario()?;
     check_speed(req.speed)?;
-    let longitudinal = req.longitudinal()?;
-    if req.speed == 0.0 && longitudinal == Longitudinal::Hold && sc.kind != ScenarioKind::None {
-        // As the CLI: held at rest, the car's wheels never roll, and the steering does nothing.
+    let base = Inputs { steer_front_rad: 0.0, rear_steer: RearSteer::Ratio(req.kl), longitudinal: req.longitudinal()? };
+    let drive = sc.drive(base);
+    if drive.steers_a_car_held_at_rest(req.speed) {
         return Err(JsError::new(&format!(
             "speed = 0 in hold mode holds the car at rest, so the {} input steers wheels that never roll: give a speed above 0",
             req.input
         )));
     }
-    let base = Inputs { steer_front_rad: 0.0, rear_steer: RearSteer::Ratio(req.kl), longitudinal };
-    let drive = sc.drive(base);
     let mut out = String::new();
     csv::write_header(&mut out).map_err(fmt_err)?;
     run_scenario(&params, &State::straight(req.speed), &drive, &req.config(), false, &mut |s| num::csv_row(&mut out, s))?;

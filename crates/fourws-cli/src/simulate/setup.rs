@@ -62,7 +62,7 @@ impl Setup {
                 args.only_with(flag, false, "a run that steers: with --input none, δf = 0, so δr = Kl·δf is 0 too")?;
             }
         }
-        if speed == 0.0 && longitudinal == Longitudinal::Hold && scenario.kind != ScenarioKind::None {
+        if scenario.drive(inputs).steers_a_car_held_at_rest(speed) {
             // As `figures --speed 0`: a setting without effect is an error.
             return Err(usage(format!(
                 "--speed 0 in hold mode holds the car at rest, so the {} input steers wheels that never roll: give a --speed above 0, or --mode throttle or track to drive off (or --input none to check the car at rest)",
@@ -71,8 +71,7 @@ impl Setup {
         }
         check_steps_per_period(&scenario, &config)?;
         // The default t0 too: `--duration 0.3` alone would run a ramp that never starts.
-        let uses_t0 = scenario_settings::used_by(scenario.kind).contains(&"--t0");
-        if uses_t0 && scenario.t0_s >= config.duration_s {
+        if scenario.start_s().is_some_and(|t0| t0 >= config.duration_s) {
             let t0 = match args.text("--t0") {
                 Some(text) => text.to_string(),
                 None => format!("{} (the default)", crate::numfmt::sig(scenario.t0_s, 10)),
