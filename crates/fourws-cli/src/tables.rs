@@ -13,20 +13,25 @@ use fourws_core::{KlTable, SteerTable};
 /// (it borrows the points); this one bounds what a wrong file can make the run hold.
 pub const STEER_TABLE_POINTS_MAX: usize = 1_000_000;
 
-/// The text of an input file; `-` reads standard input, for a table or parameters made by
-/// another program (once a run: a second `-` is refused, as there is only one stream).
+/// The text of an input file, without the byte-order mark some editors write; `-` reads
+/// standard input, for a table or parameters made by another program (once a run: a second `-`
+/// is refused, as there is only one stream).
 pub fn read_input(path: &str) -> Result<String, String> {
     use std::io::Read as _;
     use std::sync::atomic::{AtomicBool, Ordering};
     static STDIN_TAKEN: AtomicBool = AtomicBool::new(false);
-    if path != "-" {
-        return std::fs::read_to_string(path).map_err(|e| io_reason(&e));
-    }
-    if STDIN_TAKEN.swap(true, Ordering::Relaxed) {
+    let mut text = if path != "-" {
+        std::fs::read_to_string(path).map_err(|e| io_reason(&e))?
+    } else if STDIN_TAKEN.swap(true, Ordering::Relaxed) {
         return Err("standard input is already read by another option: only one input can be -".into());
+    } else {
+        let mut text = String::new();
+        std::io::stdin().read_to_string(&mut text).map_err(|e| io_reason(&e))?;
+        text
+    };
+    if text.starts_with('\u{feff}') {
+        text.drain(..'\u{feff}'.len_utf8());
     }
-    let mut text = String::new();
-    std::io::stdin().read_to_string(&mut text).map_err(|e| io_reason(&e))?;
     Ok(text)
 }
 
@@ -65,7 +70,6 @@ fn read_rows(
 ) -> Result<Vec<(f64, f64)>, Failure> {
     let err = |m: String| usage(format!("{flag} {path}: {m}"));
     let text = read_input(path).map_err(err)?;
-    let text = text.strip_prefix('\u{feff}').unwrap_or(&text); // byte-order mark of some editors
     let mut rows: Vec<(f64, f64)> = Vec::new();
     let mut seen_line = false;
     for (i, raw) in text.lines().enumerate() {

@@ -49,10 +49,8 @@ impl Vehicle {
     pub fn origin(&self) -> String {
         let mut o = self.preset.name().to_string();
         if let Some(f) = &self.params_file {
-            o += if f == "-" { " + standard input" } else { " + " };
-            if f != "-" {
-                o += f;
-            }
+            o += " + ";
+            o += if f == "-" { "standard input" } else { f };
         }
         for s in &self.sets {
             o += &format!(" + --set {s}");
@@ -73,7 +71,7 @@ impl Vehicle {
     /// car and may name one.
     pub fn engine_law_only_with(&self, args: &Parsed, applies: bool, context: &str) -> Result<(), Failure> {
         args.only_with("--engine", applies, context)?;
-        match self.sets.iter().find(|s| s.split_once('=').is_some_and(|(n, _)| n.trim() == "engine_model")) {
+        match self.sets.iter().find(|s| set_name(s) == Some("engine_model")) {
             Some(s) if !applies => Err(usage(format!("--set {s} applies only to {context}"))),
             _ => Ok(()),
         }
@@ -167,14 +165,13 @@ pub fn build(args: &Parsed) -> Result<Vehicle, Failure> {
     for (i, assignment) in sets.iter().enumerate() {
         apply_set(&mut params, assignment)?;
         // As a key given twice in a --params file: one of the two values would be dropped unseen.
-        let name = |s: &str| s.split_once('=').map(|(n, _)| n.trim().to_string());
-        if let Some(earlier) = sets[..i].iter().find(|s| name(s) == name(assignment)) {
+        if let Some(earlier) = sets[..i].iter().find(|s| set_name(s) == set_name(assignment)) {
             return Err(usage(format!("--set {earlier} and --set {assignment} set the same parameter; give it once")));
         }
     }
-    let laws = [("--tyre", "tyre_model"), ("--aero", "aero_model"), ("--engine", "engine_model")];
-    for (flag, field) in laws {
-        if let Some(s) = sets.iter().find(|s| s.split_once('=').is_some_and(|(n, _)| n.trim() == field)) {
+    let law_flags = [("--tyre", "tyre_model"), ("--aero", "aero_model"), ("--engine", "engine_model")];
+    for (flag, field) in law_flags {
+        if let Some(s) = sets.iter().find(|s| set_name(s) == Some(field)) {
             if args.has(flag) {
                 return Err(usage(format!(
                     "{flag} and --set {s} cannot be combined: both choose the {}",
@@ -183,9 +180,9 @@ pub fn build(args: &Parsed) -> Result<Vehicle, Failure> {
             }
         }
     }
-    let laws: Vec<String> = ["--tyre", "--aero", "--engine"]
-        .into_iter()
-        .filter_map(|flag| args.text(flag).map(|v| format!("{flag} {v}")))
+    let laws: Vec<String> = law_flags
+        .iter()
+        .filter_map(|(flag, _)| args.text(flag).map(|v| format!("{flag} {v}")))
         .collect();
     if let Some(t) = args.choice("--tyre", &TYRES)? {
         params.tyre_model = t;
@@ -215,6 +212,11 @@ pub fn build(args: &Parsed) -> Result<Vehicle, Failure> {
         sets,
         laws,
     })
+}
+
+/// The parameter a `--set NAME=VALUE` names (`None` without an `=`; `apply_set` refuses those).
+fn set_name(assignment: &str) -> Option<&str> {
+    assignment.split_once('=').map(|(n, _)| n.trim())
 }
 
 /// `--set NAME=VALUE`.
@@ -287,8 +289,7 @@ fn suggest(name: &str) -> String {
 /// else on the command line is applied.
 pub fn read_params_file(path: &str, base: Params) -> Result<Params, Failure> {
     let err = |m: String| usage(format!("--params {path}: {m}"));
-    let text = crate::tables::read_input(path).map_err(err)?;
-    let text = text.strip_prefix('\u{feff}').unwrap_or(&text); // byte-order mark of some editors
+    let text = &crate::tables::read_input(path).map_err(err)?;
     if text.trim().is_empty() {
         return Err(err("the file is empty: expected a JSON object of parameters (as `fourws params` prints)".into()));
     }
