@@ -59,7 +59,7 @@ function rangeText(min, max) {
  * text once for the top-level keys and their lines; null when there is nothing to say.
  */
 export function paramsFileProblem(text, obj) {
-  const lines = new Map();
+  const lines = new Map(); // key → the line it is first given on
   let depth = 0;
   let line = 1;
   for (let i = 0; i < text.length; i++) {
@@ -74,17 +74,15 @@ export function paramsFileProblem(text, obj) {
       while (k < text.length && ' \t\r\n'.includes(text[k])) k++;
       if (depth === 1 && text[k] === ':') {
         const key = JSON.parse(text.slice(i, j + 1));
-        const at = lines.get(key) || [];
-        at.push(line);
-        if (at.length === 2) return 'field "' + key + '" is given twice (lines ' + at.join(', ') + ')';
-        lines.set(key, at);
+        if (lines.has(key)) return 'field "' + key + '" is given twice (lines ' + lines.get(key) + ', ' + line + ')';
+        lines.set(key, line);
       }
       i = j;
     }
   }
   for (const [key, v] of Object.entries(obj)) {
     if (typeof v === 'number' && !Number.isFinite(v)) {
-      return 'field "' + key + '" is a number beyond the range of a double (line ' + lines.get(key)[0] +
+      return 'field "' + key + '" is a number beyond the range of a double (line ' + lines.get(key) +
         '); every parameter is a finite number in its range';
     }
   }
