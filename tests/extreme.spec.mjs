@@ -308,17 +308,61 @@ test.describe('the extremes', () => {
   });
 
   test('a spin whose numbers run away is called no longer physical', async ({ page }) => {
-    // Regression: at 68.75° and 60 m/s with Kl = 1 the car spins as its speed runs to 1000 m/s
-    // and more, and the banner said only that it spun (and Play ran on for minutes of it).
+    // Regression: at 68.75° and 60 m/s with Kl = 1 the car spins (sideslip past 30° at 0.19 s) as
+    // its speed runs to 1000 m/s and more (past 360 km/h at 0.22 s), and the banner said only that
+    // it spun (and Play ran on for minutes of it). The page checks the status every few frames, so
+    // what it meets first depends on the frame rate; in updates of 4 ms of simulated time
+    // (fastForward's, not the display's) it meets each stage in turn, and each pauses the run.
+    await page.goto('./?steer=68.75&speed=60&wide=1&kl=1'); // (it may pause before openPage saw it play)
+    await expect(page.getByTestId('play')).toBeEnabled({ timeout: 30_000 });
+    await page.evaluate(() => window.fourws.ready);
+    await setRunning(page, false);
+    await page.getByTestId('reset').click();
+    await expect.poll(() => simTime(page)).toBe(0);
+    const banner = page.locator('#status-banner');
+    const playUntilPaused = async () => {
+      const run = await page.evaluate(() => {
+        document.querySelector('[data-testid="play"]').click();
+        return window.fourws.fastForward(2, { frameS: 0.004 }); // before the next display frame
+      });
+      expect(run.advancedS, 'the run paused itself').toBeLessThan(0.2);
+      await expect(page.getByTestId('play'), 'the run paused').toHaveAttribute('aria-pressed', 'false');
+      return state(page);
+    };
+    // 0.1 s: over 5 g (or a turn a second) while the model still says only "past the peak".
+    let s = await playUntilPaused();
+    await expect(banner).toHaveAttribute('data-status', '4');
+    expect(s.status, 'the model says at most past the peak').toBeLessThan(2);
+    // Play: the spin.
+    s = await playUntilPaused();
+    await expect(banner).toHaveAttribute('data-status', '2');
+    await expect(page.locator('#status-title')).toHaveText(TITLES[2]);
+    expect(s.speed_m_s, 'before the speed ran away').toBeLessThan(100);
+    // Play again: the speed runs away, and the page says so rather than playing on.
+    s = await playUntilPaused();
+    await expect(banner).toHaveAttribute('data-status', '4');
+    await expect(page.locator('#status-title')).toHaveText(TITLES[4]);
+    expect(s.status, 'the model still says spun').toBe(2);
+    expect(s.speed_m_s, 'and the speed ran away').toBeGreaterThan(100);
+  });
+
+  test('at the display\'s own frame rate the spin still ends paused as no longer physical', async ({ page }) => {
+    // Real frames (up to 0.1 s of simulated time each when slow) may skip a stage: whichever the
+    // page meets, it pauses, and Play reaches the runaway and its banner.
     await page.goto('./?steer=68.75&speed=60&wide=1&kl=1');
     await expect(page.getByTestId('play')).toBeEnabled({ timeout: 30_000 });
     await page.evaluate(() => window.fourws.ready);
-    await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '4', { timeout: 20_000 });
+    const play = page.getByTestId('play');
+    for (let k = 0; k < 3; k++) {
+      await expect(play, 'the run paused').toHaveAttribute('aria-pressed', 'false', { timeout: 20_000 });
+      if ((await state(page)).speed_m_s > 100) break;
+      await setRunning(page, true, { strict: false });
+    }
+    await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '4');
     await expect(page.locator('#status-title')).toHaveText(TITLES[4]);
-    await expect(page.getByTestId('play'), 'the run paused').toHaveAttribute('aria-pressed', 'false');
     const s = await state(page);
     expect(s.status, 'the model says spun').toBe(2);
-    expect(s.speed_m_s, 'and the speed ran away').toBeGreaterThan(100);
+    expect(s.speed_m_s, 'the speed ran away').toBeGreaterThan(100);
   });
 
   test('compare mode at the extremes: the banner names the car, the table stays sane', async ({ page, baseURL }, testInfo) => {
