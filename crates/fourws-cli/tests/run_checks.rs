@@ -172,9 +172,10 @@ fn a_failed_json_run_still_parses_with_its_error() {
     // used to be dropped with the run), then the error.
     let err = text(&o.stderr);
     let lines: Vec<&str> = err.lines().collect();
-    assert_eq!(lines.len(), 4, "{err}");
-    assert!(lines[..3].iter().all(|l| l.starts_with("warning: ")) && lines[1].starts_with("warning: the car spun"), "{err}");
-    assert!(lines[3].starts_with("error: the state became non-finite"), "{err}");
+    assert_eq!(lines.len(), 5, "{err}");
+    assert!(lines[..4].iter().all(|l| l.starts_with("warning: ")) && lines[1].starts_with("warning: the car spun"), "{err}");
+    assert!(lines[2].starts_with("warning: after the spin the car's speed ran away"), "{err}");
+    assert!(lines[4].starts_with("error: the state became non-finite"), "{err}");
     let doc: serde_json::Value = serde_json::from_slice(&o.stdout).expect("parses");
     assert!(!doc["samples"].as_array().unwrap().is_empty());
     assert!(doc["error"].as_str().unwrap().contains("non-finite"));
@@ -196,11 +197,11 @@ fn runs_beyond_a_car_warn_on_stderr_and_in_the_summary() {
     let o = fourws(&["simulate", "--input", "step", "--amplitude-deg", "68.7549", "--speed", "60", "--kl", "1", "--format", "json"]);
     assert!(o.status.success());
     let err = text(&o.stderr);
-    for n in ["warning: a tyre's slip passed its peak slip angle", "warning: the car spun", "warning: the body rolled to"] {
+    for n in ["warning: a tyre's slip passed its peak slip angle", "warning: the car spun", "warning: after the spin the car's speed ran away", "warning: the body rolled to"] {
         assert!(err.contains(n), "{err}");
     }
     let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    assert_eq!(doc["summary"]["warnings"].as_array().unwrap().len(), 3);
+    assert_eq!(doc["summary"]["warnings"].as_array().unwrap().len(), 4);
     // The paper's ramp stays in range: nothing to say.
     ok(&["simulate"]);
 }
@@ -380,4 +381,22 @@ fn a_car_driven_past_the_top_of_the_speed_range_says_so() {
     assert_eq!(doc["summary"]["warnings"].as_array().unwrap().len(), 1);
     // With the power curve the car tops out well below: quiet.
     ok(&["simulate", "--speed", "0", "--mode", "throttle", "--throttle", "1", "--engine", "curve", "--input", "none", "--duration", "40", "--every", "1000"]);
+}
+
+#[test]
+fn a_spun_car_whose_speed_runs_away_says_so() {
+    // Regression: at 68.75° and 60 m/s with Kl = 1 in hold mode, u stays 60 m/s while the spin's
+    // sideways speed reaches 866 m/s in 3 s; only the spin and the roll were warned.
+    let args = ["simulate", "--input", "constant", "--amplitude-deg", "68.75", "--speed", "60", "--kl", "1", "--duration", "3", "--every", "1000"];
+    let o = fourws(&args);
+    let err = text(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    let line = err.lines().find(|l| l.contains("speed ran away")).unwrap_or_else(|| panic!("{err}"));
+    assert!(line.starts_with("warning: after the spin the car's speed ran away, past 100 m/s (360 km/h) at t = 0."), "{line}");
+    assert!(!err.contains("m/s forwards"), "u is held at 60: {err}");
+    // A spin that slides and slows (30 m/s, Kl = −1, 20°, coasting): the spin alone.
+    let o = fourws(&["simulate", "--input", "constant", "--amplitude-deg", "20", "--speed", "30", "--kl", "-1", "--throttle", "0", "--duration", "6", "--every", "1000"]);
+    let err = text(&o.stderr);
+    assert!(err.contains("the car spun"), "{err}");
+    assert!(!err.contains("ran away"), "{err}");
 }

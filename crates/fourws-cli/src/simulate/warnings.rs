@@ -2,7 +2,9 @@
 //! itself succeeded, exit status 0). The same limits as `fourws steady` and the page: a tyre
 //! past its peak slip angle, a body rolled or pitched beyond 0.5 rad, a car spun; a car past
 //! 60 m/s, the top of the speeds the inputs accept (the constant engine law drives it on for ever);
-//! and a zero-sideslip schedule held at Kl = ±1, where it no longer zeroes the sideslip.
+//! a spun car whose speed runs past 100 m/s (the page's "no longer physical", readouts.js
+//! PLAUSIBLE: a spinning car slides and slows, it never gains speed); and a zero-sideslip
+//! schedule held at Kl = ±1, where it no longer zeroes the sideslip.
 
 use crate::steady_cmd::PLAUSIBLE_ANGLE_RAD;
 use fourws_core::channels::index_of;
@@ -22,6 +24,8 @@ pub struct Watch {
     spun: Option<f64>,
     /// First t at which the forward speed u passed [`SPEED_MAX_M_S`].
     too_fast: Option<f64>,
+    /// First t at which a spun car's speed passed [`RUNAWAY_SPEED_M_S`].
+    ran_away: Option<f64>,
     /// The run steers its rear by `--kl-schedule zero_sideslip`.
     zero_sideslip: bool,
     /// First (t, u, Kl0) at which Kl0 lay past ±1 and was held there.
@@ -37,6 +41,9 @@ struct Columns {
     speed: usize,
     u: usize,
 }
+
+/// The speed in m/s (360 km/h) past which a spun car's numbers ran away: the page's bound too.
+pub const RUNAWAY_SPEED_M_S: f64 = 100.0;
 
 /// The wheels, in the order of the slip channels.
 const WHEELS: [&str; 4] = ["front right", "front left", "rear right", "rear left"];
@@ -63,6 +70,7 @@ impl Watch {
             tilted: None,
             spun: None,
             too_fast: None,
+            ran_away: None,
             zero_sideslip: matches!(rear, RearSteer::ZeroSideslip),
             kl0_clamped: None,
         }
@@ -92,6 +100,11 @@ impl Watch {
         if self.too_fast.is_none() && s[c.u] > SPEED_MAX_M_S {
             self.too_fast = Some(t);
         }
+        // Held u or not (hold mode keeps u at its value), the sideways speed of a spin can run
+        // away: past the bound the equations no longer describe a car.
+        if self.ran_away.is_none() && self.spun.is_some() && s[c.speed].abs() > RUNAWAY_SPEED_M_S {
+            self.ran_away = Some(t);
+        }
         if self.zero_sideslip && self.kl0_clamped.is_none() {
             let kl0 = zero_sideslip_kl(&self.params, s[c.u]);
             if kl0.abs() > KL_MAX {
@@ -114,6 +127,13 @@ impl Watch {
             w.push(format!(
                 "the car spun (sideslip past 30° at t = {} s): the paper's model is not made for a spinning car",
                 time(t)
+            ));
+        }
+        if let Some(t) = self.ran_away {
+            w.push(format!(
+                "after the spin the car's speed ran away, past {} m/s (360 km/h) at t = {} s: a sliding car slows, so the numbers from there on are not a car's",
+                crate::numfmt::sig(RUNAWAY_SPEED_M_S, 3),
+                time(t),
             ));
         }
         if let Some(t) = self.too_fast {
