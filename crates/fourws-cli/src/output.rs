@@ -6,7 +6,8 @@
 //! `{"channels":[{"name","unit","doc"},...],"samples":[[...],...],"summary":{...}}`, each value
 //! printed exactly as in the CSV (shortest round-trip form) except that non-finite values
 //! (the radius `inf` of straight running) are `null`, which JSON can hold. A failed run's object
-//! ends with `"error"` instead of `"summary"`.
+//! ends with its `"warnings"` (the summary's, up to the failure) and `"error"` instead of
+//! `"summary"`.
 
 use crate::failure::Failure;
 use fourws_core::{csv, Sample, CHANNELS};
@@ -126,11 +127,13 @@ impl Sink {
     }
 
     /// Ends the stream of a failed run: the CSV rows up to the failure stay as they are; the
-    /// JSON object is closed with an `"error"` in place of the `summary`, so that it still parses.
-    pub fn abandon(&mut self, error: &str) -> io::Result<()> {
+    /// JSON object is closed with the run's `warnings` and an `"error"` in place of the
+    /// `summary`, so that it still parses and says what the run did before it failed.
+    pub fn abandon(&mut self, error: &str, warnings: &[String]) -> io::Result<()> {
         if self.format == Format::Json {
             let error = serde_json::to_string(error).map_err(io::Error::other)?;
-            write!(self.out, "\n],\n\"error\":{error}}}\n")?;
+            let warnings = serde_json::to_string(warnings).map_err(io::Error::other)?;
+            write!(self.out, "\n],\n\"warnings\":{warnings},\n\"error\":{error}}}\n")?;
         }
         self.out.flush()
     }

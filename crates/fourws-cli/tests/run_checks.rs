@@ -92,6 +92,7 @@ fn rk4_step_unstable_at_a_speed_the_run_reaches_stops_the_run_there() {
     let samples = doc["samples"].as_array().unwrap();
     assert!(samples.len() > 10 && doc["error"].as_str().unwrap().contains("unstable at u = "));
     assert!(doc.get("summary").is_none());
+    assert_eq!(doc["warnings"], serde_json::json!([]), "nothing to warn before the stop");
     let u_last = samples.last().unwrap()[4].as_f64().unwrap();
     assert!(u_last > 1.0 && u_last < 3.0, "stopped at u = {u_last}");
     // At the step offered the car brakes to rest.
@@ -179,6 +180,9 @@ fn a_failed_json_run_still_parses_with_its_error() {
     let doc: serde_json::Value = serde_json::from_slice(&o.stdout).expect("parses");
     assert!(!doc["samples"].as_array().unwrap().is_empty());
     assert!(doc["error"].as_str().unwrap().contains("non-finite"));
+    // The JSON says the same warnings, for a script that reads only stdout.
+    let warned: Vec<&str> = doc["warnings"].as_array().unwrap().iter().map(|w| w.as_str().unwrap()).collect();
+    assert_eq!(warned, lines[..4].iter().map(|l| l.strip_prefix("warning: ").unwrap()).collect::<Vec<_>>());
 }
 
 #[test]

@@ -77,8 +77,9 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
                 if let Err(f) = check.during_run(s[t_col], s[u_col]) {
                     // As above: the run stops here, with what it wrote so far.
                     progress.clear();
-                    print_warnings(&watch.warnings());
-                    stop_run(&mut sink, f, setup.out.as_deref())
+                    let warnings = watch.warnings();
+                    print_warnings(&warnings);
+                    stop_run(&mut sink, f, &warnings, setup.out.as_deref())
                 }
             }
         },
@@ -95,9 +96,10 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
         }
         Err(e) => {
             // What the run did before it failed often explains the failure: say it first.
-            print_warnings(&watch.warnings());
+            let warnings = watch.warnings();
+            print_warnings(&warnings);
             let failure = input_error(&args, e);
-            Err(close_failed(&mut sink, failure, setup.out.as_deref()))
+            Err(close_failed(&mut sink, failure, &warnings, setup.out.as_deref()))
         }
     }
 }
@@ -111,15 +113,15 @@ fn print_warnings(warnings: &[String]) {
 }
 
 
-/// Ends the output of a failed run (the JSON closed with its error) and says where the samples
-/// up to the failure are.
-fn close_failed(sink: &mut Sink, failure: Failure, out: Option<&str>) -> Failure {
+/// Ends the output of a failed run (the JSON closed with its warnings and error) and says where
+/// the samples up to the failure are.
+fn close_failed(sink: &mut Sink, failure: Failure, warnings: &[String], out: Option<&str>) -> Failure {
     let message = match &failure {
         Failure::Usage(m) | Failure::Run(m) => m.clone(),
         Failure::Quiet => String::new(),
     };
     let rows = sink.rows();
-    if let Err(e) = sink.abandon(&message) {
+    if let Err(e) = sink.abandon(&message, warnings) {
         return Failure::from(e);
     }
     match (failure, out) {
@@ -130,6 +132,6 @@ fn close_failed(sink: &mut Sink, failure: Failure, out: Option<&str>) -> Failure
 
 /// Stops a run from inside its sample callback, which cannot return: closes the output, reports
 /// the failure and exits with its status.
-fn stop_run(sink: &mut Sink, failure: Failure, out: Option<&str>) -> ! {
-    std::process::exit(close_failed(sink, failure, out).report() as i32)
+fn stop_run(sink: &mut Sink, failure: Failure, warnings: &[String], out: Option<&str>) -> ! {
+    std::process::exit(close_failed(sink, failure, warnings, out).report() as i32)
 }
