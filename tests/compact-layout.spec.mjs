@@ -143,3 +143,17 @@ test('a banner above the layout (the address notice, the tyres past their peak):
   expect(inWindow(l.canvas, l), `with the banner past the tyres' peak: ${JSON.stringify(l.canvas)}`).toBe(true);
   expect(l.canvas.height, 'the view keeps a usable height (its pane\'s 200 px less its head)').toBeGreaterThanOrEqual(140);
 });
+
+test('a course page\'s 1000 px frame: the toolbar keeps its buttons beside the compare hint', async ({ page }) => {
+  // Regression: from 1100 px down the hint took the toolbar's row and pushed Parameters, Export and
+  // Copy link onto a second one, 46 px more above the top view in a frame that had none to spare.
+  for (const width of [1000, 900, 1280]) {
+    await page.setViewportSize({ width, height: 700 });
+    if (width === 1000) await openPage(page, '');
+    await page.waitForTimeout(100);
+    const box = (sel) => page.locator(sel).evaluate((e) => { const r = e.getBoundingClientRect(); return { top: r.top, bottom: r.bottom }; });
+    const [compare, hint, end] = [await box('#compare'), await box('#compare-hint'), await box('.toolbar-end')];
+    expect(end.top, `at ${width} px the buttons share the compare button's row`).toBeLessThan(compare.bottom);
+    expect(hint.bottom - hint.top, `at ${width} px the hint wraps to two lines at most`).toBeLessThan(40);
+  }
+});
