@@ -3,7 +3,7 @@
 // tyre's peak, with both tyre laws of the parameter panel. Whatever the model does, the page shows
 // a clear state (the banner: tyre slip past its peak / vehicle spun / numbers no longer physical /
 // stopped) and never garbage: no NaN, no "—", no absurd number on a readout (a value beyond what a
-// car can do shows its bound, "> 360 km/h", marked "beyond the model's range"). Reset always
+// car can do shows its bound, ">360 km/h", marked "beyond the model's range"). Reset always
 // recovers: time 0, status ok, no banner, sane readouts, and every setting kept.
 //
 // The runs go through the page's own frame update, time-accelerated (window.fourws.fastForward,

@@ -10,7 +10,7 @@
 // The sliders' ticks keep apart too (a narrow slider leaves out "phase" and the km/h), each
 // drop-down is as wide as its widest option, and no button's text takes two lines.
 import { test, expect } from '@playwright/test';
-import { openPage, setRunning } from './helpers/sim-page.mjs';
+import { openPage, setRunning, setSlider } from './helpers/sim-page.mjs';
 
 const WIDTHS = [320, 375, 600, 759, 760, 800, 820, 861, 900, 1000, 1100, 1180, 1250, 1366, 1920, 2560];
 // Each width at a tall window, then short ones (the compact layout: a phone on its side, a course
@@ -36,12 +36,41 @@ const NEARLY_STRAIGHT = async (page) => {
   for (const [r, text] of far) expect(text, `the radius ${r} m`).toMatch(/(^|radius)> ?10 km/);
 };
 
+// Past the bounds (readouts.js PLAUSIBLE): "< −360 deg/s" was cut to "< −360 de…" from 861 px up.
+// (Opened driving straight, so that it still plays when openPage looks; then steered hard, and
+// paused at a moment a yaw rate shows its bound, which it does for a tenth of a second at a time.)
+const BEYOND_BOUNDS = async (page) => {
+  await setRunning(page, false);
+  await setSlider(page, 'steer', -68.75);
+  await page.getByTestId('reset').click();
+  await expect.poll(() => page.evaluate(() => window.fourws.bridge.latest(window.fourws.bridge.ch.t))).toBe(0);
+  const paused = await page.evaluate(async () => {
+    const play = document.querySelector('[data-testid="play"]');
+    const yawBeyond = () => [...document.querySelectorAll('[data-testid^="yaw-rate"]')].some((e) => e.offsetParent !== null && e.dataset.range === 'beyond');
+    const frame = () => new Promise((resolve) => requestAnimationFrame(() => resolve()));
+    for (let k = 0; k < 300; k++) {
+      if (play.getAttribute('aria-pressed') !== 'true') play.click();
+      await window.fourws.fastForward(0.01, { frameS: 0.01 });
+      if (!yawBeyond()) continue;
+      if (play.getAttribute('aria-pressed') === 'true') play.click();
+      await frame();
+      await frame();
+      if (yawBeyond()) return true;
+    }
+    return false;
+  });
+  expect(paused, 'paused with a yaw rate at its bound').toBe(true);
+  expect(await page.locator('[data-range="beyond"]:visible').count(), 'and the lateral acceleration at its').toBeGreaterThanOrEqual(2);
+};
+
 for (const [what, query, settle] of [
   ['one car, wide range', '?steer=-10&kl=-0.5&speed=25&wide=1'],
   // (Kl boxes of five characters: "−0.43" showed as "-0.4" in a box 7 px too narrow.)
   ['compare mode, four cars', '?steer=9&compare=1&kls=-0.55,0,0.45,-0.43&speed=25'],
   ['one car nearly straight after the saw', '?kl=0.25&preset=saw', NEARLY_STRAIGHT],
   ['compare mode, four cars nearly straight after the saw', '?compare=1&kls=-0.5,0,0.5,0.25&preset=saw', NEARLY_STRAIGHT],
+  ['one car beyond the bounds', '?speed=60&wide=1&kl=1', BEYOND_BOUNDS],
+  ['compare mode, four cars beyond the bounds', '?speed=60&wide=1&compare=1&kls=1,0.9,0.8,1', BEYOND_BOUNDS],
 ]) {
   test(`${what}: every live number, unit and label fits its box at every window width`, async ({ page }) => {
     test.setTimeout(90_000);

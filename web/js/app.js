@@ -523,10 +523,11 @@ function start(bridge) {
     setLiveText(simTimeText, fixed(t, 2));
     const r = bridge.latest(ch.r) * DEG_PER_RAD;
     const ay = bridge.latest(ch.ay);
-    const beyond = (v, lim) => (v > 0 ? '> +' : '< −') + fixed(lim, 0);
-    setLiveText(yawNow, beyondRange('r', r / DEG_PER_RAD) ? beyond(r, PLAUSIBLE.r * DEG_PER_RAD) + ' deg/s (beyond the model\'s range)' :
+    // As short as the readouts' bounds: "< −360 deg/s (beyond the model's range)" was cut on a phone.
+    const beyond = (v, lim) => (v > 0 ? '>+' : '<−') + fixed(lim, 0);
+    setLiveText(yawNow, beyondRange('r', r / DEG_PER_RAD) ? beyond(r, PLAUSIBLE.r * DEG_PER_RAD) + ' deg/s (out of range)' :
       (Number.isFinite(r) ? fixed(r, 2) : '—') + ' deg/s');
-    setLiveText(ayNow, beyondRange('ay', ay) ? beyond(ay, PLAUSIBLE.ay) + ' m/s² (beyond the model\'s range)' :
+    setLiveText(ayNow, beyondRange('ay', ay) ? beyond(ay, PLAUSIBLE.ay) + ' m/s² (out of range)' :
       Number.isFinite(ay) ? fixed(ay, 2) + ' m/s² · ' + fixed(ay / G, 3) + ' g' : '— m/s²');
   }
 

@@ -18,7 +18,7 @@ function el(tag, cls, text) {
 
 /**
  * Magnitudes (SI, by channel key) beyond which a value is no longer a car's: the model is far past
- * its range (a tyre way beyond its peak, a spin). Such a readout shows the bound ("> 360 km/h",
+ * its range (a tyre way beyond its peak, a spin). Such a readout shows the bound (">360 km/h",
  * "beyond the model's range") instead of the number, and carries data-range="beyond"; its
  * data-value keeps the raw number. 100 m/s is well above the 60 m/s hard limit of the target speed;
  * 2π rad/s is a full turn per second; 50 m/s² five times the grip of a road tyre; 45° of roll a car
@@ -32,10 +32,11 @@ export function beyondRange(ch, v) {
   return lim !== undefined && Number.isFinite(v) && Math.abs(v) > lim;
 }
 
-/** The bound as the readout shows it, short: "> 360", "< −50". */
+/** The bound as the readout shows it, short: ">360", "<−50" (with a space "< −360 deg/s" was
+ *  cut to "< −360 de…" in the readouts' boxes of 90 px). */
 function boundText(d, v) {
   const lim = PLAUSIBLE[d.ch];
-  return (v > 0 ? '> ' : '< ') + d.main(v > 0 ? lim : -lim).replace(/\.0+$/, '');
+  return (v > 0 ? '>' : '<') + d.main(v > 0 ? lim : -lim).replace(/\.0+$/, '');
 }
 
 /** An angle in (−π, π]. */
