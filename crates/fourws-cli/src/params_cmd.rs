@@ -20,6 +20,9 @@ pub fn flags() -> Vec<Flag> {
 }
 
 /// `fourws params ARGS`.
+/// Significant digits of the text table's values.
+const TEXT_DIGITS: usize = 7;
+
 pub fn command(argv: &[String]) -> Result<(), Failure> {
     let args = args::parse("params", argv, flags())?;
     if args.help {
@@ -37,7 +40,9 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
     for (spec, value) in PARAM_SPECS.iter().zip(v.params.values()) {
         rows.push([
             spec.name.to_string(),
-            format!("{value}"),
+            // A table for reading: the damped preset's computed dampings printed 16 digits
+            // ("4870.043596552294"); the JSON keeps every digit for --params.
+            crate::numfmt::sig(value, TEXT_DIGITS),
             spec.unit.to_string(),
             range(spec.min, spec.max),
             spec.symbol.to_string(),
@@ -62,7 +67,7 @@ pub fn command(argv: &[String]) -> Result<(), Failure> {
     }
     let mut out =
         format!(
-        "Parameters of preset {} (units as in the table: SI but for kW and rpm; `fourws params` prints them as JSON for --params)\n",
+        "Parameters of preset {} (units as in the table: SI but for kW and rpm; values to {TEXT_DIGITS} significant digits; `fourws params` prints them in full as JSON for --params)\n",
         v.origin()
     );
     for row in &rows {

@@ -762,6 +762,12 @@ fn params_partial_files_presets_and_overrides() {
             spec.name
         );
     }
+    // Regression: the damped preset's computed dampings printed all 16 digits in the table.
+    let text = ok(&["params", "--preset", "damped", "--format", "text"]);
+    let damping = text.lines().find(|l| l.starts_with("c_roll_nms_per_rad")).unwrap();
+    assert_eq!(damping.split_whitespace().nth(1), Some("4870.044"), "{damping}");
+    let full: serde_json::Value = serde_json::from_str(&ok(&["params", "--preset", "damped"])).unwrap();
+    assert!((full["c_roll_nms_per_rad"].as_f64().unwrap() - 4870.043596552294).abs() < 1e-9, "the JSON keeps every digit");
 }
 
 // ---------------------------------------------------------------- steady state
