@@ -509,10 +509,12 @@ test.describe('compare 2WS and 4WS', () => {
     const schema = await page.evaluate(() => [...window.fourws.api.paramSchema(), ...window.fourws.api.optionSchema()].map((s) => s.name));
     expect(schema.length).toBeGreaterThan(40);
     for (const name of schema) {
-      // Each field, number or option, is described by its own message line (read out when it changes).
+      // Each field, number or option, is described by its own message line; the drawer's status
+      // announces a problem, once (regression: the line was a live region too, and each bad value
+      // was read out twice).
       await expect(page.getByTestId(`param-${name}`)).toHaveCount(1);
       await expect(page.getByTestId(`param-${name}`)).toHaveAttribute('aria-describedby', `param-msg-${name} param-meta-${name}`);
-      await expect(page.getByTestId(`param-msg-${name}`)).toHaveAttribute('aria-live', 'polite');
+      expect(await page.getByTestId(`param-msg-${name}`).evaluate((e) => e.closest('[aria-live], [role="status"], [role="alert"]')), `${name}: its line is not live`).toBeNull();
     }
     await expect(panel).toContainText('kg·m²');
     await expect(panel).toContainText('N/rad');
@@ -526,6 +528,8 @@ test.describe('compare 2WS and 4WS', () => {
     await expect(msg).toContainText('mass_sprung_kg');
     await expect(msg).toContainText('[50, 20000]');
     await expect(page.getByTestId('params-status')).toContainText('Not applied');
+    await expect(page.getByTestId('params-status'), 'the announcement names the field and its range').toContainText('mass_sprung_kg = -5 is outside its allowed range [50, 20000]');
+    await expect(page.getByTestId('params-status')).toHaveAttribute('role', 'status');
     await expect(mass).toHaveValue('-5'); // what the user typed stays
     expect(await params()).toEqual(before); // the simulation keeps the last valid set
     expect(page.url()).not.toContain('mass_sprung_kg');

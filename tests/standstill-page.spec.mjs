@@ -66,6 +66,11 @@ test('speed slider to 0 with 3° of steering: the car brakes, stops, waits, and 
   expect(wait.u).toBeGreaterThanOrEqual(0);
   await expect(page.getByTestId('speed').locator('.readout-value')).toHaveText('0.0');
   expectSaneReadouts(await readouts(page), 'stopped');
+  // Regression: at rest u and v decay at their own rates, and the sideslip atan2(v, u) read 90°
+  // ("moves right of nose") and the turn radius 1.7 m for a car standing still.
+  const r = await readouts(page);
+  for (const id of ['sideslip', 'radius']) expect(r[id].text, `stopped: ${id}`).toMatch(/^\S.* — \S+ at rest$/);
+  expect(r.heading.text, 'the heading still reads its angle').toMatch(/\d/);
   expect((await bannerState(page)).hidden, 'no banner at a standstill').toBe(true);
   // The canvas's debugging values agree with the model.
   expect(Number(await page.getByTestId('top-view').getAttribute('data-car-x'))).toBeCloseTo(wait.x, 1);
@@ -89,9 +94,33 @@ test('speed slider to 0 with 3° of steering: the car brakes, stops, waits, and 
   const final = await state(page);
   expect(final.status).toBe(0);
   expect(final.psi, 'still turning right with the steering at 3°').toBeGreaterThan(go.psi);
-  expectSaneReadouts(await readouts(page), 'driving off');
+  const r2 = await readouts(page);
+  expectSaneReadouts(r2, 'driving off');
+  for (const id of ['sideslip', 'radius']) expect(r2[id].text, `driving off: ${id}`).not.toContain('at rest');
   const text = await page.locator('body').innerText();
   expect(text).not.toContain('NaN');
   await page.screenshot({ path: testInfo.outputPath('driving-off.png') });
   watch.expectClean('the page through a stop and a drive-off');
+});
+
+test('compare mode from rest: each car\'s sideslip and turn radius read at rest until it moves', async ({ page }) => {
+  await openPage(page, '?compare=1&speed=0&steer=3');
+  await setRunning(page, false);
+  const cells = (id) => page.locator(`#compare-readouts td[data-testid^="${id}-"]:visible`);
+  for (const id of ['sideslip', 'radius']) {
+    await expect(cells(id)).toHaveCount(3);
+    for (const td of await cells(id).all()) {
+      await expect(td).toHaveText('—');
+      await expect(td).toHaveAttribute('title', 'at rest');
+    }
+  }
+  await setSlider(page, 'speed-target', 10);
+  await setRunning(page, true);
+  await expect.poll(() => value(page, 'speed'), { timeout: 20_000 }).toBeGreaterThan(2);
+  for (const id of ['sideslip', 'radius']) {
+    for (const td of await cells(id).all()) {
+      await expect(td).not.toHaveText('—');
+      await expect(td).not.toHaveAttribute('title', 'at rest');
+    }
+  }
 });

@@ -98,7 +98,8 @@ export function readouts(page) {
 }
 
 /**
- * Checks that what the readouts show is sane: no NaN, no "—" (nothing non-finite), and every number
+ * Checks that what the readouts show is sane: no NaN, no "—" (nothing non-finite; but a car at rest
+ * shows its sideslip and turn radius so, with "at rest"), and every number
  * shown plausible (|speed| < 100 m/s = 360 km/h, |yaw rate| ≤ 360 deg/s, |ay| ≤ 50 m/s², |roll| ≤ 45°),
  * or else marked as beyond the model's range (data-range="beyond") and showing that bound.
  */
@@ -106,7 +107,10 @@ export function expectSaneReadouts(r, what, { allowDash = false } = {}) {
   const bound = { speed: 360, 'yaw-rate': 360, 'lat-accel': 50, roll: 45 };
   for (const [id, o] of Object.entries(r)) {
     expect(o.text, `${what}: readout ${id} shows NaN: "${o.text}"`).not.toMatch(/NaN|undefined|Infinity/);
-    if (!allowDash) expect(o.text, `${what}: readout ${id} shows a dash: "${o.text}"`).not.toContain('—');
+    // A car at rest has no sideslip or turn radius (readouts.js STILL_M_S): a dash and "at rest".
+    const atRest = (id === 'sideslip' || id === 'radius') && /— \S+ at rest$/.test(o.text);
+    if (!allowDash && !atRest) expect(o.text, `${what}: readout ${id} shows a dash: "${o.text}"`).not.toContain('—');
+    if (atRest) continue;
     if (id === 'radius') {
       expect(o.raw === 'Infinity' || o.raw === '-Infinity' || Number.isFinite(o.value), `${what}: radius data-value ${o.raw}`).toBe(true);
       continue;

@@ -225,7 +225,9 @@ export class ParamsPanel {
     const msg = el('div', 'param-msg', '');
     msg.id = 'param-msg-' + name;
     msg.dataset.testid = msg.id;
-    msg.setAttribute('aria-live', 'polite');
+    // Not a live region: the drawer's status (role="status") says the same problem with the
+    // field's name, and a screen reader read every bad value twice. The input's description
+    // carries it for whoever comes back to the field.
     // Described by its message, then by its detail line (unit, allowed range, the paper's value):
     // a screen reader read about 50 values without a unit.
     const detail = el('div', 'param-meta', meta);

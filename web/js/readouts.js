@@ -47,6 +47,12 @@ function wrapAngle(a) {
 }
 
 const BEYOND = 'beyond the model\'s range';
+// Below 1 cm/s the car is at rest, where its sideslip atan2(v, u) and turn radius mean nothing: a
+// car braked to rest in a turn read "90°, moves right of nose" and "1.7 m" as its u and v decayed
+// at different rates. Readouts marked atRest show a dash and "at rest" there (data-value keeps the
+// number).
+const STILL_M_S = 0.01;
+const AT_REST = 'at rest';
 const SHOWN_ZERO = /^[+\u2212-]?0(\.0*)?$/; // a readout's number that reads as zero ("0.00", "0.0")
 const STRAIGHT_M = 10000; // a turn radius from which the readouts say "> 10 km"
 
@@ -72,14 +78,14 @@ const DEFS = [
     tone: (v) => side(v, 1e-4, 'tone-right', 'tone-left', ''),
   },
   {
-    testid: 'sideslip', ch: 'beta', label: 'Sideslip β', si: 'rad',
+    testid: 'sideslip', ch: 'beta', label: 'Sideslip β', si: 'rad', atRest: true,
     main: (v) => signedAdaptive(v * DEG_PER_RAD, 2), unit: '°',
     sub: (v, z) => side(z ? 0 : v, 1e-6, 'moves right of nose', 'moves left of nose', 'moves where it points'),
   },
   {
     // From 10 km up (a yaw rate of 0.1 deg/s at 20 m/s) the car drives nearly straight: the readout
     // says "> 10 km" rather than a number of kilometres that grows without bound as r goes to 0.
-    testid: 'radius', ch: 'radius', label: 'Turn radius', si: 'm',
+    testid: 'radius', ch: 'radius', label: 'Turn radius', si: 'm', atRest: true,
     main: (v) => {
       if (v === Infinity || v === -Infinity) return '∞';
       if (!Number.isFinite(v)) return DASH;
@@ -132,7 +138,7 @@ export class Readouts {
       const sub = el('span', 'readout-sub live-text', '');
       root.append(label, main, sub);
       container.append(root);
-      return { def: d, root, value, unit, sub, last: { v: NaN, main: '', unit: '', sub: '', tone: '' } };
+      return { def: d, root, value, unit, sub, last: { v: NaN, rest: false, main: '', unit: '', sub: '', tone: '' } };
     });
     this.byId = Object.fromEntries(this.items.map((it) => [it.def.testid, it]));
   }
@@ -140,15 +146,18 @@ export class Readouts {
   /** Updates every readout from the bridge's latest sample. */
   update(bridge) {
     const kl = bridge.latest(bridge.ch.kl);
+    const still = bridge.latest(bridge.ch.speed) < STILL_M_S;
     for (const it of this.items) {
       const d = it.def;
       const v = bridge.latest(bridge.ch[d.ch]);
-      if (Object.is(v, it.last.v) && d.testid !== 'rear-steer') continue;
+      const rest = !!d.atRest && still;
+      if (Object.is(v, it.last.v) && rest === it.last.rest && d.testid !== 'rear-steer') continue;
       it.last.v = v;
+      it.last.rest = rest;
       it.root.dataset.value = String(v);
       const beyond = beyondRange(d.ch, v);
       if (beyond !== (it.root.dataset.range === 'beyond')) it.root.dataset.range = beyond ? 'beyond' : '';
-      const main = beyond ? boundText(d, v) : d.main(v);
+      const main = rest ? DASH : beyond ? boundText(d, v) : d.main(v);
       this._text(it, 'value', 'main', main);
       const unit = ' ' + (typeof d.unit === 'function' ? d.unit(v) : d.unit);
       this._text(it, 'unit', 'unit', unit);
@@ -156,8 +165,10 @@ export class Readouts {
       // a contradiction (the words' thresholds lay below the shown digits).
       const zero = !beyond && SHOWN_ZERO.test(main);
       let sub;
-      let tone = d.tone && !beyond && !zero ? d.tone(v) : '';
-      if (d.testid === 'rear-steer') {
+      let tone = d.tone && !beyond && !zero && !rest ? d.tone(v) : '';
+      if (rest) {
+        sub = AT_REST;
+      } else if (d.testid === 'rear-steer') {
         sub = phaseWord(kl);
         tone = side(kl, 1e-9, 'tone-pos', 'tone-neg', '');
       } else if (beyond) {
@@ -239,7 +250,7 @@ export class CompareReadouts {
         td.dataset.value = '0';
         td.dataset.unit = d.si;
         tr.append(td);
-        this.cells.push({ def: d, v, td, num, last: NaN, text: DASH });
+        this.cells.push({ def: d, v, td, num, last: NaN, rest: false, text: DASH });
       }
       tbody.append(tr);
     }
@@ -277,16 +288,17 @@ export class CompareReadouts {
     for (const c of this.cells) {
       if (c.v >= n) continue;
       const v = bridge.latest(bridge.ch[c.def.ch], c.v);
-      if (Object.is(v, c.last)) continue;
+      const rest = !!c.def.atRest && bridge.latest(bridge.ch.speed, c.v) < STILL_M_S;
+      if (Object.is(v, c.last) && rest === c.rest) continue;
       c.last = v;
+      c.rest = rest;
       c.td.dataset.value = String(v);
       const beyond = beyondRange(c.def.ch, v);
-      if (beyond !== (c.td.dataset.range === 'beyond')) {
-        c.td.dataset.range = beyond ? 'beyond' : '';
-        c.td.title = beyond ? BEYOND : '';
-      }
-      let text = beyond ? boundText(c.def, v) : c.def.main(v);
-      if (c.def.testid === 'radius' && Number.isFinite(v) && Math.abs(v) >= STRAIGHT_M) text = '>10 km'; // the row's unit is m
+      if (beyond !== (c.td.dataset.range === 'beyond')) c.td.dataset.range = beyond ? 'beyond' : '';
+      const title = beyond ? BEYOND : rest ? AT_REST : '';
+      if (title !== c.td.title) c.td.title = title;
+      let text = rest ? DASH : beyond ? boundText(c.def, v) : c.def.main(v);
+      if (!rest && c.def.testid === 'radius' && Number.isFinite(v) && Math.abs(v) >= STRAIGHT_M) text = '>10 km'; // the row's unit is m
       if (text !== c.text) {
         c.text = text;
         setLiveText(c.num, text);
