@@ -41,7 +41,7 @@ test('where the clipboard is refused the link is shown, selected, to copy by han
   await expect(page.locator('body')).not.toContainText('address bar');
   // Typing in it moves nothing, and the page's keys (Space: pause) stay out of it.
   await field.press('Space');
-  await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'true');
+  await expect(page.getByTestId('play')).toHaveAttribute('data-running', 'true');
   await field.press('Escape');
   await expect(page.getByTestId('copy-link-box')).toBeHidden();
   await expect(page.getByTestId('copy-link')).toBeFocused();
@@ -64,7 +64,7 @@ async function openCoursePage(page, baseURL, allow, testInfo) {
   const server = await startServer({ dir: relative(ROOT, dir) });
   await page.goto(server.url);
   const frame = page.frameLocator('iframe');
-  await expect(frame.getByTestId('play')).toHaveAttribute('aria-pressed', 'true', { timeout: 30_000 });
+  await expect(frame.getByTestId('play')).toHaveAttribute('data-running', 'true', { timeout: 30_000 });
   return { frame, server };
 }
 

@@ -146,7 +146,7 @@ test('under the strict CSP header: wide range, the banners and out-of-range read
       await page.evaluate(() => window.fourws.fastForward(2));
       const b = await page.locator('#status-banner').getAttribute('data-status');
       if (b) seen.add(b);
-      if ((await page.getByTestId('play').getAttribute('aria-pressed')) === 'false') await setRunning(page, true, { strict: false });
+      if ((await page.getByTestId('play').getAttribute('data-running')) === 'false') await setRunning(page, true, { strict: false });
     }
     expect([...seen].filter((s) => s !== '0').length, `some banner appeared: ${[...seen]}`).toBeGreaterThan(0);
     await setRunning(page, false);

@@ -60,7 +60,7 @@ test('after a spin, Play goes on under a banner that says the run paused when it
   // Not openPage: it waits to see the run playing, and under load the spin can pause it first.
   await page.goto('./?compare=1&speed=30&wide=1&kls=-1,0,0.3&steer=20');
   await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '2', { timeout: 30_000 });
-  await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
+  await expect(page.getByTestId('play')).toHaveAttribute('data-running', 'false');
   await setRunning(page, true, { strict: false });
   await expect(page.locator('#status-detail')).toContainText('the run paused when it happened');
   await expect(page.locator('#status-detail')).not.toContainText('the run is paused');

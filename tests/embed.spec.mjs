@@ -29,7 +29,7 @@ test('in a frame the wheel scrolls the course page and Ctrl + wheel zooms the vi
   await page.route('**/__course.html', (r) => r.fulfill({ contentType: 'text/html; charset=utf-8', body: HOST }));
   await page.goto('./__course.html');
   const frame = page.frames().find((f) => f !== page.mainFrame());
-  await expect(frame.getByTestId('play')).toHaveAttribute('aria-pressed', 'true', { timeout: 30_000 });
+  await expect(frame.getByTestId('play')).toHaveAttribute('data-running', 'true', { timeout: 30_000 });
   await setRunning(frame, false);
   const canvas = frame.getByTestId('top-view');
   await expect(canvas).toHaveAttribute('data-camera-moving', 'false', { timeout: 10_000 });
@@ -75,7 +75,7 @@ test.describe('on a phone', () => {
     await page.route('**/__course.html', (r) => r.fulfill({ contentType: 'text/html; charset=utf-8', body: HOST.replace('width:760px;height:600px', 'width:358px;height:700px') }));
     await page.goto('./__course.html');
     const frame = page.frames().find((f) => f !== page.mainFrame());
-    await expect(frame.getByTestId('play')).toHaveAttribute('aria-pressed', 'true', { timeout: 30_000 });
+    await expect(frame.getByTestId('play')).toHaveAttribute('data-running', 'true', { timeout: 30_000 });
     await setRunning(frame, false);
     const canvas = frame.getByTestId('top-view');
     await expect(canvas).toHaveAttribute('data-camera', 'follow');

@@ -248,7 +248,7 @@ test.describe('the extremes', () => {
     await setRunning(page, true, { strict: false });
     await expect(page.locator('#status-banner')).toBeVisible({ timeout: 10_000 });
     await expect(page.locator('#status-title')).toHaveText(TITLES[2]);
-    await expect(page.getByTestId('play'), 'a spin pauses the run').toHaveAttribute('aria-pressed', 'false');
+    await expect(page.getByTestId('play'), 'a spin pauses the run').toHaveAttribute('data-running', 'false');
     expectSaneReadouts(await readouts(page), 'spun');
     await page.screenshot({ path: testInfo.outputPath('spun-real-frames.png') });
     // Play goes on ("watch what the equations do next"), the readouts stay sane.
@@ -275,7 +275,7 @@ test.describe('the extremes', () => {
     await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '5');
     await expect(page.locator('#status-title')).toHaveText(TITLES[5]);
     await expect(page.locator('#status-banner')).not.toHaveClass(/is-error/);
-    await expect(page.getByTestId('play'), 'a note: the run goes on').toHaveAttribute('aria-pressed', 'true');
+    await expect(page.getByTestId('play'), 'a note: the run goes on').toHaveAttribute('data-running', 'true');
     // Below 0.95 g the note goes: the same step at 2°.
     await page.getByTestId('preset-amplitude').fill('2');
     await page.getByTestId('preset-amplitude').press('Enter');
@@ -326,7 +326,7 @@ test.describe('the extremes', () => {
         return window.fourws.fastForward(2, { frameS: 0.004 }); // before the next display frame
       });
       expect(run.advancedS, 'the run paused itself').toBeLessThan(0.2);
-      await expect(page.getByTestId('play'), 'the run paused').toHaveAttribute('aria-pressed', 'false');
+      await expect(page.getByTestId('play'), 'the run paused').toHaveAttribute('data-running', 'false');
       return state(page);
     };
     // 0.1 s: over 5 g (or a turn a second) while the model still says only "past the peak".
@@ -354,7 +354,7 @@ test.describe('the extremes', () => {
     await page.evaluate(() => window.fourws.ready);
     const play = page.getByTestId('play');
     for (let k = 0; k < 3; k++) {
-      await expect(play, 'the run paused').toHaveAttribute('aria-pressed', 'false', { timeout: 20_000 });
+      await expect(play, 'the run paused').toHaveAttribute('data-running', 'false', { timeout: 20_000 });
       if ((await state(page)).speed_m_s > 100) break;
       await setRunning(page, true, { strict: false });
     }
@@ -386,7 +386,7 @@ test.describe('the extremes', () => {
       for (const c of cells) expect(c).not.toMatch(/NaN|undefined|—/);
       const speeds = await page.evaluate(() => [0, 1, 2].map((v) => document.querySelector(`[data-testid="speed-${v}"]`).textContent));
       for (const s of speeds) expect(Math.abs(Number(s.replace(/^[<>]\s*/, '').replace('−', '-')))).toBeLessThanOrEqual(360);
-      if ((await page.getByTestId('play').getAttribute('aria-pressed')) === 'false') await setRunning(page, true, { strict: false });
+      if ((await page.getByTestId('play').getAttribute('data-running')) === 'false') await setRunning(page, true, { strict: false });
     }
     expect(seen.size, 'some car leaves the model\'s range').toBeGreaterThan(0);
     await page.screenshot({ path: testInfo.outputPath('compare-extreme.png') });

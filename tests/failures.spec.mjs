@@ -176,7 +176,7 @@ test.describe('failures a user can cause', () => {
     await expect(page.locator('#status-detail')).toContainText('Press Reset to start again');
     await expect(page.locator('#status-detail')).toContainText('non-finite');
     await expect(page.locator('#status-detail')).not.toHaveText(/\d\.\d{4,}/); // no 21.814500000003676
-    await expect(page.getByTestId('play'), 'stopped: paused').toHaveAttribute('aria-pressed', 'false');
+    await expect(page.getByTestId('play'), 'stopped: paused').toHaveAttribute('data-running', 'false');
     const s = await state(page);
     expect(s.status).toBe(3);
     expectSaneReadouts(await readouts(page), 'stopped, non-finite');

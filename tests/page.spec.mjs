@@ -210,7 +210,7 @@ test.describe('the simulator page', () => {
     expect(await value(page, 'heading')).toBe(0);
     expect(await value(page, 'yaw-rate')).toBe(0);
     expect(Number(await canvas.getAttribute('data-trail-points'))).toBeLessThanOrEqual(1);
-    await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false'); // reset keeps pause
+    await expect(page.getByTestId('play')).toHaveAttribute('data-running', 'false'); // reset keeps pause
   });
 
   test('the time scale changes simulated time per frame (2× runs about twice as fast as 1×)', async ({ page }) => {
@@ -234,7 +234,7 @@ test.describe('the simulator page', () => {
     expect(quarter / one).toBeLessThan(0.35);
   });
 
-  test('play/pause toggles aria-pressed; step advances one frame while paused', async ({ page }) => {
+  test('play/pause says what it will do; step advances one frame while paused', async ({ page }) => {
     await open(page);
     await pauseAndSettle(page);
     await page.getByTestId('time-scale').selectOption('1');
@@ -244,11 +244,17 @@ test.describe('the simulator page', () => {
     const dt = (await simTime(page)) - t0;
     expect(dt).toBeGreaterThan(1 / 60 - 0.0015);
     expect(dt).toBeLessThan(1 / 60 + 0.0015);
-    await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
+    await expect(page.getByTestId('play')).toHaveAttribute('data-running', 'false');
+    // Regression: the button was also a pressed toggle, and a screen reader read "Pause, toggle
+    // button, pressed" while the run played. Its name alone says what a press does.
+    await expect(page.getByRole('button', { name: 'Play', exact: true })).toHaveCount(1);
+    await expect(page.getByTestId('play')).not.toHaveAttribute('aria-pressed', /.*/);
     // Space is the play/pause shortcut when no control has the focus.
     await page.locator('.readouts-pane h2').click();
     await page.keyboard.press('Space');
-    await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'true');
+    await expect(page.getByTestId('play')).toHaveAttribute('data-running', 'true');
+    await expect(page.getByRole('button', { name: 'Pause', exact: true })).toHaveCount(1);
+    await expect(page.getByTestId('play')).not.toHaveAttribute('aria-pressed', /.*/);
   });
 
   test('sliders: keyboard operable, values in the units they show', async ({ page }) => {

@@ -49,10 +49,10 @@ const BEYOND_BOUNDS = async (page) => {
     const yawBeyond = () => [...document.querySelectorAll('[data-testid^="yaw-rate"]')].some((e) => e.offsetParent !== null && e.dataset.range === 'beyond');
     const frame = () => new Promise((resolve) => requestAnimationFrame(() => resolve()));
     for (let k = 0; k < 300; k++) {
-      if (play.getAttribute('aria-pressed') !== 'true') play.click();
+      if (play.getAttribute('data-running') !== 'true') play.click();
       await window.fourws.fastForward(0.01, { frameS: 0.01 });
       if (!yawBeyond()) continue;
-      if (play.getAttribute('aria-pressed') === 'true') play.click();
+      if (play.getAttribute('data-running') === 'true') play.click();
       await frame();
       await frame();
       if (yawBeyond()) return true;

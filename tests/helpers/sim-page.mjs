@@ -13,7 +13,7 @@ export const READOUTS = ['speed', 'yaw-rate', 'lat-accel', 'sideslip', 'radius',
 export async function openPage(page, query = '') {
   await page.goto('./' + query);
   await expect(page.getByTestId('play')).toBeEnabled({ timeout: LOAD_TIMEOUT });
-  await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'true');
+  await expect(page.getByTestId('play')).toHaveAttribute('data-running', 'true');
   await page.evaluate(() => window.fourws.ready);
 }
 
@@ -41,14 +41,14 @@ export const simTime = (page) => value(page, 'sim-time');
 export async function setRunning(page, on, { strict = true } = {}) {
   const play = page.getByTestId('play');
   if (on) {
-    if ((await play.getAttribute('aria-pressed')) !== 'true') await play.click();
-    if (strict) await expect(play).toHaveAttribute('aria-pressed', 'true');
+    if ((await play.getAttribute('data-running')) !== 'true') await play.click();
+    if (strict) await expect(play).toHaveAttribute('data-running', 'true');
     return;
   }
   await expect.poll(async () => {
-    if ((await play.getAttribute('aria-pressed')) === 'true') await play.click();
+    if ((await play.getAttribute('data-running')) === 'true') await play.click();
     await page.waitForTimeout(50);
-    return play.getAttribute('aria-pressed');
+    return play.getAttribute('data-running');
   }, { message: 'the run pauses' }).toBe('false');
 }
 

@@ -59,7 +59,7 @@ export class Controls {
       }
     }
 
-    this.play.addEventListener('click', () => on.play(this.play.getAttribute('aria-pressed') !== 'true'));
+    this.play.addEventListener('click', () => on.play(this.play.dataset.running !== 'true'));
     this.step.addEventListener('click', () => on.step());
     this.reset.addEventListener('click', () => on.reset());
     this.timeScale.addEventListener('change', () => on.timeScale(Number(this.timeScale.value)));
@@ -121,8 +121,11 @@ export class Controls {
     for (const e of [this.play, this.step, this.timeScale, this.preset, this.amplitude]) e.disabled = true;
   }
 
+  /** The button says what it will do (Play, Pause), so it is not also a pressed toggle: a screen
+   *  reader read "Pause, toggle button, pressed" for a run that plays. data-running keeps the state
+   *  for the styles and the tests. */
   showRunning(running) {
-    this.play.setAttribute('aria-pressed', running ? 'true' : 'false');
+    this.play.dataset.running = running ? 'true' : 'false';
     this.playLabel.textContent = running ? 'Pause' : 'Play';
   }
 
