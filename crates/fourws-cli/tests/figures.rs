@@ -191,6 +191,10 @@ fn check_figure(dir: &Path, input: &Input, fig: &Figure) -> Svg {
         "{name}: no y label {}",
         fig.y.label
     );
+    if fig.id == "steer" {
+        // Regression: the steer figure's Kl series were labelled only "Kl = …", not as the rear angles.
+        assert!(svg.texts.iter().any(|t| t.starts_with("rear δr")), "{name}: the Kl series are not named as the rear angles");
+    }
     for case in &KL_CASES {
         assert!(
             svg.has_text(case.label),

@@ -254,7 +254,9 @@ pub const FIGURES: [Figure; 10] = [
         id: "steer",
         title: "Steering input",
         x: TIME,
-        y: axis("delta_r_rad", "road-wheel angle δ (°)", "°", DEG_PER_RAD),
+        // The Kl series are the rear wheels' angles (the legend names only their Kl); short enough
+        // for the page's plot height.
+        y: axis("delta_r_rad", "rear δr, front δf (°)", "°", DEG_PER_RAD),
         reference: Some(Reference { channel: "delta_f_rad", label: "front δf (every Kl)" }),
         notes: [
             note(
