@@ -346,6 +346,33 @@ test.describe('the extremes', () => {
     expect(s.speed_m_s, 'and the speed ran away').toBeGreaterThan(100);
   });
 
+  test('paused for 5 g, then Play past the spin in long frames: the runaway pauses the run again', async ({ page }) => {
+    // Regression: a pause for one thing beyond a car (5 g) was a pause for "beyond" itself, so when
+    // frames long enough to skip the spin met the runaway next, the run played on for ever under the
+    // same banner (CI's slow frames did this).
+    await page.goto('./?steer=68.75&speed=60&wide=1&kl=1');
+    await expect(page.getByTestId('play')).toBeEnabled({ timeout: 30_000 });
+    await page.evaluate(() => window.fourws.ready);
+    await setRunning(page, false);
+    await page.getByTestId('reset').click();
+    await expect.poll(() => simTime(page)).toBe(0);
+    const run = (frameS) => page.evaluate((h) => {
+      document.querySelector('[data-testid="play"]').click();
+      return window.fourws.fastForward(3, { frameS: h });
+    }, frameS);
+    expect((await run(0.004)).advancedS, 'the 5 g paused the run').toBeLessThan(0.2);
+    await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '4');
+    expect((await state(page)).status, 'short of a spin').toBeLessThan(2);
+    // Quarter-second frames: the next status check comes long after the spin.
+    const second = await run(0.25);
+    expect(second.advancedS, 'the runaway paused the run').toBeLessThan(3);
+    await expect(page.getByTestId('play')).toHaveAttribute('data-running', 'false');
+    await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '4');
+    const s = await state(page);
+    expect(s.status, 'spun').toBe(2);
+    expect(s.speed_m_s, 'and run away').toBeGreaterThan(100);
+  });
+
   test('at the display\'s own frame rate the spin still ends paused as no longer physical', async ({ page }) => {
     // Real frames (up to 0.1 s of simulated time each when slow) may skip a stage: whichever the
     // page meets, it pauses, and Play reaches the runaway and its banner.

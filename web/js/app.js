@@ -46,6 +46,8 @@ const STEP_DT_S = 1 / 60; // one frame's worth, for the Step button
 const STATUS_EVERY_FRAMES = 6;
 const READOUT_EVERY_FRAMES = 3; // 20 Hz: legible numbers
 const STEER_PROMPT = 'Drag the slider to steer: the car turns, and the readouts and plots follow.';
+/** What a car short of a spin cannot do (readouts.js PLAUSIBLE), checked after the speed. */
+const PAST_A_CAR = ['r', 'ay', 'phi'];
 const GRIP_G = 1; // |ay| in g past which the page says a road tyre could not hold the turn
 
 function $(id) {
@@ -78,13 +80,14 @@ function start(bridge) {
     frame: 0,
     readoutsDue: true,
     crashed: false,
-    autoPausedFor: 0, // status code that paused the run (see checkStatus)
+    autoPausedFor: new Set(), // what paused the run since it was last ok (see checkStatus)
     compare: false,
     n: DEFAULT_KLS.length, // cars in compare mode: 3, or 4 with the 4th added
     kls: [...DEFAULT_KLS, fourthKl(paper, 20)],
     shown: [true, true, true, true],
     statusVehicle: -1,
     statusKl: NaN, // the Kl of the car the banner names, as it named it
+    statusWhy: '', // what the banner's state is about: its code, and for BEYOND the quantity
   };
   const activeN = () => (state.compare ? state.n : 1);
 
@@ -430,13 +433,17 @@ function start(bridge) {
       }
     }
     let modelCode = code;
+    let beyondWhat = '';
     if (code < 3) {
       // The model may still say 0 or 1 when its numbers are no longer a car's: the page says so.
       // A spinning car turns fast and pulls g's (so those say nothing past the spin), but never
       // gains speed: past 360 km/h the numbers ran away (1000 m/s from 60 once Play went on).
       for (let v = 0; v < n; v++) {
-        if (beyondRange('speed', bridge.latest(ch.speed, v)) || (code < 2 && (beyondRange('r', bridge.latest(ch.r, v)) ||
-          beyondRange('ay', bridge.latest(ch.ay, v)) || beyondRange('phi', bridge.latest(ch.phi, v))))) {
+        if (beyondRange('speed', bridge.latest(ch.speed, v))) beyondWhat = 'speed';
+        else if (code < 2) {
+          for (const c of PAST_A_CAR) if (beyondRange(c, bridge.latest(ch[c], v))) beyondWhat = 'car';
+        }
+        if (beyondWhat) {
           modelCode = bridge.status(v);
           code = BEYOND;
           who = v;
@@ -458,8 +465,15 @@ function start(bridge) {
       }
     }
     // Nothing new (and nothing to allocate): the same state, the same car, its Kl unchanged.
-    const same = code === banner.code && who === state.statusVehicle && (who < 0 || state.kls[who] === state.statusKl);
+    // A run past 5 g that then spins and runs away is three things beyond a car, each of which
+    // pauses it once: one key for each ('4:car' for a turn, g's or roll past a car's, '2' for the
+    // spin, '4:speed' for the runaway; one pause for "beyond" let the runaway after Play go on
+    // for ever when long frames skipped the spin).
+    const why = code === BEYOND ? code + ':' + beyondWhat : String(code);
+    const same = code === banner.code && who === state.statusVehicle && (who < 0 || state.kls[who] === state.statusKl) &&
+      why === state.statusWhy;
     if (same) return;
+    state.statusWhy = why;
     let msg = '';
     try {
       msg = modelCode ? bridge.statusMessage(who) : '';
@@ -472,11 +486,11 @@ function start(bridge) {
     banner.show(code, msg, state.compare && code ? 'Car ' + (who + 1) + ' (' + klLabel(state.kls[who]) + ')' : '',
       code === GRIP ? gripText(bridge.params) : null);
     // Spun, stopped or beyond a car's numbers: the model is past its range, so freeze the moment once (Play goes on).
-    if (code >= 2 && code !== GRIP && state.autoPausedFor !== code) {
-      state.autoPausedFor = code;
+    if (code >= 2 && code !== GRIP && !state.autoPausedFor.has(why)) {
+      state.autoPausedFor.add(why);
       if (state.running) setRunning(false);
     }
-    if (code === 0) state.autoPausedFor = 0;
+    if (code === 0) state.autoPausedFor.clear();
   }
 
   function crash(e) {
@@ -499,7 +513,7 @@ function start(bridge) {
       return false;
     }
     state.crashed = false;
-    state.autoPausedFor = 0;
+    state.autoPausedFor.clear();
     banner.show(0, '');
     state.statusVehicle = -1;
     controls.enable();
