@@ -19,10 +19,10 @@ pub fn flags() -> Vec<Flag> {
     f
 }
 
-/// `fourws params ARGS`.
 /// Significant digits of the text table's values.
 const TEXT_DIGITS: usize = 7;
 
+/// `fourws params ARGS`.
 pub fn command(argv: &[String]) -> Result<(), Failure> {
     let args = args::parse("params", argv, flags())?;
     if args.help {
