@@ -22,7 +22,7 @@ import { Readouts } from './readouts.js';
 import { Controls } from './controls.js';
 import { StatusBanner, BEYOND, GRIP, gripText } from './status-banner.js';
 import { DEG_PER_RAD, G, fixed, signed } from './format.js';
-import { CompareReadouts, beyondRange, PLAUSIBLE } from './readouts.js';
+import { CompareReadouts, beyondRange, boundOf } from './readouts.js';
 import { CompareBar } from './compare.js';
 import { RunHistory, csvPartsOf } from './history.js';
 import { ParamsPanel } from './params-panel.js';
@@ -87,7 +87,7 @@ function start(bridge) {
     shown: [true, true, true, true],
     statusVehicle: -1,
     statusKl: NaN, // the Kl of the car the banner names, as it named it
-    statusWhy: '', // what the banner's state is about: its code, and for BEYOND the quantity
+    statusWhy: 0, // what the banner's state is about: its code, or for BEYOND 'car' or 'speed'
   };
   const activeN = () => (state.compare ? state.n : 1);
 
@@ -466,10 +466,10 @@ function start(bridge) {
     }
     // Nothing new (and nothing to allocate): the same state, the same car, its Kl unchanged.
     // A run past 5 g that then spins and runs away is three things beyond a car, each of which
-    // pauses it once: one key for each ('4:car' for a turn, g's or roll past a car's, '2' for the
-    // spin, '4:speed' for the runaway; one pause for "beyond" let the runaway after Play go on
+    // pauses it once: one key for each ('car' for a turn, g's or roll past a car's, 2 for the
+    // spin, 'speed' for the runaway; one pause for "beyond" let the runaway after Play go on
     // for ever when long frames skipped the spin).
-    const why = code === BEYOND ? code + ':' + beyondWhat : String(code);
+    const why = code === BEYOND ? beyondWhat : code;
     const same = code === banner.code && who === state.statusVehicle && (who < 0 || state.kls[who] === state.statusKl) &&
       why === state.statusWhy;
     if (same) return;
@@ -537,11 +537,10 @@ function start(bridge) {
     setLiveText(simTimeText, fixed(t, 2));
     const r = bridge.latest(ch.r) * DEG_PER_RAD;
     const ay = bridge.latest(ch.ay);
-    // As short as the readouts' bounds: "< −360 deg/s (beyond the model's range)" was cut on a phone.
-    const beyond = (v, lim) => (v > 0 ? '>+' : '<−') + fixed(lim, 0);
-    setLiveText(yawNow, beyondRange('r', r / DEG_PER_RAD) ? beyond(r, PLAUSIBLE.r * DEG_PER_RAD) + ' deg/s (out of range)' :
+    // The readouts' bounds, short: "< −360 deg/s (beyond the model's range)" was cut on a phone.
+    setLiveText(yawNow, beyondRange('r', r / DEG_PER_RAD) ? boundOf('r', r) + ' deg/s (out of range)' :
       (Number.isFinite(r) ? fixed(r, 2) : '—') + ' deg/s');
-    setLiveText(ayNow, beyondRange('ay', ay) ? beyond(ay, PLAUSIBLE.ay) + ' m/s² (out of range)' :
+    setLiveText(ayNow, beyondRange('ay', ay) ? boundOf('ay', ay) + ' m/s² (out of range)' :
       Number.isFinite(ay) ? fixed(ay, 2) + ' m/s² · ' + fixed(ay / G, 3) + ' g' : '— m/s²');
   }
 

@@ -122,6 +122,13 @@ const DEFS = [
     tone: null,
   },
 ];
+const DEF_OF_CHANNEL = Object.fromEntries(DEFS.map((d) => [d.ch, d]));
+
+/** The bound channel `ch`'s readout shows for a value beyond it of the sign of `v` (">+50", "<−360"), in the
+ *  readout's units: for the plots' headers, as the readouts say it. */
+export function boundOf(ch, v) {
+  return boundText(DEF_OF_CHANNEL[ch], v);
+}
 
 export class Readouts {
   constructor(container) {
