@@ -22,6 +22,31 @@ const TITLES = {
   5: /More grip than a road tyre has/,
 };
 
+// 68.75° at 60 m/s with Kl = 1: over 5 g at 0.1 s, spun at 0.19 s, past 360 km/h at 0.22 s.
+// Not openPage: it waits to see the run play, and the run may pause first.
+async function openRunaway(page) {
+  await page.goto('./?steer=68.75&speed=60&wide=1&kl=1');
+  await expect(page.getByTestId('play')).toBeEnabled({ timeout: 30_000 });
+  await page.evaluate(() => window.fourws.ready);
+}
+
+/** The runaway, paused and reset to t = 0. */
+async function openRunawayAtStart(page) {
+  await openRunaway(page);
+  await setRunning(page, false);
+  await page.getByTestId('reset').click();
+  await expect.poll(() => simTime(page)).toBe(0);
+}
+
+/** Presses Play and runs `seconds` in updates of `frameS` (fastForward), before the next display
+ *  frame; stops where the page pauses itself. */
+function playFor(page, seconds, frameS) {
+  return page.evaluate(([s, h]) => {
+    document.querySelector('[data-testid="play"]').click();
+    return window.fourws.fastForward(s, { frameS: h });
+  }, [seconds, frameS]);
+}
+
 async function setWide(page, on) {
   const box = page.getByTestId('wide-range');
   if ((await box.isChecked()) !== on) await box.click();
@@ -313,18 +338,10 @@ test.describe('the extremes', () => {
     // it spun (and Play ran on for minutes of it). The page checks the status every few frames, so
     // what it meets first depends on the frame rate; in updates of 4 ms of simulated time
     // (fastForward's, not the display's) it meets each stage in turn, and each pauses the run.
-    await page.goto('./?steer=68.75&speed=60&wide=1&kl=1'); // (it may pause before openPage saw it play)
-    await expect(page.getByTestId('play')).toBeEnabled({ timeout: 30_000 });
-    await page.evaluate(() => window.fourws.ready);
-    await setRunning(page, false);
-    await page.getByTestId('reset').click();
-    await expect.poll(() => simTime(page)).toBe(0);
+    await openRunawayAtStart(page);
     const banner = page.locator('#status-banner');
     const playUntilPaused = async () => {
-      const run = await page.evaluate(() => {
-        document.querySelector('[data-testid="play"]').click();
-        return window.fourws.fastForward(2, { frameS: 0.004 }); // before the next display frame
-      });
+      const run = await playFor(page, 2, 0.004);
       expect(run.advancedS, 'the run paused itself').toBeLessThan(0.2);
       await expect(page.getByTestId('play'), 'the run paused').toHaveAttribute('data-running', 'false');
       return state(page);
@@ -350,21 +367,12 @@ test.describe('the extremes', () => {
     // Regression: a pause for one thing beyond a car (5 g) was a pause for "beyond" itself, so when
     // frames long enough to skip the spin met the runaway next, the run played on for ever under the
     // same banner (CI's slow frames did this).
-    await page.goto('./?steer=68.75&speed=60&wide=1&kl=1');
-    await expect(page.getByTestId('play')).toBeEnabled({ timeout: 30_000 });
-    await page.evaluate(() => window.fourws.ready);
-    await setRunning(page, false);
-    await page.getByTestId('reset').click();
-    await expect.poll(() => simTime(page)).toBe(0);
-    const run = (frameS) => page.evaluate((h) => {
-      document.querySelector('[data-testid="play"]').click();
-      return window.fourws.fastForward(3, { frameS: h });
-    }, frameS);
-    expect((await run(0.004)).advancedS, 'the 5 g paused the run').toBeLessThan(0.2);
+    await openRunawayAtStart(page);
+    expect((await playFor(page, 3, 0.004)).advancedS, 'the 5 g paused the run').toBeLessThan(0.2);
     await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '4');
     expect((await state(page)).status, 'short of a spin').toBeLessThan(2);
     // Quarter-second frames: the next status check comes long after the spin.
-    const second = await run(0.25);
+    const second = await playFor(page, 3, 0.25);
     expect(second.advancedS, 'the runaway paused the run').toBeLessThan(3);
     await expect(page.getByTestId('play')).toHaveAttribute('data-running', 'false');
     await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '4');
@@ -376,9 +384,7 @@ test.describe('the extremes', () => {
   test('at the display\'s own frame rate the spin still ends paused as no longer physical', async ({ page }) => {
     // Real frames (up to 0.1 s of simulated time each when slow) may skip a stage: whichever the
     // page meets, it pauses, and Play reaches the runaway and its banner.
-    await page.goto('./?steer=68.75&speed=60&wide=1&kl=1');
-    await expect(page.getByTestId('play')).toBeEnabled({ timeout: 30_000 });
-    await page.evaluate(() => window.fourws.ready);
+    await openRunaway(page);
     const play = page.getByTestId('play');
     for (let k = 0; k < 3; k++) {
       await expect(play, 'the run paused').toHaveAttribute('data-running', 'false', { timeout: 20_000 });
