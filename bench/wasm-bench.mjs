@@ -2,8 +2,11 @@
 // The in-browser half of `npm run bench` (scripts/bench.sh): times the release wasm in Debian's
 // Chromium (Playwright, /usr/bin/chromium) and measures the main page's frame work.
 //
-//   node bench/wasm-bench.mjs [--root dist] [--runs N] [--frames-s S] [--no-frames] [--no-wasm]
-//                             [--paired NATIVE_BIN [--pairs N]] [--out FILE.json]
+//   node bench/wasm-bench.mjs [--root dist] [--runs N] [--frames-s S] [--warm-s S] [--no-floor]
+//                             [--no-frames] [--no-wasm] [--paired NATIVE_BIN [--pairs N]] [--out FILE.json]
+//
+// (--warm-s: how long after load the frame modes start, 20 s by default; --no-floor: the page's
+// frames only, without the floor pages. tests/bench-scripts.spec.mjs runs a short frames run.)
 //
 // 1. wasm: a blank page on the served site imports pkg/fourws_wasm.js and times, with
 //    performance.now() around each call, the adapter's timing exports (bench_js.rs: the same
@@ -45,10 +48,11 @@ const opt = (name, fallback) => {
 const siteDir = resolve(root, opt('--root', 'dist'));
 const runs = Math.max(3, Number(opt('--runs', '11')));
 const frameSeconds = Math.max(2, Number(opt('--frames-s', '10')));
-const WARM_S = 20; // the per-frame modes are measured from this long after load on
+const WARM_S = Math.max(0, Number(opt('--warm-s', '20'))); // the per-frame modes are measured from this long after load on
 const out = opt('--out', '');
 const doFrames = !args.includes('--no-frames');
 const doWasm = !args.includes('--no-wasm');
+const doFloor = !args.includes('--no-floor');
 const pairedBin = opt('--paired', '');
 const pairs = Math.max(5, Number(opt('--pairs', '31')));
 
@@ -322,7 +326,7 @@ async function frameTimings(browser, url) {
   await page.goto(url + '?compare=1&kls=-0.3,0,0.3,0.19');
   await page.getByTestId('play').waitFor();
   await page.waitForFunction(() => window.fourws && typeof window.fourws.frameStats === 'function' &&
-    document.querySelector('[data-testid="play"]').getAttribute('aria-pressed') === 'true', null, { timeout: 30_000 });
+    document.querySelector('[data-testid="play"]').dataset.running === 'true', null, { timeout: 30_000 });
   const loadedAt = Date.now();
   const hasPredict = (await page.getByTestId('predict').count()) > 0;
   const modes = hasPredict ? ['off', 'drag', 'always'] : ['none'];
@@ -499,6 +503,8 @@ try {
   if (pairedBin) report.paired = await pairedTimings(browser, server.url, resolve(pairedBin), pairs);
   if (doFrames) {
     report.frames = await frameTimings(browser, server.url);
+  }
+  if (doFrames && doFloor) {
     report.frames.floor = await floorTimings(browser, server.url, '');
     report.frames.floorNumbers = await floorTimings(browser, server.url, 'numbers');
     report.frames.floorNumbersOneText = await floorTimings(browser, server.url, 'numbers', 'numbers=one');
