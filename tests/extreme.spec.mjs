@@ -24,15 +24,17 @@ const TITLES = {
 
 // 68.75° at 60 m/s with Kl = 1: over 5 g at 0.1 s, spun at 0.19 s, past 360 km/h at 0.22 s.
 // Not openPage: it waits to see the run play, and the run may pause first.
-async function openRunaway(page) {
-  await page.goto('./?steer=68.75&speed=60&wide=1&kl=1');
+const RUNAWAY = '?steer=68.75&speed=60&wide=1&kl=1';
+
+async function openRunaway(page, query = RUNAWAY) {
+  await page.goto('./' + query);
   await expect(page.getByTestId('play')).toBeEnabled({ timeout: 30_000 });
   await page.evaluate(() => window.fourws.ready);
 }
 
-/** The runaway, paused and reset to t = 0. */
-async function openRunawayAtStart(page) {
-  await openRunaway(page);
+/** The runaway (or the run of `query`), paused and reset to t = 0. */
+async function openRunawayAtStart(page, query = RUNAWAY) {
+  await openRunaway(page, query);
   await setRunning(page, false);
   await page.getByTestId('reset').click();
   await expect.poll(() => simTime(page)).toBe(0);
@@ -289,6 +291,26 @@ test.describe('the extremes', () => {
     watch.expectClean('a spin-out in real frames');
   });
 
+  test('a spin pauses the run where it happened, however long the frames', async ({ page }) => {
+    // Regression: the page paused at the end of the frame it saw the spin in, and it looked every
+    // sixth frame, so the paused car had turned on: 30° at 30 m/s with Kl = −1 spins at 0.22 s,
+    // and in frames of 1/15 s of simulated time (2× at 30 fps) the run paused at 0.60 s.
+    const query = '?wide=1&steer=30&speed=30&kl=-1';
+    const pausedAt = [];
+    for (const frameS of [0.001, 1 / 60, 1 / 15, 0.25]) {
+      await openRunawayAtStart(page, query);
+      const run = await playFor(page, 3, frameS);
+      expect(run.advancedS, `frames of ${frameS} s: the run paused itself`).toBeLessThan(1);
+      await expect(page.getByTestId('play')).toHaveAttribute('data-running', 'false');
+      await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '2');
+      const s = await state(page);
+      expect(s.status, 'spun').toBe(2);
+      pausedAt.push(s.t);
+    }
+    expect(pausedAt[0]).toBeGreaterThan(0.1);
+    for (const t of pausedAt) expect(t, `paused at ${pausedAt.join(', ')} s`).toBeCloseTo(pausedAt[0], 9);
+  });
+
   test('a turn harder than a road tyre could hold is named, and the run goes on', async ({ page }) => {
     // Regression: a 10° step at 40 m/s turned at 1.8 g, in the normal range, with no word: the
     // paper's tyre has no friction limit (about 3.7 g for this car), and a student took the number.
@@ -335,8 +357,8 @@ test.describe('the extremes', () => {
   test('a spin whose numbers run away is called no longer physical', async ({ page }) => {
     // Regression: at 68.75° and 60 m/s with Kl = 1 the car spins (sideslip past 30° at 0.19 s) as
     // its speed runs to 1000 m/s and more (past 360 km/h at 0.22 s), and the banner said only that
-    // it spun (and Play ran on for minutes of it). The page checks the status every few frames, so
-    // what it meets first depends on the frame rate; in updates of 4 ms of simulated time
+    // it spun (and Play ran on for minutes of it). The page checks its own bounds once a frame, so
+    // what it meets first depends on the frame length; in updates of 4 ms of simulated time
     // (fastForward's, not the display's) it meets each stage in turn, and each pauses the run.
     await openRunawayAtStart(page);
     const banner = page.locator('#status-banner');
@@ -363,17 +385,22 @@ test.describe('the extremes', () => {
     expect(s.speed_m_s, 'and the speed ran away').toBeGreaterThan(100);
   });
 
-  test('paused for 5 g, then Play past the spin in long frames: the runaway pauses the run again', async ({ page }) => {
+  test('paused for 5 g, then Play in long frames: the spin and then the runaway pause the run again', async ({ page }) => {
     // Regression: a pause for one thing beyond a car (5 g) was a pause for "beyond" itself, so when
     // frames long enough to skip the spin met the runaway next, the run played on for ever under the
-    // same banner (CI's slow frames did this).
+    // same banner (CI's slow frames did this). The spin can no longer be skipped (the adapter stops
+    // its frame there), and the runaway after it is still a pause of its own.
     await openRunawayAtStart(page);
     expect((await playFor(page, 3, 0.004)).advancedS, 'the 5 g paused the run').toBeLessThan(0.2);
     await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '4');
     expect((await state(page)).status, 'short of a spin').toBeLessThan(2);
-    // Quarter-second frames: the next status check comes long after the spin.
-    const second = await playFor(page, 3, 0.25);
-    expect(second.advancedS, 'the runaway paused the run').toBeLessThan(3);
+    // Quarter-second frames: the spin pauses the run in the first of them.
+    expect((await playFor(page, 3, 0.25)).advancedS, 'the spin paused the run').toBeLessThanOrEqual(0.25);
+    await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '2');
+    expect((await state(page)).speed_m_s, 'before the runaway').toBeLessThan(100);
+    // Play on in quarter-second frames: the speed runs away, a pause of its own.
+    const third = await playFor(page, 3, 0.25);
+    expect(third.advancedS, 'the runaway paused the run').toBeLessThan(3);
     await expect(page.getByTestId('play')).toHaveAttribute('data-running', 'false');
     await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '4');
     const s = await state(page);

@@ -169,9 +169,18 @@ test.describe('failures a user can cause', () => {
     await page.getByTestId('params-close').click();
     await page.getByTestId('reset').click();
     await expect.poll(() => simTime(page)).toBe(0);
-    await setRunning(page, true, { strict: false });
+    // The car spins (and its numbers run away) before its state turns non-finite: each pauses the
+    // run where it happens, and Play goes on to the next.
+    const play = page.getByTestId('play');
+    const seen = [];
+    for (let k = 0; k < 4; k++) {
+      await setRunning(page, true, { strict: false });
+      await expect(play, 'the run paused').toHaveAttribute('data-running', 'false');
+      seen.push(await page.locator('#status-banner').getAttribute('data-status'));
+      if (seen.at(-1) === '3') break;
+    }
+    expect(seen.at(-1), `the banners on the way: ${seen.join(', ')}`).toBe('3');
     await expect(page.locator('#status-banner')).toBeVisible();
-    await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '3');
     await expect(page.locator('#status-title')).toHaveText('Stopped: the state became non-finite — press Reset.');
     await expect(page.locator('#status-detail')).toContainText('Press Reset to start again');
     await expect(page.locator('#status-detail')).toContainText('non-finite');

@@ -43,7 +43,7 @@ import {
 const PLOT_WINDOW_S = 20;
 const MAX_WALL_DT_S = 0.1; // a stalled frame or a background tab does not jump the simulation
 const STEP_DT_S = 1 / 60; // one frame's worth, for the Step button
-const STATUS_EVERY_FRAMES = 6;
+const SPEED_NOTE_EVERY_FRAMES = 6;
 const READOUT_EVERY_FRAMES = 3; // 20 Hz: legible numbers
 const STEER_PROMPT = 'Drag the slider to steer: the car turns, and the readouts and plots follow.';
 /** What a car short of a spin cannot do (readouts.js PLAUSIBLE), checked after the speed. */
@@ -377,10 +377,11 @@ function start(bridge) {
     history.pushFrom(mem, at, n, nveh);
     plotBuffer.flush();
     afterStateChange();
-    if (state.frame % STATUS_EVERY_FRAMES === 0 || !state.running) {
-      checkStatus();
-      showSpeedNote();
-    }
+    // Every frame (a few reads of wasm memory): the adapter stops its advance at the substep where
+    // a car spins, and the run pauses there; checked every sixth frame, it went on for up to five
+    // frames more (a third of a second at 2×).
+    checkStatus();
+    if (state.frame % SPEED_NOTE_EVERY_FRAMES === 0 || !state.running) showSpeedNote();
   }
 
   /** The speed slider's note: a car held below the target speed by its engine, and why (the

@@ -254,6 +254,10 @@ impl Simulator {
 
     /// Advances by `frame_dt_s` (clamped to [0, 0.25] s) in 1 ms substeps; returns the number
     /// of samples written per vehicle (readable at `samplesPtr()` until the next call).
+    ///
+    /// Stops early, after the substep in which a vehicle spins or stops (its status rises to 2
+    /// or 3), and drops the rest of the frame's time: the page pauses there, where it happened,
+    /// not up to a frame later (a quarter of a second at 2×, once the car had turned on).
     pub fn advance(&mut self, frame_dt_s: f64) -> usize {
         let dt = if frame_dt_s.is_finite() { frame_dt_s.clamp(0.0, FRAME_DT_MAX_S) } else { 0.0 };
         self.carry_s += dt;
@@ -262,6 +266,7 @@ impl Simulator {
         self.carry_s = (self.carry_s - n as f64 * DT_S).max(0.0);
         let mut written = 0;
         let stride = self.vehicles * N_CHANNELS;
+        let was = self.status;
         for _ in 0..n {
             let record = self.substep % self.sample_every as u64 == 0;
             let t_next = self.time_s + DT_S;
@@ -307,6 +312,10 @@ impl Simulator {
             }
             self.substep += 1;
             self.time_s = t_next;
+            if (0..self.vehicles).any(|v| self.status[v] >= SPUN && self.status[v] > was[v]) {
+                self.carry_s = 0.0;
+                break;
+            }
         }
         self.refresh_latest();
         written

@@ -223,3 +223,46 @@ fn prediction_from_a_seed_is_bit_identical_and_bad_seeds_throw() {
     put(&b, &seed);
     assert_eq!(b.predict_from_seed(5.0, 0.1).unwrap(), n);
 }
+
+/// Steers a car hard into a spin (30° at 30 m/s, Kl = −1) and advances in frames of `frame_s`
+/// until it has spun; returns the simulated time then.
+fn time_of_spin(frame_s: f64) -> f64 {
+    let mut sim = Simulator::new(JsValue::UNDEFINED, None).unwrap();
+    sim.reset(30.0).unwrap();
+    sim.set_speed_target(30.0).unwrap();
+    sim.set_kl(0, -1.0).unwrap();
+    sim.set_steer_deg(30.0).unwrap();
+    for _ in 0..(5.0 / frame_s) as usize {
+        sim.advance(frame_s);
+        if sim.status(0) == 2 {
+            return sim.time();
+        }
+    }
+    panic!("no spin in 5 s");
+}
+
+#[wasm_bindgen_test]
+fn advance_stops_at_the_substep_where_a_car_spins() {
+    // The page pauses after the frame in which a car spun: at 2× a frame of a quarter second went
+    // on past the spin, and the paused car had turned on by 100° or more.
+    let exact = time_of_spin(0.001);
+    assert!(exact > 0.1 && exact < 1.0, "spun at {exact} s");
+    for frame_s in [1.0 / 60.0, 1.0 / 30.0, 0.25] {
+        let t = time_of_spin(frame_s);
+        assert!((t - exact).abs() < 1e-9, "frames of {frame_s} s: paused at {t} s, spun at {exact} s");
+    }
+}
+
+#[wasm_bindgen_test]
+fn a_car_already_spun_does_not_stop_the_next_frames_early() {
+    let mut sim = Simulator::new(JsValue::UNDEFINED, None).unwrap();
+    sim.reset(30.0).unwrap();
+    sim.set_kl(0, -1.0).unwrap();
+    sim.set_steer_deg(30.0).unwrap();
+    while sim.status(0) != 2 {
+        sim.advance(0.25);
+    }
+    let t0 = sim.time();
+    sim.advance(0.25);
+    assert!((sim.time() - t0 - 0.25).abs() < 1e-9, "a whole frame after the spin: {} s", sim.time() - t0);
+}
