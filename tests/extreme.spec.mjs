@@ -425,6 +425,28 @@ test.describe('the extremes', () => {
     expect(s.speed_m_s, 'the speed ran away').toBeGreaterThan(100);
   });
 
+  test('compare mode: each car that spins pauses the run, and the banner names it', async ({ page }) => {
+    // Regression: once one car had spun the banner named it for ever, and a second car's spin
+    // neither paused the run nor was said. 30° at 30 m/s: Kl = −1 spins at 0.21 s, −0.5 later.
+    await openRunawayAtStart(page, '?compare=1&kls=-1,-0.5,0,0.5&wide=1&steer=30&speed=30');
+    const banner = page.locator('#status-banner');
+    const first = await playFor(page, 5, 0.004);
+    expect(first.advancedS, 'the first spin paused the run').toBeLessThan(1);
+    await expect(banner).toHaveAttribute('data-status', '2');
+    await expect(banner).toContainText('Car 1');
+    expect((await state(page, 1)).status, 'car 2 not yet spun').toBeLessThan(2);
+    const second = await playFor(page, 5, 0.004);
+    expect(second.advancedS, 'the second spin paused the run').toBeLessThan(4.9);
+    await expect(page.getByTestId('play')).toHaveAttribute('data-running', 'false');
+    await expect(banner).toHaveAttribute('data-status', '2');
+    await expect(banner).toContainText('Car 2');
+    expect((await state(page, 1)).status, 'car 2 spun').toBe(2);
+    // Play on: the banner keeps naming car 2 (no flicker back to car 1), and nothing pauses again.
+    const third = await playFor(page, 1, 0.004);
+    expect(third.advancedS).toBeCloseTo(1, 6);
+    await expect(banner).toContainText('Car 2');
+  });
+
   test('compare mode at the extremes: the banner names the car, the table stays sane', async ({ page, baseURL }, testInfo) => {
     const watch = await watchPage(page, baseURL);
     await openPage(page, '?compare=1&kls=-1,0,1&wide=1&steer=2');

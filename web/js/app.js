@@ -87,7 +87,8 @@ function start(bridge) {
     shown: [true, true, true, true],
     statusVehicle: -1,
     statusKl: NaN, // the Kl of the car the banner names, as it named it
-    statusWhy: 0, // what the banner's state is about: its code, or for BEYOND 'car' or 'speed'
+    statusWhy: 0, // what the banner's state is about: its code (× 10 + the car for spun and stopped), or for BEYOND 'car' or 'speed'
+    seenStatus: new Array(MAX_VEHICLES).fill(0), // each car's status at the last check
   };
   const activeN = () => (state.compare ? state.n : 1);
 
@@ -422,17 +423,25 @@ function start(bridge) {
     state.readoutsDue = true;
   }
 
-  /** The worst status of the cars, read from wasm memory; the banner names the car in compare mode. */
+  /**
+   * The worst status of the cars, read from wasm memory; the banner names the car in compare mode:
+   * the one it named while that car stays in the worst state, but a car that has just spun or
+   * stopped first, so that each car's spin pauses the run and is named (the second car to spin
+   * went unsaid, the banner naming the first for ever).
+   */
   function checkStatus() {
     let code = 0, who = -1;
-    const n = bridge.nveh;
-    for (let v = 0; v < n; v++) {
-      const c = bridge.status(v);
-      if (c > code) {
-        code = c;
-        who = v;
+    const n = bridge.nveh, seen = state.seenStatus;
+    for (let v = 0; v < n; v++) code = Math.max(code, bridge.status(v));
+    for (let v = 0; code > 0 && v < n; v++) {
+      if (bridge.status(v) !== code) continue;
+      if (code >= 2 && seen[v] < code) {
+        who = v; // it has just spun or stopped
+        break;
       }
+      if (who < 0 || v === state.statusVehicle) who = v;
     }
+    for (let v = 0; v < seen.length; v++) seen[v] = v < n ? bridge.status(v) : 0;
     let modelCode = code;
     let beyondWhat = '';
     if (code < 3) {
@@ -470,7 +479,7 @@ function start(bridge) {
     // pauses it once: one key for each ('car' for a turn, g's or roll past a car's, 2 for the
     // spin, 'speed' for the runaway; one pause for "beyond" let the runaway after Play go on
     // for ever when long frames skipped the spin).
-    const why = code === BEYOND ? beyondWhat : code;
+    const why = code === BEYOND ? beyondWhat : code === 2 || code === 3 ? code * 10 + who : code; // spun, stopped: per car
     const same = code === banner.code && who === state.statusVehicle && (who < 0 || state.kls[who] === state.statusKl) &&
       why === state.statusWhy;
     if (same) return;
