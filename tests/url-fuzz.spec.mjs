@@ -6,11 +6,11 @@ import { test, expect } from '@playwright/test';
 import { watchPage } from './helpers/page-watch.mjs';
 import { openPage, value } from './helpers/sim-page.mjs';
 
-const KEYS = ['steer', 'kl', 'speed', 'preset', 'amp', 'timescale', 'compare', 'kls', 'vis', 'wide', 'predict', 'horizon',
+const KEYS = ['steer', 'kl', 'speed', 'preset', 'amp', 'timescale', 'compare', 'kls', 'vis', 'wide', 'predict', 'horizon', 'camera',
   'p.mass_sprung_kg', 'p.h_m', 'p.tyre_model', 'p.k_roll_nm_per_rad', 'p.ixz_sprung_kgm2', 'p.no_such', 'zzz'];
 const VALUES = ['0', '-0.3', '1e309', '-1e309', 'NaN', 'Infinity', '', ' ', '3', '999', '-5', '0x10', '1,2,3',
   '-0.3,0,0.3,0.6,1.2', 'ramp', 'saw', 'wiggle', 'saturate', '<img src=x onerror="window.__owned=1">',
-  '"><script>window.__owned=1</script>', '%', '%E2%82%AC', '1;drop', 'true', 'null', '٣', 'always', 'off', '20.05'];
+  '"><script>window.__owned=1</script>', '%', '%E2%82%AC', '1;drop', 'true', 'null', '٣', 'always', 'off', '20.05', 'fit', 'follow', 'free'];
 
 function lcg(seed) {
   let s = seed >>> 0;

@@ -172,7 +172,10 @@ function start(bridge) {
     cameraMode: (mode) => view.camera.setMode(mode),
     zoom: (f) => view.camera.zoomBy(f),
   });
-  view.camera.onModeChange = (mode) => controls.showCameraMode(mode);
+  view.camera.onModeChange = (mode) => {
+    controls.showCameraMode(mode);
+    changed(); // the address keeps follow or fit
+  };
   controls.amplitude.addEventListener('change', () => changed());
 
   const compareBar = new CompareBar($('toolbar'), bridge.input('kl'), {
@@ -568,6 +571,7 @@ function start(bridge) {
       kls: DEFAULT_KLS,
       predict: 'drag',
       horizon: HORIZON_S,
+      camera: 'follow',
     },
     ranges: {
       steer: { min: sliders.steer.cfg.min, max: sliders.steer.cfg.max, step: sliders.steer.cfg.step, unit: '°' },
@@ -578,6 +582,7 @@ function start(bridge) {
       horizon: { min: HORIZON_MIN_S, max: HORIZON_MAX_S, step: DT_S, unit: 's' },
     },
     predictModes: ['off', 'drag', 'always'],
+    cameraModes: ['follow', 'fit'],
     // With wide=1 in the address (wide-range.js): the model's hard limits.
     wideRanges: {
       steer: { ...wide.wideRangeOf(sliders.steer), step: sliders.steer.cfg.step, unit: '°' },
@@ -608,6 +613,7 @@ function start(bridge) {
       wide: wide.wide,
       predict: prediction.mode,
       horizon: prediction.horizon,
+      camera: view.camera.mode,
     };
   }
   const address = new AddressWriter(() => buildQuery(settings(), urlCtx), {
@@ -690,6 +696,7 @@ function start(bridge) {
     if (s.compare !== undefined) state.compare = s.compare;
     if (s.predict !== undefined) prediction.setMode(s.predict);
     if (s.horizon !== undefined) prediction.setHorizon(s.horizon);
+    if (s.camera !== undefined) view.camera.setMode(s.camera);
     guard(() => bridge.setSpeedTarget(sliders.speed.value));
     if (s.preset !== undefined && s.preset !== 'manual') setPreset(s.preset);
     showNotices(messages);

@@ -1,6 +1,6 @@
 // The shareable address: every setting that differs from its default, as query parameters, e.g.
 //   ?steer=2&kl=-0.3&speed=25&preset=saw&amp=3&timescale=2&compare=1&kls=-0.3,0,0.3,0.19&vis=1,0,1,1
-//    &predict=always&horizon=10&p.mass_sprung_kg=1300&p.tyre_model=saturate
+//    &predict=always&horizon=10&camera=fit&p.mass_sprung_kg=1300&p.tyre_model=saturate
 // (parameters and the three model options by their schema names). The page rewrites the address
 // with history.replaceState once a changed setting has been still for a moment (AddressWriter);
 // opening such an address restores the settings.
@@ -63,7 +63,8 @@ export function errorText(e) {
  * Reads the settings from a query string.
  * @param search location.search
  * @param ctx {defaults, ranges: {steer, kl, speed, amp, horizon} as {min, max, step, unit}, presets: [..],
- *             timeScales: [..], predictModes: [..], paramSchema, optionSchema, paper (params), validateParams}
+ *             timeScales: [..], predictModes: [..], cameraModes: [..], paramSchema, optionSchema, paper (params),
+ *             validateParams}
  * @returns {settings, messages} — `settings` holds only the keys the address set validly.
  */
 export function parseQuery(search, ctx) {
@@ -141,6 +142,13 @@ export function parseQuery(search, ctx) {
   }
   const horizon = number('horizon', ctx.ranges.horizon, d.horizon);
   if (horizon !== undefined) settings.horizon = horizon;
+  // The top view's camera: following the car, or fitting the whole path (a panned or zoomed
+  // view is the user's own, not a setting).
+  if (q.has('camera')) {
+    const raw = q.get('camera');
+    if (ctx.cameraModes.includes(raw)) settings.camera = raw;
+    else say('camera=' + quote(raw) + ' is not one of ' + ctx.cameraModes.join(', ') + '; using ' + d.camera);
+  }
   if (q.has('timescale')) {
     const raw = q.get('timescale');
     const x = parseNumber(raw);
@@ -240,7 +248,7 @@ export function parseQuery(search, ctx) {
   }
   if (Object.keys(params).length) settings.params = params;
 
-  const known = new Set(['steer', 'kl', 'speed', 'amp', 'preset', 'timescale', 'compare', 'kls', 'vis', 'wide', 'predict', 'horizon']);
+  const known = new Set(['steer', 'kl', 'speed', 'amp', 'preset', 'timescale', 'compare', 'kls', 'vis', 'wide', 'predict', 'horizon', 'camera']);
   for (const key of new Set(q.keys())) {
     if (key === '') say('an empty setting ("&&" or "=…" without a name) is in the address; ignored');
     else if (!known.has(key) && !key.startsWith('p.')) say(quote(key) + ' is not a setting of this page; ignored');
@@ -270,6 +278,7 @@ export function buildQuery(s, ctx) {
   if (vis.some((x) => !x)) put('vis', vis.map((x) => (x ? '1' : '0')).join(','));
   if (s.predict !== d.predict) put('predict', s.predict);
   if (s.horizon !== d.horizon) put('horizon', numText(s.horizon));
+  if (s.camera !== d.camera && ctx.cameraModes.includes(s.camera)) put('camera', s.camera);
   for (const spec of ctx.paramSchema) {
     const v = s.params[spec.name];
     // In full (shortest round-trip form): a link must rebuild the very car, the damped preset's
