@@ -257,7 +257,8 @@ impl Simulator {
     ///
     /// Stops early, after the substep in which a vehicle spins or stops (its status rises to 2
     /// or 3), and drops the rest of the frame's time: the page pauses there, where it happened,
-    /// not up to a frame later (a quarter of a second at 2×, once the car had turned on).
+    /// not up to a frame later (a long frame is up to 0.25 s of simulated time, in which a spun
+    /// car turns on by tens of degrees).
     pub fn advance(&mut self, frame_dt_s: f64) -> usize {
         let dt = if frame_dt_s.is_finite() { frame_dt_s.clamp(0.0, FRAME_DT_MAX_S) } else { 0.0 };
         self.carry_s += dt;
