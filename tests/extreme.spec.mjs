@@ -26,15 +26,16 @@ const TITLES = {
 // Not openPage: it waits to see the run play, and the run may pause first.
 const RUNAWAY = '?steer=68.75&speed=60&wide=1&kl=1';
 
-async function openRunaway(page, query = RUNAWAY) {
+/** Opens the run of `query` (by default the runaway) without waiting to see it play. */
+async function openRun(page, query = RUNAWAY) {
   await page.goto('./' + query);
   await expect(page.getByTestId('play')).toBeEnabled({ timeout: 30_000 });
   await page.evaluate(() => window.fourws.ready);
 }
 
-/** The runaway (or the run of `query`), paused and reset to t = 0. */
-async function openRunawayAtStart(page, query = RUNAWAY) {
-  await openRunaway(page, query);
+/** The run of `query` (by default the runaway), paused and reset to t = 0. */
+async function openRunAtStart(page, query = RUNAWAY) {
+  await openRun(page, query);
   await setRunning(page, false);
   await page.getByTestId('reset').click();
   await expect.poll(() => simTime(page)).toBe(0);
@@ -298,7 +299,7 @@ test.describe('the extremes', () => {
     const query = '?wide=1&steer=30&speed=30&kl=-1';
     const pausedAt = [];
     for (const frameS of [0.001, 1 / 60, 1 / 15, 0.25]) {
-      await openRunawayAtStart(page, query);
+      await openRunAtStart(page, query);
       const run = await playFor(page, 3, frameS);
       expect(run.advancedS, `frames of ${frameS} s: the run paused itself`).toBeLessThan(1);
       await expect(page.getByTestId('play')).toHaveAttribute('data-running', 'false');
@@ -360,7 +361,7 @@ test.describe('the extremes', () => {
     // it spun (and Play ran on for minutes of it). The page checks its own bounds once a frame, so
     // what it meets first depends on the frame length; in updates of 4 ms of simulated time
     // (fastForward's, not the display's) it meets each stage in turn, and each pauses the run.
-    await openRunawayAtStart(page);
+    await openRunAtStart(page);
     const banner = page.locator('#status-banner');
     const playUntilPaused = async () => {
       const run = await playFor(page, 2, 0.004);
@@ -390,7 +391,7 @@ test.describe('the extremes', () => {
     // frames long enough to skip the spin met the runaway next, the run played on for ever under the
     // same banner (CI's slow frames did this). The spin can no longer be skipped (the adapter stops
     // its frame there), and the runaway after it is still a pause of its own.
-    await openRunawayAtStart(page);
+    await openRunAtStart(page);
     expect((await playFor(page, 3, 0.004)).advancedS, 'the 5 g paused the run').toBeLessThan(0.2);
     await expect(page.locator('#status-banner')).toHaveAttribute('data-status', '4');
     expect((await state(page)).status, 'short of a spin').toBeLessThan(2);
@@ -411,7 +412,7 @@ test.describe('the extremes', () => {
   test('at the display\'s own frame rate the spin still ends paused as no longer physical', async ({ page }) => {
     // Real frames (up to 0.1 s of simulated time each when slow) may skip a stage: whichever the
     // page meets, it pauses, and Play reaches the runaway and its banner.
-    await openRunaway(page);
+    await openRun(page);
     const play = page.getByTestId('play');
     for (let k = 0; k < 3; k++) {
       await expect(play, 'the run paused').toHaveAttribute('data-running', 'false', { timeout: 20_000 });
@@ -428,7 +429,7 @@ test.describe('the extremes', () => {
   test('compare mode: each car that spins pauses the run, and the banner names it', async ({ page }) => {
     // Regression: once one car had spun the banner named it for ever, and a second car's spin
     // neither paused the run nor was said. 30° at 30 m/s: Kl = −1 spins at 0.21 s, −0.5 later.
-    await openRunawayAtStart(page, '?compare=1&kls=-1,-0.5,0,0.5&wide=1&steer=30&speed=30');
+    await openRunAtStart(page, '?compare=1&kls=-1,-0.5,0,0.5&wide=1&steer=30&speed=30');
     const banner = page.locator('#status-banner');
     const first = await playFor(page, 5, 0.004);
     expect(first.advancedS, 'the first spin paused the run').toBeLessThan(1);

@@ -479,10 +479,10 @@ function start(bridge) {
     }
     // Nothing new (and nothing to allocate): the same state, the same car, its Kl unchanged.
     // A run past 5 g that then spins and runs away is three things beyond a car, each of which
-    // pauses it once: one key for each ('car' for a turn, g's or roll past a car's, 2 for the
-    // spin, 'speed' for the runaway; one pause for "beyond" let the runaway after Play go on
-    // for ever when long frames skipped the spin).
-    const why = code === BEYOND ? beyondWhat : code === 2 || code === 3 ? code * 10 + who : code; // spun, stopped: per car
+    // pauses it once: one key for each ('car' for a turn, g's or roll past a car's, the code × 10
+    // + the car for a spin or a stop, so each car's pauses once, 'speed' for the runaway; one
+    // pause for "beyond" let the runaway after Play go on for ever when long frames skipped the spin).
+    const why = code === BEYOND ? beyondWhat : code === 2 || code === 3 ? code * 10 + who : code;
     const same = code === banner.code && who === state.statusVehicle && (who < 0 || state.kls[who] === state.statusKl) &&
       why === state.statusWhy;
     if (same) return;

@@ -104,6 +104,15 @@ export function parseQuery(search, ctx) {
     return x;
   };
 
+  // A word from a list (a preset, the prediction's mode, the camera's).
+  const oneOf = (key, values, fallback) => {
+    if (!q.has(key)) return undefined;
+    const raw = q.get(key);
+    if (values.includes(raw)) return raw;
+    say(key + '=' + quote(raw) + ' is not one of ' + values.join(', ') + '; using ' + fallback);
+    return undefined;
+  };
+
   // wide=1: the steering and speed sliders reach the model's hard limits (wide-range.js).
   let ranges = ctx.ranges;
   if (q.has('wide')) {
@@ -124,31 +133,22 @@ export function parseQuery(search, ctx) {
   const amp = number('amp', ctx.ranges.amp, d.amp);
   if (amp !== undefined) settings.amp = amp;
 
-  if (q.has('preset')) {
-    const raw = q.get('preset');
-    if (ctx.presets.includes(raw)) settings.preset = raw;
-    else say('preset=' + quote(raw) + ' is not one of ' + ctx.presets.join(', ') + '; using ' + d.preset);
-  }
+  const preset = oneOf('preset', ctx.presets, d.preset);
+  if (preset !== undefined) settings.preset = preset;
   // Under a preset the preset steers: a steer in the address would be dropped without a word.
   if (settings.preset && settings.preset !== 'manual' && settings.steer !== undefined) {
     say('steer=' + quote(q.get('steer')) + ' is not used with preset=' + settings.preset + ' (the preset steers, to amp); ignored');
     delete settings.steer;
   }
   // The predicted path: its mode (off, drag = while a slider moves, always) and horizon.
-  if (q.has('predict')) {
-    const raw = q.get('predict');
-    if (ctx.predictModes.includes(raw)) settings.predict = raw;
-    else say('predict=' + quote(raw) + ' is not one of ' + ctx.predictModes.join(', ') + '; using ' + d.predict);
-  }
+  const predict = oneOf('predict', ctx.predictModes, d.predict);
+  if (predict !== undefined) settings.predict = predict;
   const horizon = number('horizon', ctx.ranges.horizon, d.horizon);
   if (horizon !== undefined) settings.horizon = horizon;
   // The top view's camera: following the car, or fitting the whole path (a panned or zoomed
   // view is the user's own, not a setting).
-  if (q.has('camera')) {
-    const raw = q.get('camera');
-    if (ctx.cameraModes.includes(raw)) settings.camera = raw;
-    else say('camera=' + quote(raw) + ' is not one of ' + ctx.cameraModes.join(', ') + '; using ' + d.camera);
-  }
+  const camera = oneOf('camera', ctx.cameraModes, d.camera);
+  if (camera !== undefined) settings.camera = camera;
   if (q.has('timescale')) {
     const raw = q.get('timescale');
     const x = parseNumber(raw);
